@@ -1,0 +1,52 @@
+# Helpers that give every sitfly target the same flags.
+#
+#   sitfly_add_stage(NAME SOURCES ... [DEPS ...])   -> static library sitfly_<NAME>
+#   sitfly_add_test(NAME SOURCES ... [DEPS ...])    -> GoogleTest executable, registered with CTest
+#   sitfly_add_bench(NAME SOURCES ... [DEPS ...])   -> Google Benchmark executable
+
+set(SITFLY_WARNINGS -Wall -Wextra -Wpedantic)
+if(SITFLY_WERROR)
+  list(APPEND SITFLY_WARNINGS -Werror)
+endif()
+
+function(sitfly_apply_flags target)
+  target_compile_options(${target} PRIVATE ${SITFLY_WARNINGS})
+  if(SITFLY_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${SITFLY_SANITIZE} -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${SITFLY_SANITIZE})
+  endif()
+endfunction()
+
+function(sitfly_add_stage name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(sitfly_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(sitfly_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(sitfly_${name} PUBLIC ${ARG_DEPS})
+  sitfly_apply_flags(sitfly_${name})
+  if(SITFLY_SANITIZE)
+    target_link_options(sitfly_${name} INTERFACE -fsanitize=${SITFLY_SANITIZE})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY SITFLY_STAGE_LIBS sitfly_${name})
+endfunction()
+
+function(sitfly_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(test_${name} ${ARG_SOURCES})
+  target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    SITFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SITFLY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  sitfly_apply_flags(test_${name})
+  gtest_discover_tests(test_${name} DISCOVERY_MODE PRE_TEST
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES ENVIRONMENT "SITFLY_EXE=$<TARGET_FILE:sitfly>")
+endfunction()
+
+function(sitfly_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(bench_${name} ${ARG_SOURCES})
+  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(bench_${name} PRIVATE SITFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  sitfly_apply_flags(bench_${name})
+endfunction()

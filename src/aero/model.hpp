@@ -1,0 +1,138 @@
+// An identified aerodynamic model of one body configuration of the jumper.
+//
+// The tunnel sweeps the approach angle alpha at beta = 0, so every coefficient is a
+// smooth function of alpha alone, identified by `sitfly identify` and read back by the
+// simulator, the validator and the exporters. Coefficients follow the tunnel spec
+// (../shared/spec/tunnel-campaign-format.md, "Axes and signs"):
+//
+//   Cx = D/(q S), Cy = Side/(q S), Cz = Lift/(q S)          wind-axis forces
+//   Cl = L/(q S h), Cm = M/(q S h), Cn = N/(q S h)          body-axis moments about the
+//                                                          moment reference centre (MRC)
+//
+// with S = reference.area_m2 and h = reference.length_m (model scale; dimensionless
+// coefficients carry to full scale unchanged, see docs/NOTATION.md).
+//
+// Each coefficient has a Structure (which basis, which order) and its parameters with
+// their covariance. evaluate() is the single definition of every basis: the identifier
+// fits through it and the simulator flies through it, so the two cannot disagree.
+//
+// The file form is `<configuration>.json`, written by write_model_json() and read by
+// read_model_json(); docs/formats.md documents every key.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/json.hpp"
+
+namespace sitfly::aero {
+
+enum class Coefficient { Cx, Cy, Cz, Cl, Cm, Cn };
+inline constexpr std::array<Coefficient, 6> kAllCoefficients = {
+    Coefficient::Cx, Coefficient::Cy, Coefficient::Cz,
+    Coefficient::Cl, Coefficient::Cm, Coefficient::Cn};
+
+std::string_view name(Coefficient c);
+std::optional<Coefficient> coefficient_from_name(std::string_view name);
+
+/// The family of a coefficient's model. The exact basis of each is documented at
+/// evaluate_structure() and in docs/formats.md.
+enum class StructureKind {
+  kFourier,     ///< a0 + sum_k (a_k cos k alpha + b_k sin k alpha), k = 1..order
+  kPolynomial,  ///< sum_k p_k alpha^k, k = 0..order (alpha in radians)
+  kCrossFlow,   ///< body-axis normal/axial cross-flow form rotated to wind axes
+  kPolar,       ///< Cx only: Cx0 + k (Cz(alpha) - Cz0)^2, Cz from the same model
+};
+
+struct Structure {
+  StructureKind kind = StructureKind::kPolynomial;
+  int order = 0;  ///< harmonic order (Fourier) or degree (polynomial); 0 otherwise
+
+  /// e.g. "fourier-3", "polynomial-2", "crossflow", "polar"; parse_structure() inverts it.
+  std::string label() const;
+  /// Number of parameters of this structure for coefficient `c`.
+  int parameter_count(Coefficient c) const;
+};
+std::optional<Structure> parse_structure(std::string_view label);
+
+/// One identified coefficient.
+struct CoefficientModel {
+  Structure structure;
+  std::vector<std::string> parameter_names;
+  Eigen::VectorXd parameters;
+  Eigen::MatrixXd covariance;  ///< of `parameters`, as used for the 1-sigma bands
+  double alpha_min_rad = 0.0;  ///< identified (valid) range
+  double alpha_max_rad = 0.0;
+  Json fit;                    ///< fit statistics, selection log, diagnostics (opaque here)
+};
+
+/// What the simulator needs from the campaign, carried through reduce and identify.
+struct Reference {
+  double area_m2 = 0.0;                               ///< S, model scale
+  double length_m = 0.0;                              ///< h, model scale
+  Eigen::Vector3d mrc_in_body_m = Eigen::Vector3d::Zero();  ///< MRC from mid-hip, body axes, model scale
+  double full_scale_length_m = 1.7;                   ///< default jumper stature
+};
+
+/// Trim of the configuration: Cm(alpha) = 0 with dCm/dalpha < 0 about the MRC.
+struct Trim {
+  bool found = false;
+  double alpha_rad = 0.0;
+  double u_alpha_rad = 0.0;  ///< standard uncertainty
+  double dCm_dalpha_per_rad = 0.0;
+  std::string statement;     ///< e.g. "no stable trim in [-30, 40] deg"
+};
+
+/// All six coefficients at one alpha (those not identified are 0 and flagged).
+struct Coefficients {
+  double Cx = 0, Cy = 0, Cz = 0, Cl = 0, Cm = 0, Cn = 0;
+  bool in_range = true;  ///< alpha inside the identified range of every coefficient
+};
+
+/// An identified configuration.
+struct Model {
+  std::string campaign;
+  std::string configuration;
+  std::string pose;  ///< body pose of this configuration (may be empty)
+  Reference reference;
+  std::map<Coefficient, CoefficientModel> coefficients;
+  Trim trim;
+  Json provenance;   ///< input SHA-256, tool version, settings
+
+  bool has(Coefficient c) const { return coefficients.count(c) != 0; }
+  /// Value of one coefficient at alpha (radians). Outside the identified range the
+  /// value is clamped to the nearest end of the range (documented fallback).
+  double value(Coefficient c, double alpha_rad) const;
+  /// All coefficients at alpha (radians), clamped as value().
+  Coefficients evaluate(double alpha_rad) const;
+  /// 1-sigma band of the fitted mean of one coefficient at alpha (radians), from the
+  /// parameter covariance by first-order propagation.
+  double standard_uncertainty(Coefficient c, double alpha_rad) const;
+  /// Intersection of the identified ranges of all coefficients, radians.
+  std::pair<double, double> alpha_range_rad() const;
+};
+
+/// Value of `structure` for coefficient `c` with parameters `p` at alpha (radians).
+/// `cz` is the lift coefficient at the same alpha, used only by the polar form.
+/// Generic in T so Ceres can differentiate it automatically.
+template <typename T>
+T evaluate_structure(const Structure& structure, Coefficient c, const T* p, const T& alpha_rad,
+                     const T& cz);
+
+Json to_json(const Model& model);
+Model model_from_json(const Json& j, const std::string& source);
+/// Write atomically. Throws sitfly::Error.
+void write_model_json(const Model& model, const std::filesystem::path& path);
+/// Read and validate; throws sitfly::Error naming the file and the key at fault.
+Model read_model_json(const std::filesystem::path& path);
+
+}  // namespace sitfly::aero
+
+#include "aero/structure_eval.hpp"  // template definition of evaluate_structure

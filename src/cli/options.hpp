@@ -1,0 +1,20 @@
+// Shared Boost.Program_options plumbing for the subcommands: parse, print --help,
+// and turn option errors into one-line sitfly::Error messages.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <string>
+
+#include "cli/commands.hpp"
+
+namespace sitfly::cli {
+
+namespace po = boost::program_options;
+
+/// Parse `args` against `options` (+ `positional`). Adds -h/--help itself. Returns false
+/// (after printing usage to stdout) when help was asked for; throws sitfly::Error
+/// naming the option on a bad command line.
+bool parse_options(const Args& args, const std::string& usage, po::options_description& options,
+                   const po::positional_options_description& positional, po::variables_map& vm);
+
+}  // namespace sitfly::cli

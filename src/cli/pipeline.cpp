@@ -1,0 +1,13 @@
+// `sitfly pipeline` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace sitfly::cli {
+
+int run_pipeline(const Args& /*args*/) {
+  std::cerr << "sitfly pipeline: not implemented yet\n";
+  return 3;
+}
+
+}  // namespace sitfly::cli

@@ -1,0 +1,13 @@
+// `sitfly reduce` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace sitfly::cli {
+
+int run_reduce(const Args& /*args*/) {
+  std::cerr << "sitfly reduce: not implemented yet\n";
+  return 3;
+}
+
+}  // namespace sitfly::cli

@@ -1,0 +1,101 @@
+#include "common/atomic_write.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace sitfly {
+namespace {
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  return path.parent_path() /
+         fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
+}
+
+void write_and_sync(const std::filesystem::path& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw Error(fmt::format("{}: cannot create file: {}", path.string(), std::strerror(errno)));
+  }
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      const int err = errno;
+      ::close(fd);
+      ::unlink(path.c_str());
+      throw Error(fmt::format("{}: write failed: {}", path.string(), std::strerror(err)));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(path.c_str());
+    throw Error(fmt::format("{}: cannot flush file to disk", path.string()));
+  }
+}
+
+void ensure_parent(const std::filesystem::path& path) {
+  const auto parent = path.parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      throw Error(
+          fmt::format("{}: cannot create directory: {}", parent.string(), ec.message()));
+    }
+  }
+}
+
+void rename_over(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::error_code ec;
+  std::filesystem::rename(from, to, ec);
+  if (ec) {
+    std::filesystem::remove(from, ec);
+    throw Error(fmt::format("{}: cannot publish file: {}", to.string(), ec.message()));
+  }
+}
+
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  ensure_parent(path);
+  const auto tmp = temporary_beside(path);
+  write_and_sync(tmp, content);
+  rename_over(tmp, path);
+}
+
+OutputSet::~OutputSet() {
+  for (const auto& s : staged_) {
+    std::error_code ec;
+    std::filesystem::remove(s.temporary, ec);
+  }
+}
+
+void OutputSet::stage(const std::filesystem::path& path, std::string_view content) {
+  ensure_parent(path);
+  const auto tmp = temporary_beside(path);
+  write_and_sync(tmp, content);
+  staged_.push_back({tmp, path});
+}
+
+void OutputSet::commit() {
+  for (const auto& s : staged_) {
+    rename_over(s.temporary, s.destination);
+  }
+  staged_.clear();
+}
+
+}  // namespace sitfly

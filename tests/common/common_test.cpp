@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/atomic_write.hpp"
+#include "common/csv_table.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/sha256.hpp"
+
+namespace sitfly {
+namespace {
+
+TEST(Sha256, KnownVectors) {
+  // FIPS 180-2 appendix B.1 and the empty string.
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST(NumberFormat, ShortestRoundTrip) {
+  EXPECT_EQ(format_double(0.1), "0.1");
+  EXPECT_EQ(format_double(-0.0), "0");
+  const double x = 1.0 / 3.0;
+  EXPECT_EQ(*parse_double(format_double(x)), x);
+}
+
+TEST(NumberFormat, StrictParse) {
+  EXPECT_FALSE(parse_double("nan").has_value());
+  EXPECT_FALSE(parse_double("1.5x").has_value());
+  EXPECT_FALSE(parse_double("").has_value());
+  EXPECT_DOUBLE_EQ(*parse_double(" +2.5 "), 2.5);
+  EXPECT_EQ(*parse_integer("42"), 42);
+  EXPECT_FALSE(parse_integer("4.2").has_value());
+}
+
+TEST(CsvTable, ParsesMetadataHeaderAndRows) {
+  const auto t = parse_csv("# rig: A\na,b\n1, 2\n\n3,4\n", "t.csv");
+  ASSERT_EQ(t.metadata.size(), 1U);
+  EXPECT_EQ(t.metadata[0].second, "A");
+  ASSERT_EQ(t.rows.size(), 2U);
+  EXPECT_EQ(t.rows[1].line, 5);
+  EXPECT_EQ(t.rows[0].fields[1], "2");
+  EXPECT_EQ(*t.column("b"), 1U);
+}
+
+TEST(CsvTable, RaggedRowNamesTheLine) {
+  try {
+    parse_csv("a,b\n1,2\n3\n", "t.csv");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "t.csv:3: expected 2 fields as in the header, found 1");
+  }
+}
+
+TEST(AtomicWrite, OutputSetPublishesOnlyOnCommit) {
+  const auto dir = std::filesystem::temp_directory_path() / "sitfly_atomic_test";
+  std::filesystem::remove_all(dir);
+  {
+    OutputSet set;
+    set.stage(dir / "a.txt", "hello");
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.txt"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.txt"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  OutputSet set;
+  set.stage(dir / "a.txt", "hello");
+  set.commit();
+  EXPECT_EQ(read_text_file(dir / "a.txt"), "hello");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sitfly
