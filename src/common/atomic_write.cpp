@@ -53,8 +53,7 @@ void ensure_parent(const std::filesystem::path& path) {
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
     if (ec) {
-      throw Error(
-          fmt::format("{}: cannot create directory: {}", parent.string(), ec.message()));
+      throw Error(fmt::format("{}: cannot create directory: {}", parent.string(), ec.message()));
     }
   }
 }

@@ -25,8 +25,8 @@ std::vector<std::string> split_fields(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const auto piece = line.substr(start, comma == std::string_view::npos ? line.size() - start
-                                                                          : comma - start);
+    const auto piece =
+        line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
     out.emplace_back(trim(piece));
     if (comma == std::string_view::npos) {
       break;
@@ -83,8 +83,8 @@ CsvTable parse_csv(std::string_view text, std::string source) {
     }
     auto fields = split_fields(line);
     if (fields.size() != table.header.size()) {
-      throw Error(fmt::format("{}:{}: expected {} fields as in the header, found {}",
-                              table.source, line_no, table.header.size(), fields.size()));
+      throw Error(fmt::format("{}:{}: expected {} fields as in the header, found {}", table.source,
+                              line_no, table.header.size(), fields.size()));
     }
     table.rows.push_back({line_no, std::move(fields)});
   }

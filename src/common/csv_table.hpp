@@ -21,7 +21,7 @@ struct CsvRow {
 };
 
 struct CsvTable {
-  std::string source;  ///< file name used in messages
+  std::string source;                                         ///< file name used in messages
   std::vector<std::pair<std::string, std::string>> metadata;  ///< "# key: value" lines
   std::vector<std::string> header;
   std::vector<CsvRow> rows;

@@ -34,6 +34,8 @@ Json to_json_array(const Eigen::MatrixBase<Derived>& m) {
 }
 
 /// 2-space indented text with a trailing newline.
-inline std::string dump_json(const Json& j) { return j.dump(2) + "\n"; }
+inline std::string dump_json(const Json& j) {
+  return j.dump(2) + "\n";
+}
 
 }  // namespace sitfly

@@ -11,7 +11,11 @@ inline constexpr double kStandardGravity_mps2 = 9.80665;
 /// Specific gas constant of dry air used by the tunnel spec, J/(kg K) (spec step 10).
 inline constexpr double kAirGasConstant_JpkgK = 287.05;
 
-constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
-constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
+constexpr double deg_to_rad(double deg) {
+  return deg * (kPi / 180.0);
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * (180.0 / kPi);
+}
 
 }  // namespace sitfly
