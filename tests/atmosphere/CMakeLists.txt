@@ -1,0 +1,1 @@
+sitfly_add_test(atmosphere SOURCES atmosphere_test.cpp DEPS sitfly_atmosphere)
