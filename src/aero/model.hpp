@@ -35,9 +35,9 @@
 namespace sitfly::aero {
 
 enum class Coefficient { Cx, Cy, Cz, Cl, Cm, Cn };
-inline constexpr std::array<Coefficient, 6> kAllCoefficients = {
-    Coefficient::Cx, Coefficient::Cy, Coefficient::Cz,
-    Coefficient::Cl, Coefficient::Cm, Coefficient::Cn};
+inline constexpr std::array<Coefficient, 6> kAllCoefficients = {Coefficient::Cx, Coefficient::Cy,
+                                                                Coefficient::Cz, Coefficient::Cl,
+                                                                Coefficient::Cm, Coefficient::Cn};
 
 std::string_view name(Coefficient c);
 std::optional<Coefficient> coefficient_from_name(std::string_view name);
@@ -70,15 +70,16 @@ struct CoefficientModel {
   Eigen::MatrixXd covariance;  ///< of `parameters`, as used for the 1-sigma bands
   double alpha_min_rad = 0.0;  ///< identified (valid) range
   double alpha_max_rad = 0.0;
-  Json fit;                    ///< fit statistics, selection log, diagnostics (opaque here)
+  Json fit;  ///< fit statistics, selection log, diagnostics (opaque here)
 };
 
 /// What the simulator needs from the campaign, carried through reduce and identify.
 struct Reference {
-  double area_m2 = 0.0;                               ///< S, model scale
-  double length_m = 0.0;                              ///< h, model scale
-  Eigen::Vector3d mrc_in_body_m = Eigen::Vector3d::Zero();  ///< MRC from mid-hip, body axes, model scale
-  double full_scale_length_m = 1.7;                   ///< default jumper stature
+  double area_m2 = 0.0;   ///< S, model scale
+  double length_m = 0.0;  ///< h, model scale
+  Eigen::Vector3d mrc_in_body_m =
+      Eigen::Vector3d::Zero();       ///< MRC from mid-hip, body axes, model scale
+  double full_scale_length_m = 1.7;  ///< default jumper stature
 };
 
 /// Trim of the configuration: Cm(alpha) = 0 with dCm/dalpha < 0 about the MRC.
@@ -87,7 +88,7 @@ struct Trim {
   double alpha_rad = 0.0;
   double u_alpha_rad = 0.0;  ///< standard uncertainty
   double dCm_dalpha_per_rad = 0.0;
-  std::string statement;     ///< e.g. "no stable trim in [-30, 40] deg"
+  std::string statement;  ///< e.g. "no stable trim in [-30, 40] deg"
 };
 
 /// All six coefficients at one alpha (those not identified are 0 and flagged).
@@ -104,7 +105,7 @@ struct Model {
   Reference reference;
   std::map<Coefficient, CoefficientModel> coefficients;
   Trim trim;
-  Json provenance;   ///< input SHA-256, tool version, settings
+  Json provenance;  ///< input SHA-256, tool version, settings
 
   bool has(Coefficient c) const { return coefficients.count(c) != 0; }
   /// Value of one coefficient at alpha (radians). Outside the identified range the
@@ -125,6 +126,20 @@ struct Model {
 template <typename T>
 T evaluate_structure(const Structure& structure, Coefficient c, const T* p, const T& alpha_rad,
                      const T& cz);
+
+/// Names of the parameters of `structure` for coefficient `c`, in the order of p
+/// (see structure_eval.hpp). Empty when the structure does not apply to `c`.
+std::vector<std::string> structure_parameter_names(const Structure& structure, Coefficient c);
+
+/// Value of the structure and its gradient with respect to the parameters (size
+/// parameter_count(c)) and, for the polar form, with respect to `cz` (0 otherwise).
+/// Analytic: every basis except the polar is linear in its parameters.
+double structure_value_and_gradient(const Structure& structure, Coefficient c,
+                                    const Eigen::VectorXd& p, double alpha_rad, double cz,
+                                    Eigen::VectorXd* gradient, double* dvalue_dcz);
+
+/// The "format" key of `<configuration>.json`.
+inline constexpr std::string_view kModelFormat = "sitfly-aero-model/1";
 
 Json to_json(const Model& model);
 Model model_from_json(const Json& j, const std::string& source);
