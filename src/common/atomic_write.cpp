@@ -1,10 +1,12 @@
 #include "common/atomic_write.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -58,6 +60,26 @@ void ensure_parent(const std::filesystem::path& path) {
   }
 }
 
+// A process killed between writing and renaming leaves ".<name>.tmp-<pid>-<n>" behind.
+// Remove those of processes that no longer exist, so a killed run leaves no trace once
+// the next run writes the same file.
+void remove_stale_temporaries(const std::filesystem::path& path) {
+  const std::string prefix = "." + path.filename().string() + ".tmp-";
+  std::error_code ec;
+  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) {
+      continue;
+    }
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      std::filesystem::remove(entry.path(), ignored);
+    }
+  }
+}
+
 void rename_over(const std::filesystem::path& from, const std::filesystem::path& to) {
   std::error_code ec;
   std::filesystem::rename(from, to, ec);
@@ -71,6 +93,7 @@ void rename_over(const std::filesystem::path& from, const std::filesystem::path&
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   ensure_parent(path);
+  remove_stale_temporaries(path);
   const auto tmp = temporary_beside(path);
   write_and_sync(tmp, content);
   rename_over(tmp, path);
@@ -85,6 +108,7 @@ OutputSet::~OutputSet() {
 
 void OutputSet::stage(const std::filesystem::path& path, std::string_view content) {
   ensure_parent(path);
+  remove_stale_temporaries(path);
   const auto tmp = temporary_beside(path);
   write_and_sync(tmp, content);
   staged_.push_back({tmp, path});

@@ -4,7 +4,9 @@
 // temporary file in the same directory, is flushed to disk (fsync), and is then renamed
 // over the destination, so a reader (or a killed process) never sees half a file.
 // OutputSet stages several files and publishes them together at commit(); files staged
-// but not committed are removed by the destructor.
+// but not committed are removed by the destructor. A temporary left by a process that
+// was killed (SIGKILL leaves no chance to clean up) is removed the next time the same
+// destination is written.
 #pragma once
 
 #include <filesystem>

@@ -69,5 +69,18 @@ TEST(AtomicWrite, OutputSetPublishesOnlyOnCommit) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(AtomicWrite, RemovesTemporariesOfDeadProcesses) {
+  const auto dir = std::filesystem::temp_directory_path() / "sitfly_atomic_stale";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // pid 2^22+1 is above Linux's pid_max default range, so it names no live process.
+  const auto stale = dir / ".out.csv.tmp-4194305-0";
+  write_file_atomic(stale, "half a fi");
+  write_file_atomic(dir / "out.csv", "whole");
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_EQ(read_text_file(dir / "out.csv"), "whole");
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sitfly
