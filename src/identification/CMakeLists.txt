@@ -1,0 +1,3 @@
+#Identification : Ceres fits, structure selection, covariance, trim, file edges.
+sitfly_add_stage(identification SOURCES fit.cpp selection.cpp trim.cpp identify.cpp io.cpp DEPS
+                     sitfly_aero Ceres::ceres)

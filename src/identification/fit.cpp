@@ -1,0 +1,244 @@
+#include "identification/fit.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+namespace sitfly::identification {
+namespace {
+
+using aero::Coefficient;
+using aero::Structure;
+using aero::StructureKind;
+
+/// One weighted residual r_i = (y_i - f(alpha_i; p)) / u_i.
+struct PointResidual {
+  const Structure* structure;
+  Coefficient c;
+  double alpha_rad;
+  double y;
+  double inv_u;
+  double cz;
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* residual) const {
+    residual[0] =
+        (T(y) - aero::evaluate_structure<T>(*structure, c, parameters[0], T(alpha_rad), T(cz))) *
+        T(inv_u);
+    return true;
+  }
+};
+
+/// Weighted Jacobian of f at p (N x n), rows divided by u_i.
+Eigen::MatrixXd weighted_jacobian(const Structure& s, Coefficient c, const Eigen::VectorXd& p,
+                                  const FitData& d) {
+  const Eigen::Index n = p.size();
+  Eigen::MatrixXd jac(d.y.size(), n);
+  Eigen::VectorXd g;
+  for (Eigen::Index i = 0; i < d.y.size(); ++i) {
+    const double cz = d.cz.size() == d.y.size() ? d.cz[i] : 0.0;
+    aero::structure_value_and_gradient(s, c, p, d.alpha_rad[i], cz, &g, nullptr);
+    jac.row(i) = g.transpose() / d.u[i];
+  }
+  return jac;
+}
+
+/// Linear least-squares start. Exact for the linear bases; for the polar, the
+/// quadratic Cx = c0 + c1 cz + c2 cz^2 gives k = c2, Cz0 = -c1 / (2 c2).
+Eigen::VectorXd initial_guess(const Structure& s, Coefficient c, int n, const FitData& d) {
+  const Eigen::VectorXd w = d.u.cwiseInverse();
+  if (s.kind == StructureKind::kPolar) {
+    Eigen::MatrixXd a(d.y.size(), 3);
+    for (Eigen::Index i = 0; i < d.y.size(); ++i) {
+      a(i, 0) = w[i];
+      a(i, 1) = w[i] * d.cz[i];
+      a(i, 2) = w[i] * d.cz[i] * d.cz[i];
+    }
+    const Eigen::VectorXd q = a.colPivHouseholderQr().solve(d.y.cwiseProduct(w));
+    Eigen::VectorXd p(3);
+    if (std::isfinite(q[2]) && std::abs(q[2]) > 1e-12) {
+      p << q[0] - q[1] * q[1] / (4.0 * q[2]), q[2], -q[1] / (2.0 * q[2]);
+    } else {
+      p << d.y.mean(), 0.0, d.cz.mean();
+    }
+    return p;
+  }
+  const Eigen::MatrixXd a = weighted_jacobian(s, c, Eigen::VectorXd::Zero(n), d);
+  return a.colPivHouseholderQr().solve(d.y.cwiseProduct(w));
+}
+
+}  // namespace
+
+std::string_view loss_name(Loss loss) {
+  switch (loss) {
+    case Loss::kNone:
+      return "none";
+    case Loss::kHuber:
+      return "huber";
+    case Loss::kCauchy:
+      return "cauchy";
+  }
+  return "?";
+}
+
+double t_quantile_975(int dof) {
+  // Exact values for small dof (any statistics table), then A&S 26.7.5.
+  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                      2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                      2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                      2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  const double z = 1.959963984540054;
+  if (dof <= 0) {
+    return z;
+  }
+  if (dof <= 30) {
+    return kTable[dof - 1];
+  }
+  const double v = dof;
+  const double z3 = z * z * z;
+  const double z5 = z3 * z * z;
+  const double z7 = z5 * z * z;
+  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
+}
+
+Eigen::VectorXd predict(const Structure& structure, Coefficient c,
+                        const Eigen::VectorXd& parameters, const FitData& data) {
+  Eigen::VectorXd f(data.alpha_rad.size());
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    const double cz = data.cz.size() == data.alpha_rad.size() ? data.cz[i] : 0.0;
+    f[i] = aero::evaluate_structure<double>(structure, c, parameters.data(), data.alpha_rad[i], cz);
+  }
+  return f;
+}
+
+FitResult fit_structure(const Structure& structure, Coefficient c, const FitData& data,
+                        const FitOptions& options, const Eigen::VectorXd* initial) {
+  FitResult r;
+  const int n = structure.parameter_count(c);
+  r.n = static_cast<int>(data.y.size());
+  if (n == 0) {
+    r.message = fmt::format("structure {} does not apply to {}", structure.label(), aero::name(c));
+    return r;
+  }
+  if (r.n <= n) {
+    r.message = fmt::format("too few points: {} points for {} parameters", r.n, n);
+    return r;
+  }
+  if (structure.kind == StructureKind::kPolar && data.cz.size() != data.y.size()) {
+    r.message = "the polar form needs the fitted Cz at every point";
+    return r;
+  }
+  r.dof = r.n - n;
+  const auto check_rank = [&](const Eigen::VectorXd& p) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(weighted_jacobian(structure, c, p, data));
+    const auto& sv = svd.singularValues();
+    const double smax = sv[0];
+    const double smin = sv[sv.size() - 1];
+    r.condition_number = smin > 0.0 ? smax / smin : std::numeric_limits<double>::infinity();
+    if (!(smax > 0.0) || !(smin / smax >= options.min_reciprocal_condition)) {
+      r.message = fmt::format(
+          "rank deficient: weighted Jacobian sigma_min/sigma_max = {:.3g} < {:.3g} "
+          "(parameters not identifiable from these points)",
+          smax > 0.0 ? smin / smax : 0.0, options.min_reciprocal_condition);
+      return false;
+    }
+    return true;
+  };
+  Eigen::VectorXd p =
+      initial != nullptr && initial->size() == n ? *initial : initial_guess(structure, c, n, data);
+  if (structure.kind != StructureKind::kPolar && !check_rank(p)) {
+    return r;
+  }
+  if (!p.allFinite()) {
+    p.setZero();
+  }
+
+  ceres::Problem::Options problem_options;
+  problem_options.enable_fast_removal = false;
+  ceres::Problem problem(problem_options);
+  std::vector<PointResidual*> functors;
+  for (Eigen::Index i = 0; i < data.y.size(); ++i) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<PointResidual, 8>(
+        new PointResidual{&structure, c, data.alpha_rad[i], data.y[i], 1.0 / data.u[i],
+                          data.cz.size() == data.y.size() ? data.cz[i] : 0.0});
+    cost->AddParameterBlock(n);
+    cost->SetNumResiduals(1);
+    ceres::LossFunction* loss = nullptr;
+    if (options.loss == Loss::kHuber) {
+      loss = new ceres::HuberLoss(options.loss_scale);
+    } else if (options.loss == Loss::kCauchy) {
+      loss = new ceres::CauchyLoss(options.loss_scale);
+    }
+    problem.AddResidualBlock(cost, loss, p.data());
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-14;
+  so.parameter_tolerance = 1e-12;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  r.termination = ceres::TerminationTypeToString(summary.termination_type);
+  r.iterations = static_cast<int>(summary.iterations.size());
+  if (summary.termination_type != ceres::CONVERGENCE) {
+    r.message = fmt::format("Ceres did not converge ({}): {}", r.termination, summary.message);
+    return r;
+  }
+  if (!p.allFinite()) {
+    r.message = "Ceres converged to non-finite parameters";
+    return r;
+  }
+  if (structure.kind == StructureKind::kPolar && !check_rank(p)) {
+    return r;
+  }
+  r.parameters = p;
+  const Eigen::VectorXd f = predict(structure, c, p, data);
+  r.residuals = data.y - f;
+  r.weighted_residuals = r.residuals.cwiseQuotient(data.u);
+  r.chi2 = r.weighted_residuals.squaredNorm();
+  r.reduced_chi2 = r.chi2 / r.dof;
+  if (options.compute_covariance) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.min_reciprocal_condition_number =
+        options.min_reciprocal_condition * options.min_reciprocal_condition;
+    co.null_space_rank = 0;
+    co.num_threads = 1;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(n, n);
+    if (!covariance.Compute(blocks, &problem) ||
+        !covariance.GetCovarianceBlock(p.data(), p.data(), cov.data())) {
+      r.message = "ceres::Covariance (DENSE_SVD) failed: Jacobian rank deficient at the solution";
+      return r;
+    }
+    r.covariance_stated_u = cov;
+    // Scale by s^2 when the residuals say the stated u are too small (Birge ratio). With
+    // a robust loss, s^2 uses the robustified cost so an outlier does not inflate it.
+    const double s2 =
+        options.loss == Loss::kNone ? r.reduced_chi2 : 2.0 * summary.final_cost / r.dof;
+    r.scale = s2 > 1.0 ? s2 : 1.0;
+    r.covariance_scaled = s2 > 1.0;
+    r.covariance = r.covariance_stated_u * r.scale;
+    if (!r.covariance.allFinite()) {
+      r.message = "covariance is not finite";
+      return r;
+    }
+  }
+  r.ok = true;
+  r.message = "converged";
+  return r;
+}
+
+}  // namespace sitfly::identification

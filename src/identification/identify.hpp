@@ -1,0 +1,81 @@
+// Identification of smooth coefficient models per configuration (`sitfly identify`).
+//
+// Reduced tunnel points (alpha, C, u_C) of one configuration become an aero::Model:
+// for each coefficient the structure chosen by selection.hpp, its parameters with the
+// covariance of fit.hpp, the identified alpha range (the points' range), the fit
+// statistics and the whole selection log (opaque `fit` JSON, docs/formats.md); then the
+// trim (trim.hpp). The system-identification method follows Klein & Morelli, Aircraft
+// System Identification (AIAA 2006), ch. 5 (regression, model structure determination)
+// as in NASA's SIDPAC, with Ceres Solver doing every fit.
+//
+// Order: Cz is identified first, so the polar candidate of Cx can use the fitted
+// Cz(alpha) of the same model; then Cx, Cy, Cl, Cm, Cn.
+//
+// Per-point problems (a missing or non-numeric value, an uncertainty that is not a
+// positive finite number) become Diagnostics and the point is left out of that
+// coefficient's fit. A coefficient that cannot be identified at all (too few points,
+// a single alpha, no usable weight, every candidate refused) throws sitfly::Error naming
+// the configuration, the coefficient and the reason.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "aero/model.hpp"
+#include "common/error.hpp"
+#include "common/json.hpp"
+#include "identification/selection.hpp"
+
+namespace sitfly::identification {
+
+/// One reduced point (a row of coefficients.csv). `has[i]` says whether coefficient
+/// kAllCoefficients[i] has a value and an uncertainty on this row.
+struct Point {
+  std::string configuration;
+  std::string run;
+  std::string point;  ///< point id within the run (may be empty)
+  long line = 0;      ///< line in the source file (0 when synthetic)
+  double alpha_rad = 0.0;
+  std::array<double, 6> value{};
+  std::array<double, 6> u{};
+  std::array<bool, 6> has{};
+};
+
+/// What identify passes on from reduction.json's "campaign" block (contract 2).
+struct CampaignInfo {
+  std::string name;
+  std::string description;
+  aero::Reference reference;
+  std::map<std::string, std::string> pose_of;  ///< configuration id -> pose
+  /// "reduction.json campaign block" or "defaulted: ..." (written to provenance).
+  std::string reference_source = "defaulted: S = 0.25 m^2, h = 0.5 m (no reduction.json)";
+};
+
+struct IdentifyOptions {
+  SelectionOptions selection;
+  /// Fixed structures (no selection) per coefficient; the others are selected.
+  std::map<aero::Coefficient, aero::Structure> fixed;
+  /// Coefficients to identify (only those with data are identified).
+  std::vector<aero::Coefficient> coefficients{aero::kAllCoefficients.begin(),
+                                              aero::kAllCoefficients.end()};
+};
+
+struct ConfigurationResult {
+  aero::Model model;
+  std::vector<Diagnostic> diagnostics;
+  /// Per-coefficient selection outcome (kept for tests and the log).
+  std::map<aero::Coefficient, SelectionResult> selection;
+};
+
+/// Identify one configuration from its points. Throws sitfly::Error (see above).
+ConfigurationResult identify_configuration(const std::string& configuration,
+                                           const std::vector<Point>& points,
+                                           const CampaignInfo& campaign,
+                                           const IdentifyOptions& options);
+
+/// JSON of the options (for provenance).
+Json options_to_json(const IdentifyOptions& options);
+
+}  // namespace sitfly::identification

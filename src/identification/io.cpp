@@ -1,0 +1,296 @@
+#include "identification/io.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "aero/table.hpp"
+#include "common/atomic_write.hpp"
+#include "common/csv_table.hpp"
+#include "common/number_format.hpp"
+#include "common/sha256.hpp"
+#include "common/units.hpp"
+#include "common/version.hpp"
+
+namespace sitfly::identification {
+namespace {
+
+using aero::Coefficient;
+
+Json diagnostic_json(const Diagnostic& d) {
+  Json j;
+  j["file"] = d.file;
+  j["line"] = d.line;
+  j["point"] = d.point;
+  j["rule"] = d.rule;
+  j["message"] = d.message;
+  return j;
+}
+
+[[noreturn]] void key_error(const std::filesystem::path& path, const std::string& key,
+                            const std::string& rule) {
+  throw Error(fmt::format("{}: key '{}': {}", path.string(), key, rule));
+}
+
+double positive_number(const Json& j, const std::filesystem::path& path, const std::string& key) {
+  if (!j.is_number() || !std::isfinite(j.get<double>()) || j.get<double>() <= 0.0) {
+    key_error(path, key, "expected a positive number");
+  }
+  return j.get<double>();
+}
+
+}  // namespace
+
+PointTable parse_coefficients_csv(std::string_view text, const std::string& source) {
+  const CsvTable t = parse_csv(text, source);
+  PointTable out;
+  out.source = source;
+  const std::size_t c_conf = t.require_column("configuration");
+  const std::size_t c_run = t.require_column("run");
+  const std::size_t c_alpha = t.require_column("alpha_deg");
+  const auto c_point = t.column("point");
+  std::array<std::optional<std::size_t>, 6> value_col;
+  std::array<std::optional<std::size_t>, 6> u_col;
+  for (const auto c : aero::kAllCoefficients) {
+    const auto i = static_cast<std::size_t>(c);
+    const std::string nm(aero::name(c));
+    const bool required = c == Coefficient::Cx || c == Coefficient::Cz || c == Coefficient::Cm;
+    if (required) {
+      value_col[i] = t.require_column(nm);
+      u_col[i] = t.require_column("u_" + nm);
+    } else {
+      value_col[i] = t.column(nm);
+      u_col[i] = t.column("u_" + nm);
+      if (value_col[i].has_value() != u_col[i].has_value()) {
+        throw Error(fmt::format("{}: column '{}' needs its uncertainty column 'u_{}'", source,
+                                value_col[i] ? nm : "u_" + nm, nm));
+      }
+    }
+  }
+  for (const auto& row : t.rows) {
+    Point p;
+    p.line = row.line;
+    p.configuration = row.fields[c_conf];
+    p.run = row.fields[c_run];
+    if (c_point) {
+      p.point = row.fields[*c_point];
+    }
+    if (p.configuration.empty()) {
+      throw Error(fmt::format("{}:{}: empty configuration field", source, row.line));
+    }
+    const std::string id = p.point.empty() ? p.run : fmt::format("{}/{}", p.run, p.point);
+    const auto alpha = parse_double(row.fields[c_alpha]);
+    if (!alpha) {
+      out.diagnostics.push_back(
+          {source, row.line, id, "not_a_number",
+           fmt::format("alpha_deg '{}' is not a number; point left out", row.fields[c_alpha])});
+      continue;
+    }
+    p.alpha_rad = deg_to_rad(*alpha);
+    for (const auto c : aero::kAllCoefficients) {
+      const auto i = static_cast<std::size_t>(c);
+      if (!value_col[i]) {
+        continue;
+      }
+      const auto v = parse_double(row.fields[*value_col[i]]);
+      const auto u = parse_double(row.fields[*u_col[i]]);
+      if (!v || !u) {
+        out.diagnostics.push_back(
+            {source, row.line, id, "not_a_number",
+             fmt::format("{} '{}' / u_{} '{}' is not a number; point left out of the {} fit",
+                         aero::name(c), row.fields[*value_col[i]], aero::name(c),
+                         row.fields[*u_col[i]], aero::name(c))});
+        continue;
+      }
+      p.value[i] = *v;
+      p.u[i] = *u;
+      p.has[i] = true;
+    }
+    if (std::find(out.configurations.begin(), out.configurations.end(), p.configuration) ==
+        out.configurations.end()) {
+      out.configurations.push_back(p.configuration);
+    }
+    out.points.push_back(std::move(p));
+  }
+  if (out.points.empty()) {
+    throw Error(fmt::format("{}: no reduced point", source));
+  }
+  return out;
+}
+
+PointTable read_coefficients_csv(const std::filesystem::path& path) {
+  return parse_coefficients_csv(read_text_file(path), path.string());
+}
+
+CampaignInfo read_campaign_block(const std::filesystem::path& path) {
+  Json j;
+  try {
+    j = Json::parse(read_text_file(path));
+  } catch (const Json::parse_error& e) {
+    throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+  if (!j.is_object() || !j.contains("campaign") || !j["campaign"].is_object()) {
+    key_error(path, "campaign", "missing (reduction.json must carry the campaign block)");
+  }
+  const Json& c = j["campaign"];
+  CampaignInfo info;
+  if (!c.contains("name") || !c["name"].is_string()) {
+    key_error(path, "campaign.name", "expected a string");
+  }
+  info.name = c["name"].get<std::string>();
+  if (c.contains("description") && c["description"].is_string()) {
+    info.description = c["description"].get<std::string>();
+  }
+  if (!c.contains("model") || !c["model"].is_object()) {
+    key_error(path, "campaign.model", "missing");
+  }
+  const Json& m = c["model"];
+  const auto need = [&](const char* key) -> const Json& {
+    if (!m.contains(key)) {
+      key_error(path, fmt::format("campaign.model.{}", key), "missing");
+    }
+    return m[key];
+  };
+  info.reference.area_m2 =
+      positive_number(need("reference_area_m2"), path, "campaign.model.reference_area_m2");
+  info.reference.length_m =
+      positive_number(need("reference_length_m"), path, "campaign.model.reference_length_m");
+  info.reference.full_scale_length_m =
+      positive_number(need("full_scale_length_m"), path, "campaign.model.full_scale_length_m");
+  const Json& mrc = need("mrc_in_body_m");
+  if (!mrc.is_array() || mrc.size() != 3) {
+    key_error(path, "campaign.model.mrc_in_body_m", "expected an array of 3 numbers");
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!mrc[i].is_number()) {
+      key_error(path, fmt::format("campaign.model.mrc_in_body_m[{}]", i), "expected a number");
+    }
+    info.reference.mrc_in_body_m[static_cast<Eigen::Index>(i)] = mrc[i].get<double>();
+  }
+  if (c.contains("configurations")) {
+    const Json& confs = c["configurations"];
+    if (!confs.is_array()) {
+      key_error(path, "campaign.configurations", "expected an array");
+    }
+    for (std::size_t i = 0; i < confs.size(); ++i) {
+      const Json& e = confs[i];
+      if (!e.is_object() || !e.contains("id") || !e["id"].is_string()) {
+        key_error(path, fmt::format("campaign.configurations[{}].id", i), "expected a string");
+      }
+      std::string pose;
+      if (e.contains("pose") && e["pose"].is_string()) {
+        pose = e["pose"].get<std::string>();
+      }
+      info.pose_of[e["id"].get<std::string>()] = pose;
+    }
+  }
+  info.reference_source = "reduction.json campaign block";
+  return info;
+}
+
+IdentifyFilesResult identify_files(const std::filesystem::path& csv,
+                                   const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options) {
+  IdentifyFilesResult res;
+  if (!(options.grid_step_deg > 0.0)) {
+    throw Error(
+        fmt::format("--grid-step must be positive, got {}", format_double(options.grid_step_deg)));
+  }
+  const PointTable table = read_coefficients_csv(csv);
+  res.diagnostics = table.diagnostics;
+  Json inputs = Json::object();
+  inputs[csv.filename().string()] = sha256_hex_of_file(csv);
+  const auto reduction = csv.parent_path() / "reduction.json";
+  CampaignInfo campaign;
+  Json reduction_provenance;
+  if (std::filesystem::exists(reduction)) {
+    campaign = read_campaign_block(reduction);
+    inputs["reduction.json"] = sha256_hex_of_file(reduction);
+    try {
+      const Json j = Json::parse(read_text_file(reduction));
+      if (j.contains("provenance")) {
+        reduction_provenance = j["provenance"];
+      }
+    } catch (const Json::parse_error&) {
+      // Parsed above already; unreachable.
+    }
+  } else {
+    if (!(options.reference_area_m2 > 0.0) || !(options.reference_length_m > 0.0)) {
+      throw Error("--reference-area and --reference-length must be positive");
+    }
+    campaign.reference.area_m2 = options.reference_area_m2;
+    campaign.reference.length_m = options.reference_length_m;
+    campaign.reference_source = fmt::format(
+        "defaulted: no reduction.json beside {}; S = {} m^2, h = {} m from the options, "
+        "mrc_in_body_m = [0, 0, 0], full_scale_length_m = 1.7, no poses",
+        csv.filename().string(), format_double(options.reference_area_m2),
+        format_double(options.reference_length_m));
+  }
+  if (!options.campaign_name.empty()) {
+    campaign.name = options.campaign_name;
+  }
+  if (campaign.name.empty()) {
+    campaign.name = csv.parent_path().filename().string();
+  }
+  Json provenance;
+  provenance["tool"] = kToolName;
+  provenance["version"] = kToolVersion;
+  provenance["command"] = "identify";
+  provenance["inputs"] = inputs;
+  provenance["reference_source"] = campaign.reference_source;
+  provenance["options"] = options_to_json(options.identify);
+  provenance["options"]["grid_step_deg"] = options.grid_step_deg;
+  if (!reduction_provenance.is_null()) {
+    provenance["reduction"] = reduction_provenance;
+  }
+
+  OutputSet out;
+  Json summary = Json::array();
+  for (const auto& conf : table.configurations) {
+    ConfigurationResult r = identify_configuration(conf, table.points, campaign, options.identify);
+    for (auto& d : r.diagnostics) {
+      if (d.file.empty() && d.line > 0) {
+        d.file = table.source;
+      }
+      res.diagnostics.push_back(d);
+    }
+    r.model.provenance = provenance;
+    const auto json_path = out_dir / (conf + ".json");
+    const auto csv_path = out_dir / (conf + ".csv");
+    out.stage(json_path, dump_json(aero::to_json(r.model)));
+    out.stage(csv_path, aero::table_csv(aero::tabulate(r.model, options.grid_step_deg)));
+    res.written.push_back(json_path);
+    res.written.push_back(csv_path);
+    Json s;
+    s["configuration"] = conf;
+    s["pose"] = r.model.pose;
+    s["model"] = json_path.filename().string();
+    s["table"] = csv_path.filename().string();
+    Json coefs = Json::object();
+    for (const auto& [c, cm] : r.model.coefficients) {
+      coefs[std::string(aero::name(c))] = cm.structure.label();
+    }
+    s["structures"] = coefs;
+    s["trim"] = r.model.trim.statement;
+    summary.push_back(s);
+    res.configurations.push_back(std::move(r));
+  }
+  Json log;
+  log["format"] = "sitfly-identification-log/1";
+  log["campaign"] = campaign.name;
+  log["provenance"] = provenance;
+  log["configurations"] = summary;
+  Json diags = Json::array();
+  for (const auto& d : res.diagnostics) {
+    diags.push_back(diagnostic_json(d));
+  }
+  log["diagnostics"] = diags;
+  const auto log_path = out_dir / "identification.json";
+  out.stage(log_path, dump_json(log));
+  res.written.push_back(log_path);
+  out.commit();
+  return res;
+}
+
+}  // namespace sitfly::identification

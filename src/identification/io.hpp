@@ -1,0 +1,57 @@
+// File edges of identification: read coefficients.csv (and reduction.json's campaign
+// block), identify every configuration, write DIR/<configuration>.json,
+// DIR/<configuration>.csv and DIR/identification.json as one set (OutputSet).
+//
+// coefficients.csv (contract 1) needs the columns configuration, run, alpha_deg, Cx,
+// Cz, Cm, u_Cx, u_Cz, u_Cm; Cy, Cl, Cn are identified when they and their u_ columns
+// are present; `point` is used in messages when present. A field that is not a number
+// becomes a Diagnostic (rule "not_a_number") and the point is left out of that
+// coefficient. docs/identification.md describes every output key.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "identification/identify.hpp"
+
+namespace sitfly::identification {
+
+struct PointTable {
+  std::string source;
+  std::vector<Point> points;
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> configurations;  ///< in order of first appearance
+};
+
+/// Parse coefficients.csv text. Throws sitfly::Error for a missing required column or
+/// an unreadable configuration/run/alpha field (naming file and line).
+PointTable parse_coefficients_csv(std::string_view text, const std::string& source);
+PointTable read_coefficients_csv(const std::filesystem::path& path);
+
+/// The "campaign" block of reduction.json (contract 2). Throws sitfly::Error naming the
+/// file and the key.
+CampaignInfo read_campaign_block(const std::filesystem::path& reduction_json);
+
+struct IdentifyFilesOptions {
+  IdentifyOptions identify;
+  double grid_step_deg = 1.0;       ///< step of DIR/<configuration>.csv, degrees
+  std::string campaign_name;        ///< overrides the campaign name when not empty
+  double reference_area_m2 = 0.25;  ///< used only without reduction.json
+  double reference_length_m = 0.5;  ///< used only without reduction.json
+};
+
+struct IdentifyFilesResult {
+  std::vector<ConfigurationResult> configurations;
+  std::vector<Diagnostic> diagnostics;  ///< reading + identification, in order
+  std::vector<std::filesystem::path> written;
+};
+
+/// The whole `sitfly identify`: reads `csv` (and reduction.json beside it when present),
+/// identifies every configuration, writes the outputs into `out_dir` atomically.
+IdentifyFilesResult identify_files(const std::filesystem::path& csv,
+                                   const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options);
+
+}  // namespace sitfly::identification

@@ -1,0 +1,331 @@
+#include "identification/selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace sitfly::identification {
+namespace {
+
+using aero::Coefficient;
+using aero::Structure;
+using aero::StructureKind;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+FitData subset(const FitData& d, const std::vector<Eigen::Index>& idx) {
+  FitData s;
+  const auto n = static_cast<Eigen::Index>(idx.size());
+  s.alpha_rad.resize(n);
+  s.y.resize(n);
+  s.u.resize(n);
+  const bool has_cz = d.cz.size() == d.y.size();
+  if (has_cz) {
+    s.cz.resize(n);
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::Index i = idx[static_cast<std::size_t>(k)];
+    s.alpha_rad[k] = d.alpha_rad[i];
+    s.y[k] = d.y[i];
+    s.u[k] = d.u[i];
+    if (has_cz) {
+      s.cz[k] = d.cz[i];
+    }
+  }
+  return s;
+}
+
+int count_distinct(const Eigen::VectorXd& alpha) {
+  std::vector<double> a(alpha.data(), alpha.data() + alpha.size());
+  std::sort(a.begin(), a.end());
+  int n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (i == 0 || a[i] - a[i - 1] > 1e-9) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string_view criterion_name(Criterion c) {
+  switch (c) {
+    case Criterion::kCrossValidation:
+      return "cv";
+    case Criterion::kAICc:
+      return "aicc";
+    case Criterion::kBIC:
+      return "bic";
+    case Criterion::kPSE:
+      return "pse";
+  }
+  return "?";
+}
+
+std::optional<Criterion> criterion_from_name(std::string_view name) {
+  for (const auto c :
+       {Criterion::kCrossValidation, Criterion::kAICc, Criterion::kBIC, Criterion::kPSE}) {
+    if (criterion_name(c) == name) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+double score(const Scores& s, Criterion c) {
+  switch (c) {
+    case Criterion::kCrossValidation:
+      return s.cv_ok ? s.cv : kInf;
+    case Criterion::kAICc:
+      return s.aicc;
+    case Criterion::kBIC:
+      return s.bic;
+    case Criterion::kPSE:
+      return s.pse;
+  }
+  return kInf;
+}
+
+ResidualTests residual_tests(const Eigen::VectorXd& alpha_rad, const Eigen::VectorXd& e) {
+  ResidualTests t;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(e.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return alpha_rad[a] < alpha_rad[b]; });
+  // Durbin-Watson on the weighted residuals in alpha order.
+  double num = 0.0;
+  double den = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double ek = e[order[k]];
+    den += ek * ek;
+    if (k > 0) {
+      const double d = ek - e[order[k - 1]];
+      num += d * d;
+    }
+  }
+  t.durbin_watson = den > 0.0 ? num / den : 2.0;
+  // Wald-Wolfowitz runs test on the signs (zero residuals carry no sign and are skipped).
+  int last = 0;
+  for (const auto i : order) {
+    const int sign = e[i] > 0.0 ? 1 : (e[i] < 0.0 ? -1 : 0);
+    if (sign == 0) {
+      continue;
+    }
+    (sign > 0 ? t.n_positive : t.n_negative) += 1;
+    if (sign != last) {
+      ++t.runs;
+      last = sign;
+    }
+  }
+  const double n1 = t.n_positive;
+  const double n2 = t.n_negative;
+  const double n = n1 + n2;
+  if (n1 > 0 && n2 > 0 && n > 1) {
+    t.runs_expected = 2.0 * n1 * n2 / n + 1.0;
+    const double var = 2.0 * n1 * n2 * (2.0 * n1 * n2 - n) / (n * n * (n - 1.0));
+    t.runs_z = var > 0.0 ? (t.runs - t.runs_expected) / std::sqrt(var) : 0.0;
+    t.inadequate = t.runs_z < -1.645;
+  } else {
+    // All residuals of one sign: systematic when there are enough of them.
+    t.runs_expected = 1.0;
+    t.runs_z = 0.0;
+    t.inadequate = n >= 6;
+  }
+  return t;
+}
+
+std::vector<Structure> candidate_structures(Coefficient c, const SelectionOptions& options,
+                                            bool has_cz) {
+  std::vector<Structure> out;
+  for (const auto kind : options.families) {
+    switch (kind) {
+      case StructureKind::kFourier:
+        for (int k = 0; k <= options.max_fourier_order; ++k) {
+          out.push_back({StructureKind::kFourier, k});
+        }
+        break;
+      case StructureKind::kPolynomial: {
+        const bool has_constant = std::find(options.families.begin(), options.families.end(),
+                                            StructureKind::kFourier) != options.families.end();
+        for (int k = has_constant ? 1 : 0; k <= options.max_polynomial_order; ++k) {
+          out.push_back({StructureKind::kPolynomial, k});
+        }
+        break;
+      }
+      case StructureKind::kCrossFlow:
+        out.push_back({StructureKind::kCrossFlow, 0});
+        break;
+      case StructureKind::kPolar:
+        if (c == Coefficient::Cx && has_cz) {
+          out.push_back({StructureKind::kPolar, 0});
+        }
+        break;
+    }
+  }
+  return out;
+}
+
+SelectionResult select_structure(Coefficient c, const FitData& data,
+                                 const std::vector<int>& run_of_point,
+                                 const SelectionOptions& options,
+                                 const std::vector<Structure>& structures) {
+  SelectionResult res;
+  const auto n = static_cast<int>(data.y.size());
+  res.n_points = n;
+  res.n_distinct_alpha = count_distinct(data.alpha_rad);
+  const std::set<int> runs(run_of_point.begin(), run_of_point.end());
+  res.n_runs = static_cast<int>(runs.size());
+  const std::vector<Structure> list =
+      structures.empty()
+          ? candidate_structures(c, options, data.cz.size() == data.y.size() && n > 0)
+          : structures;
+
+  // Folds: leave-one-run-out, or k-fold over alpha ranks.
+  std::vector<int> fold(static_cast<std::size_t>(n), 0);
+  int n_folds = 0;
+  if (res.n_runs >= options.min_runs_for_loro) {
+    std::vector<int> ids(runs.begin(), runs.end());
+    for (int i = 0; i < n; ++i) {
+      fold[static_cast<std::size_t>(i)] = static_cast<int>(
+          std::lower_bound(ids.begin(), ids.end(), run_of_point[static_cast<std::size_t>(i)]) -
+          ids.begin());
+    }
+    n_folds = res.n_runs;
+    res.cv_scheme = fmt::format("leave-one-run-out ({} runs)", n_folds);
+  } else {
+    n_folds = std::max(2, std::min(options.cv_folds, n));
+    std::vector<int> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return data.alpha_rad[a] < data.alpha_rad[b]; });
+    for (int r = 0; r < n; ++r) {
+      fold[static_cast<std::size_t>(order[static_cast<std::size_t>(r)])] = r % n_folds;
+    }
+    res.cv_scheme = fmt::format("{}-fold over alpha ranks ({} runs)", n_folds, res.n_runs);
+  }
+  std::vector<std::vector<Eigen::Index>> train(static_cast<std::size_t>(n_folds));
+  std::vector<std::vector<Eigen::Index>> test(static_cast<std::size_t>(n_folds));
+  for (int i = 0; i < n; ++i) {
+    for (int f = 0; f < n_folds; ++f) {
+      (fold[static_cast<std::size_t>(i)] == f ? test : train)[static_cast<std::size_t>(f)]
+          .push_back(i);
+    }
+  }
+  std::vector<FitData> train_data;
+  std::vector<FitData> test_data;
+  for (int f = 0; f < n_folds; ++f) {
+    train_data.push_back(subset(data, train[static_cast<std::size_t>(f)]));
+    test_data.push_back(subset(data, test[static_cast<std::size_t>(f)]));
+  }
+
+  // Weighted spread of the data about its weighted mean (PSE bound, WSSR floor).
+  const Eigen::VectorXd w = data.u.cwiseInverse().cwiseAbs2();
+  const double ybar = n > 0 ? w.dot(data.y) / w.sum() : 0.0;
+  const double sigma2_max = n > 0 ? w.dot((data.y.array() - ybar).matrix().cwiseAbs2()) / n : 0.0;
+  const double wss_y = n > 0 ? w.dot(data.y.cwiseAbs2()) : 0.0;
+  const double wssr_floor = std::max(1e-20 * wss_y, 1e-300);
+
+  FitOptions cv_options = options.fit;
+  cv_options.compute_covariance = false;
+  for (const auto& s : list) {
+    Candidate cand;
+    cand.structure = s;
+    cand.parameter_count = s.parameter_count(c);
+    const int p = cand.parameter_count;
+    if (p == 0) {
+      cand.reason = fmt::format("{} is not defined for {}", s.label(), aero::name(c));
+      res.candidates.push_back(std::move(cand));
+      continue;
+    }
+    if (p + 3 > n || p > res.n_distinct_alpha - 2) {
+      cand.reason = fmt::format(
+          "not tried: {} parameters need at least {} points and {} distinct alpha values "
+          "(have {} and {})",
+          p, p + 3, p + 2, n, res.n_distinct_alpha);
+      res.candidates.push_back(std::move(cand));
+      continue;
+    }
+    cand.fit = fit_structure(s, c, data, options.fit);
+    if (!cand.fit.ok) {
+      cand.status = Candidate::Status::kRefused;
+      cand.reason = cand.fit.message;
+      res.candidates.push_back(std::move(cand));
+      continue;
+    }
+    cand.status = Candidate::Status::kAccepted;
+    cand.residuals = residual_tests(data.alpha_rad, cand.fit.weighted_residuals);
+    const double wssr = std::max(cand.fit.chi2, wssr_floor);
+    const double k = p + 1.0;
+    const double ll = n * std::log(wssr / n);
+    cand.scores.aicc = ll + 2.0 * k + 2.0 * k * (k + 1.0) / (n - k - 1.0);
+    cand.scores.bic = ll + k * std::log(static_cast<double>(n));
+    cand.scores.pse = wssr / n + sigma2_max * p / n;
+    // Cross-validation: refit without each fold, warm-started at the full fit.
+    double press = 0.0;
+    cand.scores.cv_ok = true;
+    for (int f = 0; f < n_folds && cand.scores.cv_ok; ++f) {
+      const auto& tr = train_data[static_cast<std::size_t>(f)];
+      const auto& te = test_data[static_cast<std::size_t>(f)];
+      if (te.y.size() == 0) {
+        continue;
+      }
+      const FitResult ff = fit_structure(s, c, tr, cv_options, &cand.fit.parameters);
+      if (!ff.ok) {
+        cand.scores.cv_ok = false;
+        cand.reason = fmt::format("cross-validation fold {} refused: {}", f + 1, ff.message);
+        break;
+      }
+      const Eigen::VectorXd e = (te.y - predict(s, c, ff.parameters, te)).cwiseQuotient(te.u);
+      press += e.squaredNorm();
+    }
+    cand.scores.cv = cand.scores.cv_ok ? press / n : 0.0;
+    if (cand.reason.empty()) {
+      cand.reason =
+          cand.fit.covariance_scaled
+              ? fmt::format("accepted; covariance scaled by chi2/dof = {:.4g}", cand.fit.scale)
+              : std::string("accepted; covariance from the stated u");
+    }
+    res.candidates.push_back(std::move(cand));
+  }
+
+  // Choose: lowest score, ties to fewer parameters.
+  double best = kInf;
+  for (const auto& cand : res.candidates) {
+    if (cand.status == Candidate::Status::kAccepted) {
+      best = std::min(best, score(cand.scores, options.criterion));
+    }
+  }
+  if (!std::isfinite(best)) {
+    res.message = "no candidate structure could be fitted";
+    for (const auto& cand : res.candidates) {
+      res.message += fmt::format("; {}: {}", cand.structure.label(), cand.reason);
+    }
+    return res;
+  }
+  const double tol = 1e-9 * std::abs(best) + 1e-300;
+  for (std::size_t i = 0; i < res.candidates.size(); ++i) {
+    const auto& cand = res.candidates[i];
+    if (cand.status != Candidate::Status::kAccepted) {
+      continue;
+    }
+    const double sc = score(cand.scores, options.criterion);
+    if (sc <= best + tol &&
+        (res.chosen < 0 ||
+         cand.parameter_count <
+             res.candidates[static_cast<std::size_t>(res.chosen)].parameter_count)) {
+      res.chosen = static_cast<int>(i);
+    }
+  }
+  res.ok = true;
+  res.message = fmt::format("{} chosen by {}",
+                            res.candidates[static_cast<std::size_t>(res.chosen)].structure.label(),
+                            criterion_name(options.criterion));
+  return res;
+}
+
+}  // namespace sitfly::identification
