@@ -1,0 +1,280 @@
+#include "simulation/dynamics.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <Eigen/Cholesky>
+
+#include "common/error.hpp"
+#include "common/units.hpp"
+
+namespace sitfly::simulation {
+
+// ---- State packing ----------------------------------------------------------------
+
+StateVector State::to_vector() const {
+  StateVector x;
+  x.segment<3>(0) = p_WRo_W;
+  x(3) = q_WB.w();
+  x(4) = q_WB.x();
+  x(5) = q_WB.y();
+  x(6) = q_WB.z();
+  x.segment<3>(7) = P_B;
+  x.segment<3>(10) = H_Ro_B;
+  return x;
+}
+
+State State::from_vector(const StateVector& x) {
+  State s;
+  s.p_WRo_W = x.segment<3>(0);
+  s.q_WB = Eigen::Quaterniond(x(3), x(4), x(5), x(6));
+  s.P_B = x.segment<3>(7);
+  s.H_Ro_B = x.segment<3>(10);
+  return s;
+}
+
+// ---- Mass geometry ----------------------------------------------------------------
+
+namespace {
+
+// Inertia about the CoM from the inertia about Ro: J_c = J_o + [S]x[S]x / m, with
+// [S]x[S]x = S S^T - |S|^2 I (parallel-axis theorem; Goldstein 3rd ed. eq. 5.12).
+Eigen::Matrix3d inertia_about_com(const Eigen::Matrix3d& J_o, const Eigen::Vector3d& S, double m) {
+  return J_o + (S * S.transpose() - S.squaredNorm() * Eigen::Matrix3d::Identity()) / m;
+}
+
+}  // namespace
+
+MassModel::MassModel(body::MassState constant) : constant_(std::move(constant)) {}
+MassModel::MassModel(std::function<body::MassState(double)> of_time)
+    : of_time_(std::move(of_time)) {}
+
+void check_mass_state(const body::MassState& mass, const std::string& where) {
+  const auto& p = mass.properties;
+  if (!(p.mass_kg > 0.0) || !std::isfinite(p.mass_kg)) {
+    throw Error(fmt::format("{}: mass must be positive and finite (got {} kg)", where, p.mass_kg));
+  }
+  if (!p.inertia_about_ref_kgm2.allFinite() || !p.static_moments_kgm.allFinite() ||
+      !mass.static_moments_rate_kgmps.allFinite() ||
+      !mass.relative_angular_momentum_kgm2ps.allFinite()) {
+    throw Error(fmt::format("{}: mass properties must be finite numbers", where));
+  }
+  const Eigen::Matrix3d J =
+      inertia_about_com(p.inertia_about_ref_kgm2, p.static_moments_kgm, p.mass_kg);
+  if ((J - J.transpose()).norm() > 1e-9 * J.norm()) {
+    throw Error(fmt::format("{}: the inertia tensor about Ro is not symmetric", where));
+  }
+  Eigen::LLT<Eigen::Matrix3d> llt(J);
+  if (llt.info() != Eigen::Success) {
+    throw Error(
+        fmt::format("{}: the inertia about the centre of mass is not positive definite", where));
+  }
+}
+
+// ---- Euler angles -----------------------------------------------------------------
+
+Eigen::Vector3d euler_zyx_rad(const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
+  // R = Rz(psi) Ry(theta) Rx(phi): R20 = -sin(theta), R21 = cos(theta) sin(phi),
+  // R22 = cos(theta) cos(phi), R10 = sin(psi) cos(theta), R00 = cos(psi) cos(theta)
+  // (Stevens & Lewis eq. 1.3-20). atan2 of the pairs stays finite through +-90 deg.
+  const double theta = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const double cross = std::hypot(R(2, 1), R(2, 2));
+  if (cross < 1e-12) {
+    // Gimbal lock: only psi - phi (theta = +90) or psi + phi (-90) is defined; phi = 0.
+    return {0.0, theta, std::atan2(-R(0, 1), R(1, 1))};
+  }
+  return {std::atan2(R(2, 1), R(2, 2)), theta, std::atan2(R(1, 0), R(0, 0))};
+}
+
+Eigen::Quaterniond quaternion_from_euler_zyx(double phi_rad, double theta_rad, double psi_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(psi_rad, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(theta_rad, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(phi_rad, Eigen::Vector3d::UnitX()));
+}
+
+// ---- Velocities <-> momenta ---------------------------------------------------------
+
+Velocities velocities(const State& state, const body::MassState& mass) {
+  const auto& p = mass.properties;
+  const double m = p.mass_kg;
+  const Eigen::Vector3d& S = p.static_moments_kgm;
+  const Eigen::Vector3d Pp = state.P_B - mass.static_moments_rate_kgmps;
+  const Eigen::Vector3d Hp = state.H_Ro_B - mass.relative_angular_momentum_kgm2ps;
+  Velocities v;
+  v.w_WB_B = inertia_about_com(p.inertia_about_ref_kgm2, S, m).inverse() * (Hp - S.cross(Pp) / m);
+  v.v_WRo_B = (Pp + S.cross(v.w_WB_B)) / m;
+  return v;
+}
+
+State state_from_velocities(const Eigen::Vector3d& p_WRo_W, const Eigen::Quaterniond& q_WB,
+                            const Velocities& vel, const body::MassState& mass) {
+  const auto& p = mass.properties;
+  State s;
+  s.p_WRo_W = p_WRo_W;
+  s.q_WB = q_WB.normalized();
+  // P = m v_o + w x S + dS/dt;  H_o = J_o w + S x v_o + h_rel  (header).
+  s.P_B = p.mass_kg * vel.v_WRo_B + vel.w_WB_B.cross(p.static_moments_kgm) +
+          mass.static_moments_rate_kgmps;
+  s.H_Ro_B = p.inertia_about_ref_kgm2 * vel.w_WB_B + p.static_moments_kgm.cross(vel.v_WRo_B) +
+             mass.relative_angular_momentum_kgm2ps;
+  return s;
+}
+
+// ---- Dynamics -----------------------------------------------------------------------
+
+struct Dynamics::MassTerms {
+  double m = 0.0;
+  Eigen::Vector3d S = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d S_rate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d h_rel = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J_o = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d J_c_inv = Eigen::Matrix3d::Zero();
+};
+
+namespace {
+
+body::MassState symmetrised(body::MassState m) {
+  // Longitudinal mode: symmetric about the x-z plane of B (header).
+  auto& p = m.properties;
+  p.com_m.y() = 0.0;
+  p.static_moments_kgm.y() = 0.0;
+  for (Eigen::Matrix3d* J :
+       {&p.inertia_about_ref_kgm2, &p.inertia_about_com_kgm2, &m.inertia_about_ref_rate_kgm2ps}) {
+    (*J)(0, 1) = (*J)(1, 0) = (*J)(1, 2) = (*J)(2, 1) = 0.0;
+  }
+  m.static_moments_rate_kgmps.y() = 0.0;
+  m.relative_angular_momentum_kgm2ps.x() = 0.0;
+  m.relative_angular_momentum_kgm2ps.z() = 0.0;
+  return m;
+}
+
+}  // namespace
+
+Dynamics::Dynamics(MassModel mass, std::shared_ptr<const AeroModel> aero, Environment environment,
+                   Mode mode)
+    : mass_(std::move(mass)),
+      aero_(std::move(aero)),
+      environment_(std::move(environment)),
+      mode_(mode) {
+  if (!aero_) {
+    aero_ = std::make_shared<NoAero>();
+  }
+  if (!environment_.atmosphere) {
+    environment_.atmosphere = std::make_shared<atmosphere::Us1976>();
+  }
+  check_mass_state(mass_state(0.0), "mass properties at t = 0");
+  if (mass_.is_constant()) {
+    constant_terms_ = std::make_shared<const MassTerms>(mass_terms(0.0));
+  }
+}
+
+body::MassState Dynamics::mass_state(double t_s) const {
+  body::MassState m = mass_.at(t_s);
+  return mode_ == Mode::kLongitudinal ? symmetrised(std::move(m)) : m;
+}
+
+Dynamics::MassTerms Dynamics::mass_terms(double t_s) const {
+  const body::MassState ms = mass_state(t_s);
+  MassTerms t;
+  t.m = ms.properties.mass_kg;
+  t.S = ms.properties.static_moments_kgm;
+  t.com = t.S / t.m;
+  t.S_rate = ms.static_moments_rate_kgmps;
+  t.h_rel = ms.relative_angular_momentum_kgm2ps;
+  t.J_o = ms.properties.inertia_about_ref_kgm2;
+  t.J_c_inv = inertia_about_com(t.J_o, t.S, t.m).inverse();
+  return t;
+}
+
+Sample Dynamics::sample(double t_s, const StateVector& x) const {
+  Sample s;
+  (void)derivative(t_s, x, &s);
+  return s;
+}
+
+StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) const {
+  MassTerms local;
+  const MassTerms* mt = constant_terms_.get();
+  if (mt == nullptr) {
+    local = mass_terms(t_s);
+    mt = &local;
+  }
+  const Eigen::Vector3d p_W = x.segment<3>(0);
+  const Eigen::Quaterniond q(x(3), x(4), x(5), x(6));
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();  // R_WB
+  const Eigen::Vector3d P = x.segment<3>(7);
+  const Eigen::Vector3d H = x.segment<3>(10);
+
+  // Velocities from momenta (Schur complement of the 6x6 mass matrix, header).
+  const Eigen::Vector3d Pp = P - mt->S_rate;
+  const Eigen::Vector3d Hp = H - mt->h_rel;
+  const Eigen::Vector3d w = mt->J_c_inv * (Hp - mt->S.cross(Pp) / mt->m);
+  const Eigen::Vector3d v = (Pp + mt->S.cross(w)) / mt->m;
+
+  // Air at Ro.
+  const double altitude_m = -p_W.z();
+  const atmosphere::AirState atm = environment_.atmosphere->at(altitude_m);
+  Eigen::Vector3d v_air = v;
+  if (!environment_.wind.empty()) {
+    v_air -= R.transpose() * environment_.wind.at(altitude_m);
+  }
+  if (mode_ == Mode::kLongitudinal) {
+    v_air.y() = 0.0;
+  }
+  const AirData air = make_air_data(v_air, w, atm.density_kgm3, atm.speed_of_sound_mps, t_s);
+  const AeroLoads aero = aero_->loads(air);
+
+  // Gravity at the CoM (paper eq. 16): g_B = R^T (0, 0, g) = g * (row 2 of R)^T.
+  const Eigen::Vector3d com_W = R * mt->com;
+  const double cm_altitude_m = altitude_m - com_W.z();
+  const double g = environment_.gravity == GravityModel::kConstant
+                       ? environment_.constant_gravity_mps2
+                       : atmosphere::gravity_mps2(cm_altitude_m);
+  const Eigen::Vector3d g_B = g * R.row(2).transpose();
+
+  const Eigen::Vector3d F = aero.F_B + mt->m * g_B;
+  const Eigen::Vector3d M = aero.M_Ro_B + mt->S.cross(g_B);
+
+  StateVector dx;
+  Eigen::Vector3d P_dot = F - w.cross(P);               // paper eq. 5, momentum form
+  Eigen::Vector3d H_dot = M - w.cross(H) - v.cross(P);  // paper eq. 6 about moving Ro
+  if (mode_ == Mode::kLongitudinal) {
+    P_dot.y() = 0.0;
+    H_dot.x() = 0.0;
+    H_dot.z() = 0.0;
+  }
+  dx.segment<3>(0) = R * v;
+  // dq/dt = 1/2 q (x) (0, w): scalar -1/2 q_v.w, vector 1/2 (q_w w + q_v x w).
+  const Eigen::Vector3d qv(x(4), x(5), x(6));
+  dx(3) = -0.5 * qv.dot(w);
+  dx.segment<3>(4) = 0.5 * (x(3) * w + qv.cross(w));
+  dx.segment<3>(7) = P_dot;
+  dx.segment<3>(10) = H_dot;
+
+  if (out != nullptr) {
+    Sample& s = *out;
+    s.t_s = t_s;
+    s.state = State::from_vector(x);
+    s.vel = {v, w};
+    s.v_Bcm_W = R * P / mt->m;
+    s.euler_rad = euler_zyx_rad(q);
+    s.air = air;
+    s.atmosphere = atm;
+    s.mach = air.airspeed_mps / atm.speed_of_sound_mps;
+    s.gravity_mps2 = g;
+    s.aero = aero;
+    s.altitude_m = altitude_m;
+    s.kinetic_energy_J = 0.5 * (v.dot(Pp) + w.dot(Hp));
+    s.potential_energy_J =
+        environment_.gravity == GravityModel::kConstant
+            ? mt->m * g * cm_altitude_m
+            : mt->m * kStandardGravity_mps2 * atmosphere::geopotential_altitude_m(cm_altitude_m);
+    s.P_W = R * P;
+    s.H_O_W = R * H + p_W.cross(R * P);
+  }
+  return dx;
+}
+
+}  // namespace sitfly::simulation

@@ -1,0 +1,136 @@
+// An identified tunnel model (aero::Model, `<configuration>.json`) flown at full scale,
+// and blends of several configurations for a jumper who changes position in flight.
+//
+// Scaling (docs/NOTATION.md): the tunnel model has reference area S and length h; the
+// jumper of stature L has S_full = S (L/h)^2 and reference length L (both overridable);
+// coefficients carry over unchanged (same bluff-body, separated-flow regime). The
+// tunnel's moment reference centre sits at p_RoMrc_B = mrc_in_body_m L/h on the jumper.
+//
+// At air data (V, alpha, beta, rates p, q, r; aero_loads.hpp), with qbar = rho V^2/2,
+// rates made dimensionless by L/(2V) (p^ = p L/(2V), ...):
+//
+//   Cx, Cz          = model(alpha)                                  (drag, lift)
+//   Cy              = model(alpha) + Cy_beta beta
+//   Cl              = model(alpha) + Cl_beta beta + Clp p^ + Clr r^
+//   Cm              = model(alpha)                + Cmq q^
+//   Cn              = model(alpha) + Cn_beta beta + Cnp p^ + Cnr r^
+//   F_B             = wind_to_body(Cx, Cy, Cz) qbar S_full           (aero_loads.hpp)
+//   M_Mrc_B         = (Cl, Cm, Cn) qbar S_full L
+//   M_Ro_B          = M_Mrc_B + p_RoMrc_B x F_B                      (moment transfer)
+//
+// The tunnel sweeps alpha at beta = 0, so the lateral static derivatives are parameters.
+// Default estimate ("axisymmetric analogy", documented in docs/simulation.md): rolling
+// the body 90 deg about its long axis x turns sideslip into incidence, body y into z and
+// the z-moment into minus the y-moment, so at the trim alpha_t
+//
+//   Cy_beta = dCZb/dalpha + Cx,   CZb = -Cx sin a - Cz cos a  (body z force coefficient;
+//                                 "+ Cx" turns the body y force into the wind-axis
+//                                 side force: Side = Y + D beta to first order)
+//   Cn_beta = -dCm/dalpha         (about the MRC; > 0 when pitch is statically stable)
+//   Cl_beta = 0                   (no dihedral analogue for a body rolled about x)
+//
+// Damping derivatives, default "strip" estimate: a rate q about the MRC changes the
+// incidence of a strip at x by q x / V; with the body normal-force slope CN_a =
+// |dCZb/dalpha| spread evenly over an extent l along x (l = 0.6 L for the folded
+// sit-fly body), M = -qbar S CN_a (q/V) l^2/12, i.e.
+//
+//   Cmq = Cnr = -CN_a (l/L)^2 / 6,   Clp = -CN_a (b/L)^2 / 6 (span b = 0.5 L),
+//   Clr = Cnp = 0
+//
+// (Etkin & Reid, "Dynamics of Flight", 3rd ed., sec. 5.7 for the strip argument). Any
+// NaN in Options means "use the default estimate"; derivatives() tells what was used.
+//
+// Outside the identified alpha range: aero::Model::value() holds every coefficient at
+// the nearest end of its range (the documented fallback of model.hpp); the restoring
+// Cm at the ends of a stable model pushes alpha back. loads() flags it
+// (in_alpha_range = false) and the simulator reports the time spent there.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aero/model.hpp"
+#include "simulation/aero_loads.hpp"
+
+namespace sitfly::simulation {
+
+/// Lateral static and damping derivatives, per radian (rates dimensionless by L/(2V)).
+struct Derivatives {
+  double Cy_beta = 0, Cl_beta = 0, Cn_beta = 0;
+  double Clp = 0, Clr = 0, Cmq = 0, Cnp = 0, Cnr = 0;
+};
+
+class IdentifiedAero final : public AeroModel {
+ public:
+  struct Options {
+    double stature_m = 1.7;  ///< L, the jumper's height
+    double reference_area_m2 = std::numeric_limits<double>::quiet_NaN();   ///< NaN: S (L/h)^2
+    double reference_length_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: L
+    /// Any NaN member: the default estimate above.
+    Derivatives derivatives{
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    double pitch_extent_over_L = 0.6;  ///< l/L of the strip estimate
+    double span_over_L = 0.5;          ///< b/L of the strip estimate
+  };
+
+  /// Throws sitfly::Error (naming the model's configuration) when the model lacks Cx or
+  /// Cz or the reference values are not positive.
+  IdentifiedAero(aero::Model model, const Options& options);
+
+  AeroLoads loads(const AirData& air) const override;
+  std::pair<double, double> alpha_range_rad() const override { return range_; }
+  Json describe() const override;
+
+  const aero::Model& model() const { return model_; }
+  const Derivatives& derivatives() const { return derivatives_; }
+  /// The default estimate of the lateral and damping derivatives for `model`.
+  static Derivatives default_derivatives(const aero::Model& model, double alpha_rad,
+                                         double pitch_extent_over_L, double span_over_L);
+  double area_m2() const { return area_m2_; }
+  double length_m() const { return length_m_; }
+  const Eigen::Vector3d& p_RoMrc_B() const { return p_RoMrc_B_; }
+  /// alpha where the default derivatives were taken (the model's trim, else mid-range).
+  double derivative_alpha_rad() const { return derivative_alpha_rad_; }
+
+ private:
+  aero::Model model_;
+  Options options_;
+  Derivatives derivatives_;
+  double area_m2_ = 0.0;
+  double length_m_ = 0.0;
+  double derivative_alpha_rad_ = 0.0;
+  Eigen::Vector3d p_RoMrc_B_ = Eigen::Vector3d::Zero();
+  std::pair<double, double> range_{0.0, 0.0};
+};
+
+/// A time schedule of configurations: knots (t_s, index) in time order. Before the first
+/// knot the first configuration holds, after the last the last; between two knots the
+/// weight moves linearly from one configuration to the next (equal indices: hold).
+struct ConfigurationSchedule {
+  std::vector<std::pair<double, int>> knots;
+  /// Weights of `count` configurations at t (sum 1).
+  void weights(double t_s, int count, double* out) const;
+};
+
+/// Several AeroModels blended by a schedule: loads = sum_i w_i(t) loads_i.
+class BlendedAero final : public AeroModel {
+ public:
+  /// Throws sitfly::Error when a knot names a missing configuration or times decrease.
+  BlendedAero(std::vector<std::shared_ptr<const AeroModel>> models, std::vector<std::string> names,
+              ConfigurationSchedule schedule);
+  AeroLoads loads(const AirData& air) const override;
+  std::pair<double, double> alpha_range_rad() const override;
+  Json describe() const override;
+
+ private:
+  std::vector<std::shared_ptr<const AeroModel>> models_;
+  std::vector<std::string> names_;
+  ConfigurationSchedule schedule_;
+};
+
+}  // namespace sitfly::simulation

@@ -1,0 +1,150 @@
+#include "simulation/output.hpp"
+
+#include <cmath>
+
+#include "common/atomic_write.hpp"
+#include "common/number_format.hpp"
+#include "common/units.hpp"
+
+namespace sitfly::simulation {
+namespace {
+
+// JSON numbers must be finite: NaN (e.g. no trim found) is written as null.
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+}  // namespace
+
+std::string trajectory_csv_header() {
+  return "t_s,north_m,east_m,altitude_m,U,V,W,P,Q,R,phi_deg,theta_deg,psi_deg,alpha_deg,"
+         "beta_deg,airspeed_mps,q_Pa,rho_kgm3,mach";
+}
+
+std::string trajectory_csv(const Result& result) {
+  std::string out = trajectory_csv_header() + "\n";
+  out.reserve(out.size() + result.trajectory.size() * 300);
+  for (const Sample& s : result.trajectory) {
+    const double values[] = {s.t_s,
+                             s.state.p_WRo_W.x(),
+                             s.state.p_WRo_W.y(),
+                             s.altitude_m,
+                             s.vel.v_WRo_B.x(),
+                             s.vel.v_WRo_B.y(),
+                             s.vel.v_WRo_B.z(),
+                             s.vel.w_WB_B.x(),
+                             s.vel.w_WB_B.y(),
+                             s.vel.w_WB_B.z(),
+                             rad_to_deg(s.euler_rad.x()),
+                             rad_to_deg(s.euler_rad.y()),
+                             rad_to_deg(s.euler_rad.z()),
+                             rad_to_deg(s.air.alpha_rad),
+                             rad_to_deg(s.air.beta_rad),
+                             s.air.airspeed_mps,
+                             s.air.dynamic_pressure_Pa,
+                             s.atmosphere.density_kgm3,
+                             s.mach};
+    bool first = true;
+    for (double v : values) {
+      if (!first) {
+        out += ',';
+      }
+      first = false;
+      out += format_double(v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+Json summary_json(const Result& result, const Scenario& scenario, const Options& options,
+                  const Json& scenario_description, const Json& provenance) {
+  const Summary& s = result.summary;
+  Json j;
+  j["status"] = std::string(name(result.status));
+  j["message"] = result.message;
+  j["end_event"] = result.end_event;
+  j["fall_time_s"] = s.fall_time_s;
+  j["drift_m"] = s.drift_m;
+  j["drift_north_m"] = s.drift_north_m;
+  j["drift_east_m"] = s.drift_east_m;
+  j["max_speed_mps"] = s.max_speed_mps;
+  j["max_speed_time_s"] = s.max_speed_time_s;
+  j["max_speed_altitude_m"] = s.max_speed_altitude_m;
+  j["end_speed_mps"] = s.end_speed_mps;
+  j["end_airspeed_mps"] = s.end_airspeed_mps;
+  j["max_airspeed_mps"] = s.max_airspeed_mps;
+  j["max_mach"] = s.max_mach;
+  Json table = Json::array();
+  for (const auto& row : s.speed_at) {
+    table.push_back(Json{{"altitude_m", row.altitude_m},
+                         {"t_s", row.t_s},
+                         {"speed_mps", row.speed_mps},
+                         {"vertical_speed_mps", row.vertical_speed_mps},
+                         {"airspeed_mps", row.airspeed_mps},
+                         {"alpha_deg", row.alpha_deg}});
+  }
+  j["speed_at"] = table;
+  j["trim_alpha_deg"] = number(s.trim_alpha_deg);
+  j["initial_pitch_deg"] = number(s.initial_pitch_deg);
+  j["mean_alpha_last_5s_deg"] = number(s.mean_alpha_last_5s_deg);
+  j["time_outside_alpha_range_s"] = s.time_outside_alpha_range_s;
+  const auto [lo, hi] = scenario.dynamics->aero().alpha_range_rad();
+  j["alpha_range_deg"] = Json::array({rad_to_deg(lo), rad_to_deg(hi)});
+  j["lateral_divergence"] = Json{{"detected", s.lateral.detected},
+                                 {"t_s", number(s.lateral.t_s)},
+                                 {"max_abs_beta_deg", s.lateral.max_abs_beta_deg},
+                                 {"threshold_deg", s.lateral.threshold_deg},
+                                 {"statement", s.lateral.statement}};
+  Json events = Json::array();
+  for (const auto& e : result.events) {
+    if (e.name != "altitude") {
+      events.push_back(Json{{"name", e.name},
+                            {"t_s", e.t_s},
+                            {"altitude_m", e.altitude_m},
+                            {"speed_mps", e.speed_mps},
+                            {"airspeed_mps", e.airspeed_mps}});
+    }
+  }
+  j["events"] = events;
+  j["integrator"] = Json{{"method", std::string(name(options.integrator))},
+                         {"mode", std::string(name(scenario.dynamics->mode()))},
+                         {"step_s", options.step_s},
+                         {"relative_tolerance", options.relative_tolerance},
+                         {"absolute_tolerance", options.absolute_tolerance},
+                         {"max_step_s", options.max_step_s},
+                         {"output_interval_s", options.output_interval_s},
+                         {"max_time_s", options.max_time_s},
+                         {"event_time_tolerance_s", options.event_time_tolerance_s},
+                         {"steps", s.steps},
+                         {"rejected_steps", s.rejected_steps},
+                         {"derivative_evaluations", s.derivative_evaluations},
+                         {"max_quaternion_norm_error", s.max_quaternion_norm_error},
+                         {"quaternion", "renormalised after every step"}};
+  const auto& env = scenario.dynamics->environment();
+  j["environment"] =
+      Json{{"atmosphere", "US Standard Atmosphere 1976"},
+           {"gravity", env.gravity == GravityModel::kConstant ? "constant" : "inverse-square"},
+           {"wind_knots", env.wind.knots().size()}};
+  j["scenario"] = scenario_description;
+  j["aerodynamics"] = scenario.dynamics->aero().describe();
+  Json diags = Json::array();
+  for (const auto& d : result.diagnostics) {
+    diags.push_back(Json{{"point", d.point}, {"rule", d.rule}, {"message", d.message}});
+  }
+  j["diagnostics"] = diags;
+  j["provenance"] = provenance;
+  return j;
+}
+
+void write_outputs(const std::filesystem::path& dir, const Result& result, const Scenario& scenario,
+                   const Options& options, const Json& scenario_description,
+                   const Json& provenance) {
+  OutputSet out;
+  out.stage(dir / "trajectory.csv", trajectory_csv(result));
+  out.stage(dir / "summary.json",
+            dump_json(summary_json(result, scenario, options, scenario_description, provenance)));
+  out.commit();
+}
+
+}  // namespace sitfly::simulation
