@@ -31,7 +31,7 @@ struct MassProperties {
 struct MassState {
   MassProperties properties;
   Eigen::Matrix3d inertia_about_ref_rate_kgm2ps = Eigen::Matrix3d::Zero();  ///< dJ_Ro/dt in B
-  Eigen::Vector3d static_moments_rate_kgmps = Eigen::Vector3d::Zero();  ///< dS/dt in B
+  Eigen::Vector3d static_moments_rate_kgmps = Eigen::Vector3d::Zero();      ///< dS/dt in B
   /// Angular momentum about Ro of the limbs' motion relative to B:
   /// sum_i [ m_i p_RoPi x v_Pi_rel + I_i w_i_rel ], expressed in B.
   Eigen::Vector3d relative_angular_momentum_kgm2ps = Eigen::Vector3d::Zero();
