@@ -1,13 +1,63 @@
-// `sitfly reduce` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly reduce CAMPAIGN_DIR -o OUT_DIR`: reduce a tunnel campaign to coefficients
+// (reduction/reduce.hpp). Writes OUT_DIR/coefficients.csv and OUT_DIR/reduction.json;
+// rejections are summarised on stderr. Exit 0 when points were reduced, 1 otherwise.
 #include <iostream>
+#include <map>
 
+#include <fmt/format.h>
+
+#include "campaign/campaign.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "common/error.hpp"
+#include "reduction/reduce.hpp"
+#include "reduction/writer.hpp"
 
 namespace sitfly::cli {
 
-int run_reduce(const Args& /*args*/) {
-  std::cerr << "sitfly reduce: not implemented yet\n";
-  return 3;
+int run_reduce(const Args& args) {
+  std::string campaign_dir;
+  std::string out_dir;
+  std::size_t max_listed = 20;
+  reduction::Options options;
+  po::options_description desc("sitfly reduce options");
+  desc.add_options()("campaign", po::value(&campaign_dir)->required(),
+                     "campaign directory (holds campaign.toml)")(
+      "output,o", po::value(&out_dir)->required(), "output directory")(
+      "max-listed", po::value(&max_listed)->default_value(20),
+      "number of rejections printed on stderr (all are in reduction.json)")(
+      "newton-max-iterations", po::value(&options.newton.max_iterations)->default_value(50),
+      "iterative calibration: Newton steps before a sample fails");
+  po::positional_options_description positional;
+  positional.add("campaign", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly reduce CAMPAIGN_DIR -o OUT_DIR", desc, positional, vm)) {
+    return 0;
+  }
+  const campaign::Campaign campaign = campaign::read_campaign(campaign_dir);
+  const reduction::Result result = reduction::reduce_campaign(campaign, options);
+  reduction::write_outputs(campaign, result, options, out_dir);
+
+  std::cerr << "sitfly reduce: " << result.message << "\n";
+  if (!result.diagnostics.empty()) {
+    std::map<std::string, std::size_t> by_rule;
+    for (const auto& d : result.diagnostics) {
+      ++by_rule[d.rule];
+    }
+    std::string summary;
+    for (const auto& [rule, n] : by_rule) {
+      summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, rule);
+    }
+    std::cerr << "sitfly reduce: rejections: " << summary << "\n";
+    for (std::size_t i = 0; i < result.diagnostics.size() && i < max_listed; ++i) {
+      std::cerr << "  " << to_string(result.diagnostics[i]) << "\n";
+    }
+    if (result.diagnostics.size() > max_listed) {
+      std::cerr << fmt::format("  ... and {} more (see {}/reduction.json)\n",
+                               result.diagnostics.size() - max_listed, out_dir);
+    }
+  }
+  return result.ok ? 0 : 1;
 }
 
 }  // namespace sitfly::cli

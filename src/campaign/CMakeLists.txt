@@ -1,0 +1,3 @@
+sitfly_add_stage(campaign
+  SOURCES campaign.cpp run_reader.cpp
+  DEPS sitfly_common tomlplusplus::tomlplusplus)

@@ -1,0 +1,506 @@
+#include "campaign/campaign.hpp"
+
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+#include <Eigen/LU>
+
+#include "campaign/run_reader.hpp"
+#include "common/error.hpp"
+#include "common/units.hpp"
+
+namespace sitfly::campaign {
+namespace {
+
+// A table of one file, with the dotted prefix of its keys, for messages.
+struct Section {
+  const toml::table* table = nullptr;
+  std::string file;
+  std::string prefix;  // e.g. "facility." or "run[2]."
+
+  std::string key(std::string_view k) const { return prefix + std::string(k); }
+  [[noreturn]] void fail(std::string_view k, const std::string& rule) const {
+    throw Error(fmt::format("{}: {}: {}", file, key(k), rule));
+  }
+  const toml::node* node(std::string_view k) const { return table->get(k); }
+
+  std::optional<double> opt_double(std::string_view k) const {
+    const toml::node* n = node(k);
+    if (n == nullptr) {
+      return std::nullopt;
+    }
+    const auto v = n->value<double>();
+    if (!v || !(n->is_integer() || n->is_floating_point())) {
+      fail(k, "must be a number");
+    }
+    if (!std::isfinite(*v)) {
+      fail(k, "must be a finite number");
+    }
+    return v;
+  }
+  double req_double(std::string_view k) const {
+    const auto v = opt_double(k);
+    if (!v) {
+      fail(k, "missing (a number is required)");
+    }
+    return *v;
+  }
+  double positive(std::string_view k, std::optional<double> v) const {
+    if (v && !(*v > 0.0)) {
+      fail(k, fmt::format("must be > 0, found {}", *v));
+    }
+    return v.value_or(0.0);
+  }
+  double non_negative(std::string_view k, double v) const {
+    if (!(v >= 0.0)) {
+      fail(k, fmt::format("must be >= 0, found {}", v));
+    }
+    return v;
+  }
+  std::optional<std::string> opt_string(std::string_view k) const {
+    const toml::node* n = node(k);
+    if (n == nullptr) {
+      return std::nullopt;
+    }
+    if (!n->is_string()) {
+      fail(k, "must be a string");
+    }
+    return std::string(*n->value<std::string_view>());
+  }
+  std::string req_string(std::string_view k) const {
+    auto v = opt_string(k);
+    if (!v) {
+      fail(k, "missing (a string is required)");
+    }
+    return *v;
+  }
+  std::vector<double> numbers(std::string_view k, const toml::node& n, std::size_t size,
+                              std::string_view what) const {
+    const toml::array* a = n.as_array();
+    if (a == nullptr || a->size() != size) {
+      fail(k, fmt::format("must be {} of {} numbers", what, size));
+    }
+    std::vector<double> out;
+    for (const auto& e : *a) {
+      const auto v = e.value<double>();
+      if (!(e.is_integer() || e.is_floating_point()) || !v || !std::isfinite(*v)) {
+        fail(k, fmt::format("must be {} of {} finite numbers", what, size));
+      }
+      out.push_back(*v);
+    }
+    return out;
+  }
+  std::optional<Eigen::Vector3d> opt_vec3(std::string_view k) const {
+    const toml::node* n = node(k);
+    if (n == nullptr) {
+      return std::nullopt;
+    }
+    const auto v = numbers(k, *n, 3, "an array");
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  template <int Rows, int Cols>
+  std::optional<Eigen::Matrix<double, Rows, Cols>> opt_matrix(std::string_view k) const {
+    const toml::node* n = node(k);
+    if (n == nullptr) {
+      return std::nullopt;
+    }
+    const toml::array* rows = n->as_array();
+    if (rows == nullptr || rows->size() != static_cast<std::size_t>(Rows)) {
+      fail(k, fmt::format("must be {} rows of {} numbers ({}x{})", Rows, Cols, Rows, Cols));
+    }
+    Eigen::Matrix<double, Rows, Cols> m;
+    for (int i = 0; i < Rows; ++i) {
+      const auto row = numbers(k, *rows->get(static_cast<std::size_t>(i)), Cols,
+                               fmt::format("{} rows ({}x{}), each a row", Rows, Rows, Cols));
+      for (int j = 0; j < Cols; ++j) {
+        m(i, j) = row[static_cast<std::size_t>(j)];
+      }
+    }
+    return m;
+  }
+  Section sub(std::string_view k, bool required) const {
+    const toml::node* n = node(k);
+    if (n == nullptr) {
+      if (required) {
+        fail(k, "missing table");
+      }
+      return Section{nullptr, file, key(k) + "."};
+    }
+    if (!n->is_table()) {
+      fail(k, "must be a table");
+    }
+    return Section{n->as_table(), file, key(k) + "."};
+  }
+};
+
+toml::table parse_toml_file(const std::filesystem::path& path, const std::string& display) {
+  if (!std::filesystem::exists(path)) {
+    throw Error(fmt::format("{}: file not found", display));
+  }
+  try {
+    return toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}:{}:{}: malformed TOML: {}", display, e.source().begin.line,
+                            e.source().begin.column, e.description()));
+  }
+}
+
+void check_format(const Section& s, std::string_view expected) {
+  const std::string f = s.req_string("format");
+  if (f != expected) {
+    s.fail("format", fmt::format("expected '{}', found '{}'", expected, f));
+  }
+}
+
+bool valid_id(std::string_view id) {
+  if (id.empty()) {
+    return false;
+  }
+  for (const char c : id) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_';
+    if (!ok) {
+      return false;
+    }
+  }
+  return true;
+}
+
+Facility read_facility(const Section& s) {
+  Facility f;
+  f.name = s.opt_string("name").value_or("");
+  const std::string section = s.req_string("test_section");
+  if (section == "closed") {
+    f.test_section = TestSection::kClosed;
+  } else if (section == "open") {
+    f.test_section = TestSection::kOpen;
+  } else {
+    s.fail("test_section", fmt::format("must be \"closed\" or \"open\", found \"{}\"", section));
+  }
+  f.width_m = s.opt_double("width_m");
+  f.height_m = s.opt_double("height_m");
+  f.diameter_m = s.opt_double("diameter_m");
+  s.positive("width_m", f.width_m);
+  s.positive("height_m", f.height_m);
+  s.positive("diameter_m", f.diameter_m);
+  const bool rect = f.width_m && f.height_m;
+  if (f.width_m.has_value() != f.height_m.has_value()) {
+    s.fail(f.width_m ? "height_m" : "width_m", "a rectangular section needs width_m and height_m");
+  }
+  if (rect == f.diameter_m.has_value()) {
+    s.fail("diameter_m", "give either width_m + height_m (rectangular) or diameter_m (circular)");
+  }
+  f.upflow_deg = s.opt_double("upflow_deg").value_or(0.0);
+  f.q_uncertainty_rel =
+      s.non_negative("q_uncertainty_rel", s.opt_double("q_uncertainty_rel").value_or(0.0));
+  f.alpha_uncertainty_deg =
+      s.non_negative("alpha_uncertainty_deg", s.opt_double("alpha_uncertainty_deg").value_or(0.0));
+  f.tare_angle_tolerance_deg = s.non_negative(
+      "tare_angle_tolerance_deg", s.opt_double("tare_angle_tolerance_deg").value_or(0.05));
+  f.min_q_Pa = s.non_negative("min_q_Pa", s.opt_double("min_q_Pa").value_or(20.0));
+  const Section c = s.sub("corrections", false);
+  if (c.table != nullptr) {
+    f.corrections.solid_blockage_factor = c.non_negative(
+        "solid_blockage_factor", c.opt_double("solid_blockage_factor").value_or(0.90));
+    f.corrections.maskell_theta =
+        c.non_negative("maskell_theta", c.opt_double("maskell_theta").value_or(2.5));
+    f.corrections.lift_interference_delta = c.opt_double("lift_interference_delta").value_or(0.125);
+  }
+  return f;
+}
+
+ModelInfo read_model(const Section& s, TestSection section) {
+  ModelInfo m;
+  m.name = s.opt_string("name").value_or("");
+  m.reference_area_m2 = s.positive("reference_area_m2", s.req_double("reference_area_m2"));
+  m.reference_length_m = s.positive("reference_length_m", s.req_double("reference_length_m"));
+  const auto volume = section == TestSection::kClosed
+                          ? std::optional<double>(s.req_double("volume_m3"))
+                          : s.opt_double("volume_m3");
+  m.volume_m3 = s.non_negative("volume_m3", volume.value_or(0.0));
+  m.mrc_from_bmc_m = s.opt_vec3("mrc_from_bmc_m").value_or(Eigen::Vector3d::Zero());
+  m.mrc_in_body_m = s.opt_vec3("mrc_in_body_m").value_or(Eigen::Vector3d::Zero());
+  m.full_scale_length_m =
+      s.positive("full_scale_length_m", s.opt_double("full_scale_length_m").value_or(1.7));
+  m.mass_kg = s.opt_double("mass_kg");
+  s.positive("mass_kg", m.mass_kg);
+  m.cg_from_bmc_m = s.opt_vec3("cg_from_bmc_m");
+  return m;
+}
+
+}  // namespace
+
+double Facility::section_area_m2() const {
+  if (diameter_m) {
+    return kPi * *diameter_m * *diameter_m / 4.0;
+  }
+  return width_m.value_or(0.0) * height_m.value_or(0.0);
+}
+
+const RunSpec* Campaign::find_run(std::string_view id) const {
+  for (const auto& r : runs) {
+    if (r.id == id) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+const Configuration* Campaign::find_configuration(std::string_view id) const {
+  for (const auto& c : configurations) {
+    if (c.id == id) {
+      return &c;
+    }
+  }
+  return nullptr;
+}
+
+std::string_view to_string(TestSection s) {
+  return s == TestSection::kClosed ? "closed" : "open";
+}
+std::string_view to_string(RunKind k) {
+  switch (k) {
+    case RunKind::kWind:
+      return "wind";
+    case RunKind::kTare:
+      return "tare";
+    case RunKind::kSupport:
+      return "support";
+  }
+  return "wind";
+}
+std::string_view to_string(BalanceAxes a) {
+  return a == BalanceAxes::kBody ? "body" : "tunnel";
+}
+std::string_view to_string(CalibrationForm f) {
+  return f == CalibrationForm::kDirect ? "direct" : "iterative";
+}
+
+BalanceCalibration read_balance_calibration(const std::filesystem::path& path,
+                                            const std::string& display) {
+  const toml::table tbl = parse_toml_file(path, display);
+  const Section s{&tbl, display, ""};
+  check_format(s, kBalanceFormat);
+  BalanceCalibration b;
+  b.name = s.opt_string("name").value_or("");
+  const std::string axes = s.req_string("axes");
+  if (axes == "body") {
+    b.axes = BalanceAxes::kBody;
+  } else if (axes == "tunnel") {
+    b.axes = BalanceAxes::kTunnel;
+  } else {
+    s.fail("axes", fmt::format("must be \"body\" or \"tunnel\", found \"{}\"", axes));
+  }
+  const std::string form = s.req_string("form");
+  if (form == "direct") {
+    b.form = CalibrationForm::kDirect;
+  } else if (form == "iterative") {
+    b.form = CalibrationForm::kIterative;
+  } else {
+    s.fail("form", fmt::format("must be \"direct\" or \"iterative\", found \"{}\"", form));
+  }
+  const toml::node* ch = s.node("channels");
+  const toml::array* cha = ch != nullptr ? ch->as_array() : nullptr;
+  if (cha == nullptr || cha->size() != 6) {
+    s.fail("channels", "must be an array of 6 column names");
+  }
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto name = cha->get(i)->value<std::string_view>();
+    if (!cha->get(i)->is_string() || !name || name->empty()) {
+      s.fail("channels", "must be an array of 6 non-empty strings");
+    }
+    b.channels[i] = std::string(*name);
+    for (const auto standard : kStandardColumns) {
+      if (b.channels[i] == standard) {
+        s.fail("channels", fmt::format("'{}' is a standard run-file column", standard));
+      }
+    }
+    if (!seen.insert(b.channels[i]).second) {
+      s.fail("channels", fmt::format("'{}' appears twice", b.channels[i]));
+    }
+  }
+  const auto linear = s.opt_matrix<6, 6>("linear");
+  if (!linear) {
+    s.fail("linear", "missing (a 6x6 matrix is required)");
+  }
+  b.linear = *linear;
+  b.quadratic = s.opt_matrix<6, 21>("quadratic").value_or(Matrix6x21d::Zero());
+  const toml::node* cap = s.node("capacity");
+  if (cap == nullptr) {
+    s.fail("capacity", "missing (6 load limits are required)");
+  }
+  const auto capv = s.numbers("capacity", *cap, 6, "an array");
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (!(capv[i] > 0.0)) {
+      s.fail("capacity", fmt::format("entry {} must be > 0, found {}", i + 1, capv[i]));
+    }
+    b.capacity[static_cast<Eigen::Index>(i)] = capv[i];
+  }
+  if (const toml::node* lu = s.node("load_uncertainty")) {
+    const auto luv = s.numbers("load_uncertainty", *lu, 6, "an array");
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (!(luv[i] >= 0.0)) {
+        s.fail("load_uncertainty", fmt::format("entry {} must be >= 0, found {}", i + 1, luv[i]));
+      }
+      b.load_uncertainty[static_cast<Eigen::Index>(i)] = luv[i];
+    }
+  }
+  if (b.form == CalibrationForm::kIterative) {
+    Eigen::FullPivLU<Matrix6d> lu(b.linear);
+    if (lu.rank() < 6) {
+      s.fail("linear", "is singular: an iterative calibration needs an invertible linear matrix");
+    }
+  }
+  return b;
+}
+
+BalanceCalibration read_balance_calibration(const std::filesystem::path& path) {
+  return read_balance_calibration(path, path.filename().string());
+}
+
+Campaign read_campaign(const std::filesystem::path& dir) {
+  const std::filesystem::path manifest = dir / "campaign.toml";
+  if (!std::filesystem::is_directory(dir)) {
+    throw Error(fmt::format("{}: not a campaign directory", dir.string()));
+  }
+  if (!std::filesystem::exists(manifest)) {
+    throw Error(fmt::format("{}: no manifest (campaign.toml) in the campaign directory",
+                            manifest.string()));
+  }
+  const toml::table tbl = parse_toml_file(manifest, "campaign.toml");
+  const Section root{&tbl, "campaign.toml", ""};
+  check_format(root, kCampaignFormat);
+  Campaign c;
+  c.directory = dir;
+  c.name = root.req_string("name");
+  c.description = root.opt_string("description").value_or("");
+  c.facility = read_facility(root.sub("facility", true));
+  c.model = read_model(root.sub("model", true), c.facility.test_section);
+  const Section balance = root.sub("balance", true);
+  c.balance_file = balance.req_string("calibration");
+  c.balance = read_balance_calibration(dir / c.balance_file, c.balance_file);
+
+  auto array_of_tables = [&](std::string_view key) -> const toml::array* {
+    const toml::node* n = root.node(key);
+    if (n == nullptr) {
+      return nullptr;
+    }
+    if (!n->is_array_of_tables()) {
+      root.fail(key, fmt::format("must be an array of tables ([[{}]])", key));
+    }
+    return n->as_array();
+  };
+  if (const toml::array* configs = array_of_tables("configuration")) {
+    std::size_t i = 0;
+    for (const auto& node : *configs) {
+      const Section s{node.as_table(), "campaign.toml", fmt::format("configuration[{}].", i++)};
+      Configuration cfg;
+      cfg.id = s.req_string("id");
+      if (!valid_id(cfg.id)) {
+        s.fail("id", fmt::format("'{}' must be letters, digits, '-' and '_'", cfg.id));
+      }
+      if (c.find_configuration(cfg.id) != nullptr) {
+        s.fail("id", fmt::format("configuration '{}' is defined twice", cfg.id));
+      }
+      cfg.description = s.opt_string("description").value_or("");
+      cfg.pose = s.opt_string("pose").value_or("");
+      c.configurations.push_back(cfg);
+    }
+  }
+  if (c.configurations.empty()) {
+    root.fail("configuration", "no [[configuration]] given");
+  }
+  const toml::array* runs = array_of_tables("run");
+  if (runs == nullptr || runs->empty()) {
+    root.fail("run", "no [[run]] given");
+  }
+  std::size_t i = 0;
+  for (const auto& node : *runs) {
+    const Section s{node.as_table(), "campaign.toml", fmt::format("run[{}].", i++)};
+    RunSpec r;
+    r.id = s.req_string("id");
+    if (r.id.empty()) {
+      s.fail("id", "must not be empty");
+    }
+    if (c.find_run(r.id) != nullptr) {
+      s.fail("id", fmt::format("run '{}' is defined twice", r.id));
+    }
+    r.file = s.req_string("file");
+    const std::string kind = s.req_string("kind");
+    if (kind == "wind") {
+      r.kind = RunKind::kWind;
+    } else if (kind == "tare") {
+      r.kind = RunKind::kTare;
+    } else if (kind == "support") {
+      r.kind = RunKind::kSupport;
+    } else {
+      s.fail("kind", fmt::format("must be \"wind\", \"tare\" or \"support\", found \"{}\"", kind));
+    }
+    r.configuration = s.opt_string("configuration").value_or("");
+    r.tare = s.opt_string("tare").value_or("");
+    r.support = s.opt_string("support").value_or("");
+    c.runs.push_back(r);
+  }
+
+  // References between runs, and the run files' headers.
+  for (std::size_t k = 0; k < c.runs.size(); ++k) {
+    const RunSpec& r = c.runs[k];
+    const Section s{nullptr, "campaign.toml", fmt::format("run[{}].", k)};
+    if (r.kind != RunKind::kSupport || !r.configuration.empty()) {
+      if (r.configuration.empty()) {
+        s.fail("configuration",
+               fmt::format("run '{}': missing (required for {} runs)", r.id, to_string(r.kind)));
+      }
+      if (c.find_configuration(r.configuration) == nullptr) {
+        s.fail("configuration", fmt::format("run '{}' references unknown configuration '{}'", r.id,
+                                            r.configuration));
+      }
+    }
+    if (r.kind != RunKind::kWind && (!r.tare.empty() || !r.support.empty())) {
+      s.fail(r.tare.empty() ? "support" : "tare",
+             fmt::format("run '{}': only wind runs may reference tare or support runs", r.id));
+    }
+    if (!r.tare.empty()) {
+      const RunSpec* t = c.find_run(r.tare);
+      if (t == nullptr) {
+        s.fail("tare", fmt::format("run '{}' references unknown tare run '{}'", r.id, r.tare));
+      }
+      if (t->kind != RunKind::kTare) {
+        s.fail("tare", fmt::format("run '{}' references run '{}', which is a {} run, not a tare",
+                                   r.id, r.tare, to_string(t->kind)));
+      }
+      if (t->configuration != r.configuration) {
+        s.fail("tare", fmt::format("run '{}' (configuration '{}') references tare run '{}' of "
+                                   "configuration '{}'",
+                                   r.id, r.configuration, r.tare, t->configuration));
+      }
+    } else if (r.kind == RunKind::kWind && (!c.model.mass_kg || !c.model.cg_from_bmc_m)) {
+      s.fail("tare", fmt::format("wind run '{}' has no tare run and model.mass_kg and "
+                                 "model.cg_from_bmc_m are not both given (analytic tare)",
+                                 r.id));
+    }
+    if (!r.support.empty()) {
+      const RunSpec* t = c.find_run(r.support);
+      if (t == nullptr) {
+        s.fail("support",
+               fmt::format("run '{}' references unknown support run '{}'", r.id, r.support));
+      }
+      if (t->kind != RunKind::kSupport) {
+        s.fail("support", fmt::format("run '{}' references run '{}', which is a {} run, not a "
+                                      "support run",
+                                      r.id, r.support, to_string(t->kind)));
+      }
+    }
+    const std::filesystem::path file = c.run_path(r);
+    if (!std::filesystem::is_regular_file(file)) {
+      s.fail("file", fmt::format("run '{}': file '{}' not found", r.id, r.file));
+    }
+    const RunFileReader header_check(file, r.file, c.balance.channels);  // throws on bad header
+  }
+  return c;
+}
+
+}  // namespace sitfly::campaign

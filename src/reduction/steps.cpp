@@ -1,0 +1,331 @@
+#include "reduction/steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include "common/units.hpp"
+
+namespace sitfly::reduction {
+
+// ---- Step 1 ---------------------------------------------------------------------------
+
+Vector6d zero_at(std::span<const ZeroPoint> zeros, double time_s) {
+  if (zeros.size() == 1 || time_s <= zeros.front().time_s) {
+    return zeros.front().reading;
+  }
+  if (time_s >= zeros.back().time_s) {
+    return zeros.back().reading;
+  }
+  std::size_t k = 1;
+  while (zeros[k].time_s < time_s) {
+    ++k;
+  }
+  const ZeroPoint& a = zeros[k - 1];
+  const ZeroPoint& b = zeros[k];
+  const double span = b.time_s - a.time_s;
+  if (!(span > 0.0)) {
+    return b.reading;
+  }
+  const double w = (time_s - a.time_s) / span;
+  return a.reading + w * (b.reading - a.reading);
+}
+
+// ---- Step 2 ---------------------------------------------------------------------------
+
+Eigen::Matrix<double, 21, 1> quadratic_terms(const Vector6d& v) {
+  Eigen::Matrix<double, 21, 1> h;
+  int k = 0;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = j; i < 6; ++i) {
+      h[k++] = v[j] * v[i];
+    }
+  }
+  return h;
+}
+
+Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v) {
+  Eigen::Matrix<double, 21, 6> d = Eigen::Matrix<double, 21, 6>::Zero();
+  int k = 0;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = j; i < 6; ++i) {
+      d(k, j) += v[i];  // d(v_j v_i)/dv_j
+      d(k, i) += v[j];  // d(v_j v_i)/dv_i (both terms when i == j: 2 v_j)
+      ++k;
+    }
+  }
+  return d;
+}
+
+Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options)
+    : cal_(calibration), options_(options), has_quadratic_(!calibration.quadratic.isZero(0.0)) {
+  if (cal_.form == campaign::CalibrationForm::kIterative) {
+    linear_inverse_ = cal_.linear.fullPivLu().inverse();
+  }
+}
+
+Vector6d Calibrator::direct(const Vector6d& r) const {
+  if (!has_quadratic_) {
+    return cal_.linear * r;
+  }
+  return cal_.linear * r + cal_.quadratic * quadratic_terms(r);
+}
+
+CalibrationResult Calibrator::loads(const Vector6d& r) const {
+  CalibrationResult out;
+  if (cal_.form == campaign::CalibrationForm::kDirect) {
+    out.loads = direct(r);
+    return out;
+  }
+  // Iterative form: solve G(F) = L F + Q H(F) - r = 0 by Newton's method.
+  Vector6d F = linear_inverse_ * r;
+  if (!has_quadratic_) {
+    out.loads = F;
+    return out;
+  }
+  for (int it = 1; it <= options_.max_iterations; ++it) {
+    const Vector6d G = cal_.linear * F + cal_.quadratic * quadratic_terms(F) - r;
+    const Matrix6d J = cal_.linear + cal_.quadratic * quadratic_terms_jacobian(F);
+    const Eigen::PartialPivLU<Matrix6d> lu(J);
+    const double det = lu.determinant();
+    if (!std::isfinite(det) || det == 0.0) {
+      out.ok = false;
+      out.iterations = it;
+      out.message = fmt::format("calibration Newton solve hit a singular Jacobian at step {}", it);
+      return out;
+    }
+    const Vector6d dF = lu.solve(-G);
+    F += dF;
+    const double scale = std::max(F.cwiseAbs().maxCoeff(), 1e-300);
+    out.relative_change = dF.cwiseAbs().maxCoeff() / scale;
+    out.iterations = it;
+    if (!F.allFinite()) {
+      break;
+    }
+    if (out.relative_change <= options_.relative_tolerance || dF.isZero(0.0)) {
+      out.loads = F;
+      return out;
+    }
+  }
+  out.ok = false;
+  out.message = fmt::format(
+      "calibration Newton solve did not converge in {} steps (last relative change {:.3g}, "
+      "tolerance {:.3g})",
+      out.iterations, out.relative_change, options_.relative_tolerance);
+  return out;
+}
+
+std::optional<int> over_capacity(const Vector6d& loads, const Vector6d& capacity) {
+  for (int i = 0; i < 6; ++i) {
+    if (std::abs(loads[i]) > capacity[i]) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+const char* load_name(int index) {
+  static constexpr const char* kNames[6] = {"X", "Y", "Z", "L", "M", "N"};
+  return kNames[index];
+}
+
+// ---- Steps 3/4 ------------------------------------------------------------------------
+
+namespace {
+constexpr double kSameAngle_deg = 1e-6;
+}
+
+TareTable::TareTable(std::vector<TarePoint> points, double tolerance_deg)
+    : tolerance_deg_(tolerance_deg) {
+  std::stable_sort(points.begin(), points.end(), [](const TarePoint& a, const TarePoint& b) {
+    return a.beta_deg < b.beta_deg || (a.beta_deg == b.beta_deg && a.alpha_deg < b.alpha_deg);
+  });
+  // Group into beta levels, then merge equal alphas (averaging) within each level.
+  std::size_t i = 0;
+  while (i < points.size()) {
+    std::size_t j = i;
+    double beta_sum = 0.0;
+    while (j < points.size() && points[j].beta_deg - points[i].beta_deg <= kSameAngle_deg) {
+      beta_sum += points[j].beta_deg;
+      ++j;
+    }
+    std::vector<TarePoint> level(points.begin() + static_cast<std::ptrdiff_t>(i),
+                                 points.begin() + static_cast<std::ptrdiff_t>(j));
+    std::stable_sort(level.begin(), level.end(), [](const TarePoint& a, const TarePoint& b) {
+      return a.alpha_deg < b.alpha_deg;
+    });
+    Level out;
+    out.beta_deg = beta_sum / static_cast<double>(j - i);
+    std::size_t a = 0;
+    while (a < level.size()) {
+      std::size_t b = a;
+      Vector6d sum = Vector6d::Zero();
+      double alpha_sum = 0.0;
+      while (b < level.size() && level[b].alpha_deg - level[a].alpha_deg <= kSameAngle_deg) {
+        sum += level[b].loads;
+        alpha_sum += level[b].alpha_deg;
+        ++b;
+      }
+      const auto n = static_cast<double>(b - a);
+      out.alpha_deg.push_back(alpha_sum / n);
+      out.loads.push_back(sum / n);
+      a = b;
+    }
+    levels_.push_back(std::move(out));
+    i = j;
+  }
+}
+
+std::optional<Vector6d> TareTable::along_alpha(const Level& level, double alpha_deg,
+                                               std::string& why) const {
+  const auto& x = level.alpha_deg;
+  if (alpha_deg < x.front() - tolerance_deg_ || alpha_deg > x.back() + tolerance_deg_) {
+    why = fmt::format("alpha {} deg is outside the tare sweep [{}, {}] deg (tolerance {} deg)",
+                      alpha_deg, x.front(), x.back(), tolerance_deg_);
+    return std::nullopt;
+  }
+  if (alpha_deg <= x.front()) {
+    return level.loads.front();
+  }
+  if (alpha_deg >= x.back()) {
+    return level.loads.back();
+  }
+  const auto it = std::upper_bound(x.begin(), x.end(), alpha_deg);
+  const auto k = static_cast<std::size_t>(it - x.begin());
+  const double w = (alpha_deg - x[k - 1]) / (x[k] - x[k - 1]);
+  return Vector6d(level.loads[k - 1] + w * (level.loads[k] - level.loads[k - 1]));
+}
+
+std::optional<Vector6d> TareTable::at(double alpha_deg, double beta_deg, std::string& why) const {
+  if (levels_.empty()) {
+    why = "the tare table is empty";
+    return std::nullopt;
+  }
+  if (levels_.size() == 1) {
+    return along_alpha(levels_.front(), alpha_deg, why);
+  }
+  const double lo = levels_.front().beta_deg;
+  const double hi = levels_.back().beta_deg;
+  if (beta_deg < lo - tolerance_deg_ || beta_deg > hi + tolerance_deg_) {
+    why = fmt::format("beta {} deg is outside the tare sweep [{}, {}] deg (tolerance {} deg)",
+                      beta_deg, lo, hi, tolerance_deg_);
+    return std::nullopt;
+  }
+  if (beta_deg <= lo) {
+    return along_alpha(levels_.front(), alpha_deg, why);
+  }
+  if (beta_deg >= hi) {
+    return along_alpha(levels_.back(), alpha_deg, why);
+  }
+  std::size_t k = 1;
+  while (levels_[k].beta_deg < beta_deg) {
+    ++k;
+  }
+  const auto a = along_alpha(levels_[k - 1], alpha_deg, why);
+  const auto b = along_alpha(levels_[k], alpha_deg, why);
+  if (!a || !b) {
+    return std::nullopt;
+  }
+  const double w =
+      (beta_deg - levels_[k - 1].beta_deg) / (levels_[k].beta_deg - levels_[k - 1].beta_deg);
+  return Vector6d(*a + w * (*b - *a));
+}
+
+Vector6d analytic_weight_tare(double mass_kg, const Eigen::Vector3d& cg_from_bmc_m,
+                              double alpha_rad, double beta_rad, campaign::BalanceAxes axes) {
+  const Eigen::Vector3d weight_T(0.0, 0.0, mass_kg * kStandardGravity_mps2);
+  auto loads = [&](double a, double b) {
+    const Eigen::Matrix3d R_BT = rotation_body_from_tunnel(a, b);
+    Vector6d w;
+    if (axes == campaign::BalanceAxes::kBody) {
+      const Eigen::Vector3d F_B = R_BT * weight_T;
+      w << F_B, cg_from_bmc_m.cross(F_B);
+    } else {
+      const Eigen::Vector3d c_T = R_BT.transpose() * cg_from_bmc_m;
+      w << weight_T, c_T.cross(weight_T);
+    }
+    return w;
+  };
+  return loads(alpha_rad, beta_rad) - loads(0.0, 0.0);
+}
+
+// ---- Step 5 ---------------------------------------------------------------------------
+
+Eigen::Matrix3d rotation_body_from_tunnel(double alpha_rad, double beta_rad) {
+  const double ca = std::cos(alpha_rad);
+  const double sa = std::sin(alpha_rad);
+  const double cb = std::cos(beta_rad);
+  const double sb = std::sin(beta_rad);
+  Eigen::Matrix3d R;
+  R << ca * cb, -ca * sb, -sa,  //
+      sb, cb, 0.0,              //
+      sa * cb, -sa * sb, ca;
+  return R;
+}
+
+Vector6d rotate_loads(const Eigen::Matrix3d& R, const Vector6d& loads) {
+  Vector6d out;
+  out << R * loads.head<3>(), R * loads.tail<3>();
+  return out;
+}
+
+Vector6d transfer_moments(const Vector6d& loads, const Eigen::Vector3d& d_m) {
+  Vector6d out = loads;
+  out.tail<3>() -= d_m.cross(Eigen::Vector3d(loads.head<3>()));
+  return out;
+}
+
+// ---- Steps 6-8 ------------------------------------------------------------------------
+
+Eigen::Vector3d wind_axis_forces(const Vector6d& F, double a, double b) {
+  const double ca = std::cos(a);
+  const double sa = std::sin(a);
+  const double cb = std::cos(b);
+  const double sb = std::sin(b);
+  const double drag = -(F[0] * ca * cb + F[1] * sb + F[2] * sa * cb);
+  const double side = -F[0] * ca * sb + F[1] * cb - F[2] * sa * sb;
+  const double lift = F[0] * sa - F[2] * ca;
+  return {drag, side, lift};
+}
+
+Vector6d coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta_rad, double q_Pa,
+                      double S_m2, double h_m) {
+  const Eigen::Vector3d w = wind_axis_forces(loads_B_mrc, alpha_rad, beta_rad);
+  const double qS = q_Pa * S_m2;
+  Vector6d C;
+  C << w / qS, loads_B_mrc.tail<3>() / (qS * h_m);
+  return C;
+}
+
+WallCorrected correct_for_walls(const Vector6d& Cu, double q_Pa, const WallGeometry& g) {
+  WallCorrected out;
+  const double area = g.section_area_m2;
+  if (g.section == campaign::TestSection::kClosed) {
+    out.eps_sb = g.corrections.solid_blockage_factor * g.volume_m3 / std::pow(area, 1.5);
+    out.eps_wb = 0.5 * g.corrections.maskell_theta * Cu[0] * g.reference_area_m2 / area;
+  }
+  const double f = 1.0 + out.eps_sb + out.eps_wb;
+  out.q_corr_Pa = q_Pa * f * f;
+  out.C = Cu / (f * f);
+  const double k = g.corrections.lift_interference_delta * g.reference_area_m2 / area;
+  const double Cz = out.C[2];
+  out.dalpha_rad = k * Cz;
+  out.dCx_lift = k * Cz * Cz;
+  out.C[0] += out.dCx_lift;
+  return out;
+}
+
+// ---- Step 10 --------------------------------------------------------------------------
+
+double air_density_kgm3(double p_Pa, double T_K) {
+  return p_Pa / (kAirGasConstant_JpkgK * T_K);
+}
+
+double sutherland_viscosity_Pas(double T_K) {
+  return 1.458e-6 * std::pow(T_K, 1.5) / (T_K + 110.4);
+}
+
+}  // namespace sitfly::reduction
