@@ -32,6 +32,7 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "common/json.hpp"
 

@@ -1,0 +1,6 @@
+set(_sim_tests dynamics_test.cpp limbs_test.cpp simulate_test.cpp)
+set(_sim_test_deps sitfly_simulation)
+if(TARGET sitfly_aero)
+  list(APPEND _sim_tests identified_aero_test.cpp)
+endif()
+sitfly_add_test(simulation SOURCES ${_sim_tests} DEPS ${_sim_test_deps})
