@@ -1,0 +1,233 @@
+// The identified-model adapter: full-scale scaling, moment transfer, lateral and damping
+// derivatives, the range fallback, blends; and the paper-like drop with such a model.
+#include "simulation/identified_aero.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/units.hpp"
+#include "simulation/simulate.hpp"
+#include "test_support.hpp"
+
+namespace sitfly::simulation {
+namespace {
+
+aero::CoefficientModel poly(std::vector<double> p, double lo = -0.5, double hi = 0.7) {
+  aero::CoefficientModel c;
+  c.structure = {aero::StructureKind::kPolynomial, static_cast<int>(p.size()) - 1};
+  c.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+  c.covariance = Eigen::MatrixXd::Zero(c.parameters.size(), c.parameters.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    c.parameter_names.push_back("p" + std::to_string(k));
+  }
+  c.alpha_min_rad = lo;
+  c.alpha_max_rad = hi;
+  return c;
+}
+
+// Cx = 0.9, Cz = 0.5 alpha, Cm = -0.4 (alpha - 0.1): trim at 0.1 rad about the MRC.
+aero::Model test_model() {
+  aero::Model m;
+  m.campaign = "test";
+  m.configuration = "A";
+  m.pose = "sitfly-a";
+  m.reference.area_m2 = 0.25;
+  m.reference.length_m = 0.5;
+  m.reference.mrc_in_body_m = {0.02, 0.0, -0.03};
+  m.coefficients[aero::Coefficient::Cx] = poly({0.9});
+  m.coefficients[aero::Coefficient::Cz] = poly({0.0, 0.5});
+  m.coefficients[aero::Coefficient::Cm] = poly({0.04, -0.4});
+  m.trim.found = true;
+  m.trim.alpha_rad = 0.1;
+  m.trim.dCm_dalpha_per_rad = -0.4;
+  return m;
+}
+
+IdentifiedAero::Options stature(double L) {
+  IdentifiedAero::Options o;
+  o.stature_m = L;
+  return o;
+}
+
+AirData air_at(double V, double alpha, double beta, Eigen::Vector3d w = Eigen::Vector3d::Zero()) {
+  const Eigen::Vector3d v(V * std::cos(alpha) * std::cos(beta), V * std::sin(beta),
+                          V * std::sin(alpha) * std::cos(beta));
+  return make_air_data(v, w, 1.1, 340.0, 0.0);
+}
+
+TEST(WindAxes, BodyForceReproducesTheSpecFormulas) {
+  for (double a : {-0.4, 0.0, 0.3, 1.2}) {
+    for (double b : {-0.2, 0.0, 0.25}) {
+      const Eigen::Vector3d F = wind_to_body(10.0, -3.0, 4.0, a, b);
+      const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+      // Spec "Axes and signs".
+      EXPECT_NEAR(-(F.x() * ca * cb + F.y() * sb + F.z() * sa * cb), 10.0, 1e-12);
+      EXPECT_NEAR(-F.x() * ca * sb + F.y() * cb - F.z() * sa * sb, -3.0, 1e-12);
+      EXPECT_NEAR(F.x() * sa - F.z() * ca, 4.0, 1e-12);
+    }
+  }
+  const AirData air = air_at(30.0, 0.3, -0.2);
+  EXPECT_NEAR(air.alpha_rad, 0.3, 1e-14);
+  EXPECT_NEAR(air.beta_rad, -0.2, 1e-14);
+  EXPECT_NEAR(air.dynamic_pressure_Pa, 0.5 * 1.1 * 900.0, 1e-9);
+  const AirData still =
+      make_air_data(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1.2, 340, 0);
+  EXPECT_EQ(still.alpha_rad, 0.0);
+  EXPECT_EQ(still.beta_rad, 0.0);
+}
+
+TEST(IdentifiedAero, ScalesToFullSizeAndTransfersTheMoment) {
+  const IdentifiedAero aero(test_model(), stature(1.7));
+  EXPECT_NEAR(aero.area_m2(), 0.25 * 3.4 * 3.4, 1e-12);  // S (L/h)^2 = 2.89 m^2
+  EXPECT_DOUBLE_EQ(aero.length_m(), 1.7);
+  EXPECT_LT((aero.p_RoMrc_B() - Eigen::Vector3d(0.068, 0.0, -0.102)).norm(), 1e-12);
+  const double a = 0.3;
+  const AirData air = air_at(60.0, a, 0.0);
+  const AeroLoads l = aero.loads(air);
+  EXPECT_TRUE(l.in_alpha_range);
+  const double qS = air.dynamic_pressure_Pa * 2.89;
+  const Eigen::Vector3d F = wind_to_body(0.9 * qS, 0.0, 0.5 * a * qS, a, 0.0);
+  EXPECT_LT((l.F_B - F).norm(), 1e-9 * F.norm());
+  const Eigen::Vector3d M_mrc(0.0, -0.4 * (a - 0.1) * qS * 1.7, 0.0);
+  EXPECT_LT((l.M_Ro_B - (M_mrc + aero.p_RoMrc_B().cross(F))).norm(), 1e-9 * F.norm());
+}
+
+TEST(IdentifiedAero, DefaultDerivativesFollowTheDocumentedEstimates) {
+  const IdentifiedAero aero(test_model(), stature(1.7));
+  const double a = 0.1;  // the model's trim
+  // CZb = -Cx sin a - Cz cos a, Cz = 0.5 a.
+  const double dCZb = -0.9 * std::cos(a) - 0.5 * std::cos(a) + 0.5 * a * std::sin(a);
+  const Derivatives& d = aero.derivatives();
+  EXPECT_NEAR(d.Cy_beta, dCZb + 0.9, 1e-7);
+  EXPECT_NEAR(d.Cn_beta, 0.4, 1e-7);
+  EXPECT_EQ(d.Cl_beta, 0.0);
+  EXPECT_NEAR(d.Cmq, -std::abs(dCZb) * 0.36 / 6.0, 1e-7);
+  EXPECT_NEAR(d.Cnr, d.Cmq, 1e-15);
+  EXPECT_NEAR(d.Clp, -std::abs(dCZb) * 0.25 / 6.0, 1e-7);
+  // Given values replace the estimate one by one.
+  IdentifiedAero::Options o = stature(1.7);
+  o.derivatives.Cn_beta = -0.05;
+  const IdentifiedAero given(test_model(), o);
+  EXPECT_EQ(given.derivatives().Cn_beta, -0.05);
+  EXPECT_NEAR(given.derivatives().Cy_beta, d.Cy_beta, 1e-15);
+  EXPECT_EQ(given.describe()["derivative_source"]["Cn_beta"], "given");
+  EXPECT_EQ(given.describe()["derivative_source"]["Cmq"], "default estimate");
+}
+
+TEST(IdentifiedAero, DampingAndSideslipTerms) {
+  const IdentifiedAero aero(test_model(), stature(1.7));
+  const Derivatives& d = aero.derivatives();
+  const double V = 50.0, a = 0.1;
+  const AeroLoads base = aero.loads(air_at(V, a, 0.0));
+  const AeroLoads pitching = aero.loads(air_at(V, a, 0.0, {0.0, 0.7, 0.0}));
+  const double qSL = 0.5 * 1.1 * V * V * 2.89 * 1.7;
+  // Same force; moment about the MRC changes by Cmq (q L / 2V) qbar S L.
+  EXPECT_LT((pitching.F_B - base.F_B).norm(), 1e-9);
+  EXPECT_NEAR(pitching.M_Ro_B.y() - base.M_Ro_B.y(), d.Cmq * 0.7 * 1.7 / (2 * V) * qSL, 1e-9);
+  const AeroLoads rolling = aero.loads(air_at(V, a, 0.0, {1.3, 0.0, 0.0}));
+  EXPECT_NEAR(rolling.M_Ro_B.x() - base.M_Ro_B.x(), d.Clp * 1.3 * 1.7 / (2 * V) * qSL, 1e-9);
+  // Sideslip: the side force is Cy_beta beta qbar S (wind axes).
+  const double b = 0.05;
+  const AirData air = air_at(V, a, b);
+  const AeroLoads side = aero.loads(air);
+  const Eigen::Vector3d y_w(-std::cos(a) * std::sin(b), std::cos(b), -std::sin(a) * std::sin(b));
+  EXPECT_NEAR(side.F_B.dot(y_w), d.Cy_beta * b * air.dynamic_pressure_Pa * 2.89, 1e-9);
+}
+
+TEST(IdentifiedAero, OutsideTheRangeHoldsTheEndsAndFlagsIt) {
+  const IdentifiedAero aero(test_model(), stature(1.7));
+  const AeroLoads l = aero.loads(air_at(40.0, 1.0, 0.0));
+  EXPECT_FALSE(l.in_alpha_range);
+  const AirData air = air_at(40.0, 1.0, 0.0);
+  const double qS = air.dynamic_pressure_Pa * 2.89;
+  const Eigen::Vector3d F = wind_to_body(0.9 * qS, 0.0, 0.5 * 0.7 * qS, 1.0, 0.0);
+  EXPECT_LT((l.F_B - F).norm(), 1e-9 * F.norm());
+}
+
+TEST(IdentifiedAero, RefusesAModelWithoutLift) {
+  aero::Model m = test_model();
+  m.coefficients.erase(aero::Coefficient::Cz);
+  try {
+    IdentifiedAero aero(m, stature(1.7));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "model test/A: the simulator needs identified Cx and Cz");
+  }
+}
+
+TEST(BlendedAero, WeightsMoveLinearlyBetweenKnots) {
+  auto a = std::make_shared<QuadraticDragAero>(0.2);
+  auto b = std::make_shared<QuadraticDragAero>(0.6);
+  const BlendedAero blend({a, b}, {"A", "B"}, ConfigurationSchedule{{{10.0, 0}, {12.0, 1}}});
+  AirData air = air_at(40.0, 0.0, 0.0);
+  for (const auto& [t, cda] :
+       {std::pair{0.0, 0.2}, {10.0, 0.2}, {11.0, 0.4}, {11.5, 0.5}, {30.0, 0.6}}) {
+    air.t_s = t;
+    EXPECT_NEAR(blend.loads(air).F_B.x(), -0.5 * 1.1 * cda * 1600.0, 1e-9) << t;
+  }
+  EXPECT_THROW(BlendedAero({a, b}, {"A", "B"}, ConfigurationSchedule{{{0.0, 0}, {5.0, 2}}}), Error);
+  EXPECT_THROW(BlendedAero({a, b}, {"A", "B"}, ConfigurationSchedule{{{5.0, 0}, {5.0, 1}}}), Error);
+}
+
+TEST(IdentifiedAero, StaticTrimAboutTheCentreOfMass) {
+  auto aero = std::make_shared<IdentifiedAero>(test_model(), stature(1.7));
+  // CoM at the MRC: the trim is the model's own (Cm = 0 at 0.1 rad).
+  const body::MassState at_mrc =
+      testing::rigid_body(70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B());
+  EXPECT_NEAR(static_trim_alpha_rad(*aero, at_mrc), 0.1, 1e-9);
+  // CoM behind the MRC along x (downstream, -x): the normal force now has a lever arm;
+  // Cm_cm = Cm + (x_mrc - x_cm)/L * CZb ... the trim moves, and stays restoring.
+  const body::MassState behind = testing::rigid_body(
+      70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B() + Eigen::Vector3d(-0.1, 0, 0));
+  const double t2 = static_trim_alpha_rad(*aero, behind);
+  EXPECT_TRUE(std::isfinite(t2));
+  EXPECT_GT(std::abs(t2 - 0.1), 1e-3);
+}
+
+// The paper's kind of drop (70 kg at rest at 2000 m) with the analytic identified model.
+Scenario paper_like(Integrator /*unused*/ = Integrator::kRk4) {
+  auto aero = std::make_shared<IdentifiedAero>(test_model(), stature(1.7));
+  Scenario sc;
+  sc.dynamics = std::make_shared<const Dynamics>(MassModel(testing::jumper_like()), aero,
+                                                 Environment{}, Mode::kLongitudinal);
+  sc.initial.altitude_m = 2000.0;
+  return sc;
+}
+
+TEST(PaperLikeDrop, Rk4AndDormandPrinceAgree) {
+  const Scenario sc = paper_like();
+  Options rk;
+  rk.step_s = 1e-3;
+  Options dp = rk;
+  dp.integrator = Integrator::kDormandPrince;
+  dp.relative_tolerance = 1e-10;
+  dp.absolute_tolerance = 1e-10;
+  const Result a = simulate(sc, rk);
+  const Result b = simulate(sc, dp);
+  ASSERT_EQ(a.status, Status::kOk);
+  ASSERT_EQ(b.status, Status::kOk);
+  EXPECT_NEAR(a.final_time_s, b.final_time_s, 1e-6);
+  EXPECT_NEAR(a.summary.drift_m, b.summary.drift_m, 1e-5);
+  EXPECT_NEAR(a.summary.end_speed_mps, b.summary.end_speed_mps, 1e-7);
+  ASSERT_EQ(a.summary.speed_at.size(), b.summary.speed_at.size());
+  for (std::size_t i = 0; i < a.summary.speed_at.size(); ++i) {
+    EXPECT_NEAR(a.summary.speed_at[i].t_s, b.summary.speed_at[i].t_s, 1e-6);
+    EXPECT_NEAR(a.summary.speed_at[i].speed_mps, b.summary.speed_at[i].speed_mps, 1e-7);
+  }
+  EXPECT_LT(b.summary.steps, a.summary.steps / 20);  // adaptive steps are much longer
+}
+
+TEST(PaperLikeDrop, LimitSpeedFallsAsTheAirThickensAndTheJumperDrifts) {
+  const Result r = simulate(paper_like(), Options{});
+  ASSERT_EQ(r.status, Status::kOk);
+  const Summary& s = r.summary;
+  EXPECT_GT(s.max_speed_altitude_m, 500.0);           // the peak is high up ...
+  EXPECT_LT(s.end_speed_mps, s.max_speed_mps - 1.0);  // ... and the speed then falls
+  EXPECT_GT(s.drift_m, 10.0);                         // lift: drifts from the vertical
+  EXPECT_NEAR(s.mean_alpha_last_5s_deg, s.trim_alpha_deg, 0.5);
+  EXPECT_EQ(s.time_outside_alpha_range_s, 0.0);
+}
+
+}  // namespace
+}  // namespace sitfly::simulation
