@@ -16,6 +16,10 @@ function(sitfly_apply_flags target)
                                              -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${SITFLY_SANITIZE})
   endif()
+  if(SITFLY_BUILD_FUZZERS)
+    # coverage instrumentation for libFuzzer in every library the targets link
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 function(sitfly_add_stage name)
