@@ -1,0 +1,404 @@
+// Rendering of the HTML report (figures and tables); reading is in report_io.cpp.
+#include "report/report.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/number_format.hpp"
+#include "common/units.hpp"
+#include "common/version.hpp"
+#include "report/svg_plot.hpp"
+
+namespace sitfly::report {
+namespace {
+
+constexpr int kCurvePoints = 181;  // samples of each fitted curve over its alpha range
+constexpr int kHistogramBins = 12;
+
+std::string esc(const std::string& s) {
+  return xml_escape(s);
+}
+
+/// Human-facing number: 4 significant digits (tables), "-" when absent.
+std::string num(const Json& j, const char* key, int digits = 4) {
+  if (!j.is_object() || !j.contains(key) || !j.at(key).is_number()) {
+    return "-";
+  }
+  return format_double(j.at(key).get<double>(), digits);
+}
+
+std::string str(const Json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key)) {
+    return "-";
+  }
+  const Json& v = j.at(key);
+  if (v.is_string()) {
+    return v.get<std::string>();
+  }
+  if (v.is_boolean()) {
+    return v.get<bool>() ? "yes" : "no";
+  }
+  if (v.is_number()) {
+    return format_double(v.get<double>(), 4);
+  }
+  return v.dump();
+}
+
+struct Page {
+  std::string html;
+  std::vector<std::pair<std::string, std::string>> figures;
+
+  void figure(const std::string& id, const Plot& plot, const std::string& caption) {
+    std::string svg = plot.svg();
+    html += fmt::format("<figure id=\"{}-figure\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id,
+                        svg, esc(caption));
+    figures.emplace_back(id, std::move(svg));
+  }
+};
+
+std::string table(const std::vector<std::string>& header,
+                  const std::vector<std::vector<std::string>>& rows,
+                  const std::vector<std::string>& row_classes = {}) {
+  std::string o = "<table>\n<thead><tr>";
+  for (const auto& h : header) {
+    o += "<th>" + esc(h) + "</th>";
+  }
+  o += "</tr></thead>\n<tbody>\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const bool cls = i < row_classes.size() && !row_classes[i].empty();
+    o += cls ? "<tr class=\"" + row_classes[i] + "\">" : std::string("<tr>");
+    for (const auto& c : rows[i]) {
+      o += "<td>" + esc(c) + "</td>";
+    }
+    o += "</tr>\n";
+  }
+  o += "</tbody>\n</table>\n";
+  return o;
+}
+
+/// Cx, Cz or Cm vs alpha for every configuration (paper figs. 8-10).
+void coefficient_figure(Page& page, const ReportData& data, aero::Coefficient c,
+                        const std::string& id, const std::string& what) {
+  const std::string cname(aero::name(c));
+  Plot plot({.title = cname + " vs approach angle",
+             .x_label = "approach angle alpha (deg)",
+             .y_label = cname + " (-)",
+             .id = id});
+  int k = 0;
+  for (const auto& cfg : data.configurations) {
+    const std::string col = color(k++);
+    if (cfg.model && cfg.model->has(c)) {
+      const auto& cm = cfg.model->coefficients.at(c);
+      std::vector<double> a, v, lo, hi;
+      for (int i = 0; i < kCurvePoints; ++i) {
+        const double alpha =
+            cm.alpha_min_rad + (cm.alpha_max_rad - cm.alpha_min_rad) * i / (kCurvePoints - 1);
+        const double y = cfg.model->value(c, alpha);
+        const double u = cfg.model->standard_uncertainty(c, alpha);
+        a.push_back(rad_to_deg(alpha));
+        v.push_back(y);
+        lo.push_back(y - u);
+        hi.push_back(y + u);
+      }
+      plot.band("", a, lo, hi, col);
+      plot.line(cfg.id + " fit (" + cm.structure.label() + ")", a, v, col);
+    }
+    std::vector<double> a, v, u;
+    for (const auto& p : cfg.points) {
+      a.push_back(p.alpha_deg);
+      v.push_back(c == aero::Coefficient::Cx ? p.Cx : c == aero::Coefficient::Cz ? p.Cz : p.Cm);
+      u.push_back(c == aero::Coefficient::Cx   ? p.u_Cx
+                  : c == aero::Coefficient::Cz ? p.u_Cz
+                                               : p.u_Cm);
+    }
+    if (!a.empty()) {
+      plot.points(cfg.id + " tunnel", a, v, u, col);
+    }
+  }
+  page.figure(id, plot,
+              what +
+                  " vs approach angle: reduced tunnel points (error bars: combined standard "
+                  "uncertainty), identified curve and its 1-sigma band.");
+}
+
+void polar_figure(Page& page, const ReportData& data) {
+  Plot plot({.title = "Polar Cz vs Cx",
+             .x_label = "drag coefficient Cx (-)",
+             .y_label = "lift coefficient Cz (-)",
+             .id = "fig-polar"});
+  int k = 0;
+  for (const auto& cfg : data.configurations) {
+    const std::string col = color(k++);
+    if (cfg.model && cfg.model->has(aero::Coefficient::Cx) &&
+        cfg.model->has(aero::Coefficient::Cz)) {
+      const auto [lo, hi] = cfg.model->alpha_range_rad();
+      std::vector<double> x, y;
+      for (int i = 0; i < kCurvePoints; ++i) {
+        const auto co = cfg.model->evaluate(lo + (hi - lo) * i / (kCurvePoints - 1));
+        x.push_back(co.Cx);
+        y.push_back(co.Cz);
+      }
+      plot.line(cfg.id + " fit", x, y, col);
+    }
+    std::vector<double> x, y;
+    for (const auto& p : cfg.points) {
+      x.push_back(p.Cx);
+      y.push_back(p.Cz);
+    }
+    if (!x.empty()) {
+      plot.points(cfg.id + " tunnel", x, y, {}, col);
+    }
+  }
+  page.figure("fig-polar", plot,
+              "Polar: lift coefficient against drag coefficient (paper fig. 11).");
+}
+
+void parameters_section(Page& page, const ConfigurationReport& cfg) {
+  if (!cfg.model) {
+    page.html += "<p>No identified model.</p>\n";
+    return;
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [c, cm] : cfg.model->coefficients) {
+    for (Eigen::Index i = 0; i < cm.parameters.size(); ++i) {
+      const double var = i < cm.covariance.rows() ? cm.covariance(i, i) : 0.0;
+      rows.push_back({std::string(aero::name(c)), cm.structure.label(),
+                      static_cast<std::size_t>(i) < cm.parameter_names.size()
+                          ? cm.parameter_names[static_cast<std::size_t>(i)]
+                          : fmt::format("p{}", i),
+                      format_double(cm.parameters(i), 6),
+                      format_double(std::sqrt(std::max(var, 0.0)), 3),
+                      fmt::format("[{}, {}]", format_double(rad_to_deg(cm.alpha_min_rad), 4),
+                                  format_double(rad_to_deg(cm.alpha_max_rad), 4))});
+    }
+  }
+  page.html += "<h3>Identified parameters</h3>\n";
+  page.html += table(
+      {"coefficient", "structure", "parameter", "value", "std. deviation", "alpha range (deg)"},
+      rows);
+  const auto& t = cfg.model->trim;
+  page.html += "<h3>Trim about the moment reference centre (identification)</h3>\n";
+  page.html += table({"found", "alpha (deg)", "u(alpha) (deg)", "dCm/dalpha (1/rad)", "statement"},
+                     {{t.found ? "yes" : "no", format_double(rad_to_deg(t.alpha_rad), 4),
+                       format_double(rad_to_deg(t.u_alpha_rad), 3),
+                       format_double(t.dCm_dalpha_per_rad, 4), t.statement}});
+}
+
+void validation_section(Page& page, const ConfigurationReport& cfg) {
+  const Json& v = *cfg.validation;
+  const Json qs = v.value("quasi_steady", Json::object());
+  page.html += "<h3>Quasi-steady prediction (trim about the centre of mass)</h3>\n";
+  page.html += table({"trim alpha (deg)", "dCm/dalpha (1/rad)", "Cx", "Cz", "C_R", "L/D",
+                      "glide angle (deg)", "fall time (s)", "drift (m)"},
+                     {{num(qs, "trim_alpha_deg"), num(qs, "dCm_dalpha_per_rad"), num(qs, "Cx"),
+                       num(qs, "Cz"), num(qs, "C_R"), num(qs, "lift_to_drag"),
+                       num(qs, "glide_angle_deg"), num(qs, "fall_time_s"), num(qs, "drift_m")}});
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> classes;
+  for (const auto& c : v.value("checks", Json::array())) {
+    const bool pass = c.value("pass", false);
+    rows.push_back({str(c, "name"), str(c, "unit"), num(c, "identified", 5), num(c, "simulated", 5),
+                    num(c, "deviation", 3),
+                    str(c, "tolerance_kind") == "relative"
+                        ? fmt::format("{} %", format_double(100.0 * c.value("tolerance", 0.0), 3))
+                        : num(c, "tolerance", 3) + " " + str(c, "unit"),
+                    pass ? "pass" : "FAIL"});
+    classes.emplace_back(pass ? "pass" : "fail");
+  }
+  page.html += fmt::format(
+      "<h3>Agreement: identified vs simulated (verdict: <span class=\"{}\">{}"
+      "</span>)</h3>\n",
+      v.value("verdict", "") == "pass" ? "pass" : "fail",
+      esc(v.value("verdict", std::string("-"))));
+  page.html +=
+      table({"check", "unit", "identified", "simulated", "deviation", "tolerance", "verdict"}, rows,
+            classes);
+  const Json st = v.value("stability", Json::object());
+  if (!st.empty()) {
+    page.html += "<h3>Stability of the steady fall (linearised 6-DOF)</h3>\n";
+    page.html += "<p>" + esc(st.value("statement", std::string())) + "</p>\n";
+    std::vector<std::vector<std::string>> modes;
+    for (const auto& m : st.value("modes", Json::array())) {
+      modes.push_back({num(m, "re_per_s"), num(m, "im_rad_per_s"), num(m, "period_s"),
+                       num(m, "time_to_half_s"), num(m, "time_to_double_s"), str(m, "kind")});
+    }
+    page.html += table(
+        {"Re (1/s)", "Im (rad/s)", "period (s)", "time to half (s)", "time to double (s)", "mode"},
+        modes);
+  }
+}
+
+void trajectory_figures(Page& page, const ConfigurationReport& cfg) {
+  const Trajectory& tr = *cfg.trajectory;
+  const std::string base = "fig-" + cfg.id;
+  {
+    Plot p({.title = "Configuration " + cfg.id + ": body angles",
+            .x_label = "time t (s)",
+            .y_label = "angle (deg)",
+            .id = base + "-body-angle"});
+    p.line("pitch angle theta", tr.t_s, tr.theta_deg, color(0));
+    p.line("angle of attack alpha", tr.t_s, tr.alpha_deg, color(1), true);
+    page.figure(base + "-body-angle", p, "Body angle and angle of attack vs time (paper fig. 14).");
+  }
+  {
+    std::vector<double> horizontal;
+    for (std::size_t i = 0; i < tr.north_m.size(); ++i) {
+      horizontal.push_back(std::hypot(tr.north_m[i], tr.east_m[i]));
+    }
+    Plot p({.title = "Configuration " + cfg.id + ": trajectory",
+            .x_label = "horizontal distance from the drop point (m)",
+            .y_label = "altitude h (m)",
+            .height_px = 480.0,
+            .id = base + "-trajectory"});
+    p.line("6-DOF", horizontal, tr.altitude_m, color(0));
+    page.figure(base + "-trajectory", p,
+                "Trajectory: altitude vs horizontal drift (paper fig. 15).");
+  }
+  {
+    Plot p({.title = "Configuration " + cfg.id + ": body-axis velocities",
+            .x_label = "time t (s)",
+            .y_label = "velocity (m/s)",
+            .id = base + "-velocity"});
+    p.line("U (along x_B)", tr.t_s, tr.U_mps, color(0));
+    p.line("W (along z_B)", tr.t_s, tr.W_mps, color(1));
+    page.figure(base + "-velocity", p, "Body-axis velocities U(t) and W(t) (paper fig. 16).");
+  }
+  {
+    Plot p({.title = "Configuration " + cfg.id + ": speed vs altitude",
+            .x_label = "altitude h (m)",
+            .y_label = "airspeed (m/s)",
+            .y_from_zero = true,
+            .id = base + "-speed"});
+    p.line("6-DOF", tr.altitude_m, tr.airspeed_mps, color(0));
+    if (cfg.validation) {
+      std::vector<double> h, vt;
+      for (const auto& row :
+           cfg.validation->value("quasi_steady", Json::object()).value("table", Json::array())) {
+        h.push_back(row.value("altitude_m", 0.0));
+        vt.push_back(row.value("v_t_mps", 0.0));
+      }
+      p.points("quasi-steady v_t(h)", h, vt, {}, color(1));
+    }
+    page.figure(base + "-speed", p,
+                "Speed vs altitude: 6-DOF against the quasi-steady terminal velocity "
+                "v_t(h) = sqrt(2 m g / (rho(h) S C_R)).");
+  }
+}
+
+void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
+  const Json& mc = *cfg.montecarlo;
+  page.html +=
+      fmt::format("<h3>Monte Carlo ({} draws, seed {})</h3>\n", str(mc, "draws"), str(mc, "seed"));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& m : mc.value("metrics", Json::array())) {
+    rows.push_back({str(m, "name"), str(m, "unit"), num(m, "mean"), num(m, "std"), num(m, "p2_5"),
+                    num(m, "p97_5"), str(m, "count")});
+  }
+  page.html +=
+      table({"quantity", "unit", "mean", "std. deviation", "2.5 %", "97.5 %", "draws"}, rows);
+  if (!cfg.montecarlo_draws) {
+    return;
+  }
+  const CsvTable& t = *cfg.montecarlo_draws;
+  int k = 0;
+  for (const auto& m : mc.value("metrics", Json::array())) {
+    const std::string column = m.value("column", std::string());
+    const auto col = t.column(column);
+    if (!col) {
+      continue;
+    }
+    std::vector<double> values;
+    for (const auto& row : t.rows) {
+      if (const auto v = parse_double(row.fields[*col])) {
+        values.push_back(*v);
+      }
+    }
+    const Histogram h = make_histogram(values, kHistogramBins);
+    const std::string id = "fig-" + cfg.id + "-mc-" + column;
+    const std::string label = m.value("name", column) + " (" + m.value("unit", "") + ")";
+    Plot p({.title = "Configuration " + cfg.id + ": " + m.value("name", column),
+            .x_label = label,
+            .y_label = "draws (-)",
+            .id = id});
+    p.histogram("draws", h.edges, h.counts, color(k++));
+    if (m.contains("mean")) {
+      p.vline("mean", m.at("mean").get<double>(), color(6), false);
+    }
+    if (m.contains("p2_5") && m.contains("p97_5")) {
+      p.vline("2.5-97.5 %", m.at("p2_5").get<double>(), color(1));
+      p.vline("", m.at("p97_5").get<double>(), color(1));
+    }
+    page.figure(id, p, "Monte Carlo histogram of " + label + ".");
+  }
+}
+
+constexpr const char* kStyle =
+    R"(body{font-family:sans-serif;max-width:1100px;margin:1em auto;padding:0 1em;color:#222}
+h1{font-size:1.6em}h2{border-bottom:2px solid #0072B2;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;margin:.5em 0 1em;font-size:.9em}
+th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th{background:#eef3f8}
+td:first-child,th:first-child{text-align:left}
+tr.fail td,span.fail{color:#b00020;font-weight:bold}tr.pass td:last-child,span.pass{color:#007a3d;font-weight:bold}
+figure{margin:1em 0;display:inline-block;vertical-align:top}figcaption{font-size:.85em;color:#555;max-width:640px}
+nav a{margin-right:1em})";
+
+}  // namespace
+
+RenderedReport render_report(const ReportData& data) {
+  Page page;
+  page.html +=
+      "<!DOCTYPE html>\n<html lang=\"en\" xmlns=\"http://www.w3.org/1999/xhtml\">\n<head>\n"
+      "<meta charset=\"utf-8\"/>\n";
+  page.html += "<title>sitfly report: " + esc(data.campaign) + "</title>\n";
+  page.html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
+  page.html += "<h1>sitfly report: campaign " + esc(data.campaign) + "</h1>\n";
+  page.html += "<p>" + esc(data.description) + "</p>\n";
+  page.html += fmt::format("<p>Generated by {} {}.</p>\n", kToolName, kToolVersion);
+  page.html += "<nav><a href=\"#coefficients\">Coefficients</a>";
+  for (const auto& cfg : data.configurations) {
+    page.html += fmt::format("<a href=\"#configuration-{0}\">Configuration {0}</a>", esc(cfg.id));
+  }
+  page.html += "<a href=\"#provenance\">Provenance</a></nav>\n";
+
+  page.html += "<h2 id=\"coefficients\">Aerodynamic coefficients</h2>\n";
+  coefficient_figure(page, data, aero::Coefficient::Cx, "fig-cx",
+                     "Drag coefficient Cx (paper fig. 8)");
+  coefficient_figure(page, data, aero::Coefficient::Cz, "fig-cz",
+                     "Lift coefficient Cz (paper fig. 9)");
+  coefficient_figure(
+      page, data, aero::Coefficient::Cm, "fig-cm",
+      "Pitching-moment coefficient Cm about the moment reference centre (paper fig. 10)");
+  polar_figure(page, data);
+
+  for (const auto& cfg : data.configurations) {
+    page.html += fmt::format("<h2 id=\"configuration-{0}\">Configuration {0}</h2>\n", esc(cfg.id));
+    page.html += "<p>" + esc(cfg.description) +
+                 (cfg.pose.empty() ? "" : " (pose " + esc(cfg.pose) + ")") + "</p>\n";
+    parameters_section(page, cfg);
+    if (cfg.validation) {
+      validation_section(page, cfg);
+    } else {
+      page.html += "<p>Not validated by simulation.</p>\n";
+    }
+    if (cfg.trajectory) {
+      trajectory_figures(page, cfg);
+    }
+    if (cfg.montecarlo) {
+      montecarlo_section(page, cfg);
+    }
+  }
+  page.html += "<h2 id=\"provenance\">Provenance</h2>\n<pre>" + esc(data.provenance.dump(2)) +
+               "</pre>\n</body>\n</html>\n";
+  return {std::move(page.html), std::move(page.figures)};
+}
+
+std::vector<std::string> ReportData::figure_ids() const {
+  std::vector<std::string> ids;
+  for (const auto& f : render_report(*this).figures) {
+    ids.push_back(f.first);
+  }
+  return ids;
+}
+
+}  // namespace sitfly::report

@@ -1,0 +1,99 @@
+// The HTML report of a campaign: one self-contained page (inline CSS and inline SVG
+// figures, no scripts, no network) that shows the whole chain from tunnel to flight.
+//
+// Contents, per the paper (Hacker et al., sit-fly study) where a figure has a number:
+//   - Cx, Cz, Cm vs approach angle for every configuration: reduced tunnel points with
+//     their combined standard uncertainty as error bars, the identified curve and its
+//     1-sigma band (figs. 8-10), and the polar Cz vs Cx (fig. 11);
+//   - per validated configuration: body angle (theta) and angle of attack vs time
+//     (fig. 14), the trajectory, altitude vs horizontal distance (fig. 15), the body-axis
+//     velocities U(t) and W(t) (fig. 16), speed vs altitude against the quasi-steady
+//     terminal velocity, and Monte Carlo histograms;
+//   - tables: identified parameters with standard deviations, trim, the agreement table
+//     (identified vs simulated, tolerance, verdict), stability eigenvalues, Monte Carlo
+//     statistics.
+//
+// The stage reads only files the other stages write (report_io.cpp) into ReportData,
+// and renders that (report.cpp); the same data give the same bytes. Every figure is an
+// <svg> with an id listed in ReportData::figure_ids() order, so tests can check that
+// the page holds every figure it promises.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "aero/model.hpp"
+#include "common/csv_table.hpp"
+#include "common/json.hpp"
+
+namespace sitfly::report {
+
+/// One reduced tunnel point (columns of coefficients.csv, contract 1).
+struct ReducedPoint {
+  double alpha_deg = 0.0;
+  double Cx = 0.0, Cz = 0.0, Cm = 0.0;
+  double u_Cx = 0.0, u_Cz = 0.0, u_Cm = 0.0;
+};
+
+/// The columns of trajectory.csv the figures use (SI, angles in degrees).
+struct Trajectory {
+  std::vector<double> t_s, north_m, east_m, altitude_m, U_mps, W_mps, theta_deg, alpha_deg,
+      airspeed_mps;
+};
+
+struct ConfigurationReport {
+  std::string id;
+  std::string description;
+  std::string pose;
+  std::optional<aero::Model> model;
+  std::vector<ReducedPoint> points;
+  std::optional<Json> validation;            ///< validation.json (docs/validation.md)
+  std::optional<Trajectory> trajectory;      ///< the 6-DOF run of the validation
+  std::optional<Json> montecarlo;            ///< montecarlo.json (summary)
+  std::optional<CsvTable> montecarlo_draws;  ///< montecarlo.csv (one row per draw)
+};
+
+struct ReportData {
+  std::string campaign;
+  std::string description;
+  std::vector<ConfigurationReport> configurations;
+  Json provenance = Json::object();  ///< inputs and their SHA-256, tool version
+
+  /// Ids of every figure the page will hold, in page order.
+  std::vector<std::string> figure_ids() const;
+};
+
+/// Where the report's inputs are. Missing optional files leave sections out (the page
+/// says so); a file that exists but cannot be read throws sitfly::Error.
+struct ReportInputs {
+  std::filesystem::path coefficients_csv;  ///< reduce's coefficients.csv (may be empty)
+  std::filesystem::path reduction_json;    ///< reduce's reduction.json (may be empty)
+  std::filesystem::path models_dir;        ///< identify's output: <configuration>.json
+  std::filesystem::path validation_dir;    ///< validate's outputs: <configuration>/...
+  /// Input paths in the provenance are written relative to this directory (so the
+  /// report's bytes do not depend on where the tree lives); empty: as given.
+  std::filesystem::path provenance_base;
+};
+
+/// Read everything the report shows. Configurations are those of the campaign block of
+/// reduction.json when given, else every model file found, sorted by id.
+ReportData load_report_data(const ReportInputs& inputs);
+
+/// The rendered page and its figures.
+struct RenderedReport {
+  std::string html;  ///< UTF-8, XHTML-style well formed (every element closed)
+  std::vector<std::pair<std::string, std::string>> figures;  ///< (id, SVG text), page order
+};
+
+/// Render the page; each figure is inlined in the page and also returned on its own.
+RenderedReport render_report(const ReportData& data);
+
+/// load_report_data + render + write `out_dir/report.html` and each figure as
+/// `out_dir/figures/<id>.svg` (atomically, as one OutputSet). Returns the page path.
+std::filesystem::path write_report(const ReportInputs& inputs,
+                                   const std::filesystem::path& out_dir);
+
+}  // namespace sitfly::report

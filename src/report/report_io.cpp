@@ -1,0 +1,189 @@
+// Reading the report's inputs (the files the other stages write) and writing the page.
+#include <algorithm>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "common/atomic_write.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/sha256.hpp"
+#include "common/version.hpp"
+#include "report/report.hpp"
+
+namespace sitfly::report {
+namespace fs = std::filesystem;
+namespace {
+
+Json read_json(const fs::path& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw Error(fmt::format("{}: not valid JSON ({})", path.string(), e.what()));
+  }
+}
+
+double field(const CsvTable& t, const CsvRow& row, std::size_t col) {
+  const auto v = parse_double(row.fields[col]);
+  if (!v) {
+    throw Error(fmt::format("{}:{}: column '{}' is not a number: '{}'", t.source, row.line,
+                            t.header[col], row.fields[col]));
+  }
+  return *v;
+}
+
+/// Column `name` or, failing that, `name` + suffix (trajectory.csv writes U or U_mps).
+std::size_t column(const CsvTable& t, const std::string& name, const std::string& suffix) {
+  if (const auto c = t.column(name)) {
+    return *c;
+  }
+  return t.require_column(name + suffix);
+}
+
+Trajectory read_trajectory(const fs::path& path) {
+  const CsvTable t = read_csv_file(path);
+  const std::size_t ct = t.require_column("t_s");
+  const std::size_t cn = t.require_column("north_m");
+  const std::size_t ce = t.require_column("east_m");
+  const std::size_t ch = t.require_column("altitude_m");
+  const std::size_t cu = column(t, "U", "_mps");
+  const std::size_t cw = column(t, "W", "_mps");
+  const std::size_t cth = t.require_column("theta_deg");
+  const std::size_t ca = t.require_column("alpha_deg");
+  const std::size_t cv = t.require_column("airspeed_mps");
+  Trajectory tr;
+  for (const auto& row : t.rows) {
+    tr.t_s.push_back(field(t, row, ct));
+    tr.north_m.push_back(field(t, row, cn));
+    tr.east_m.push_back(field(t, row, ce));
+    tr.altitude_m.push_back(field(t, row, ch));
+    tr.U_mps.push_back(field(t, row, cu));
+    tr.W_mps.push_back(field(t, row, cw));
+    tr.theta_deg.push_back(field(t, row, cth));
+    tr.alpha_deg.push_back(field(t, row, ca));
+    tr.airspeed_mps.push_back(field(t, row, cv));
+  }
+  return tr;
+}
+
+std::vector<ReducedPoint> read_points(const CsvTable& t, const std::string& configuration) {
+  const std::size_t cc = t.require_column("configuration");
+  const std::size_t ca = t.require_column("alpha_deg");
+  const std::size_t cols[6] = {t.require_column("Cx"),   t.require_column("Cz"),
+                               t.require_column("Cm"),   t.require_column("u_Cx"),
+                               t.require_column("u_Cz"), t.require_column("u_Cm")};
+  std::vector<ReducedPoint> out;
+  for (const auto& row : t.rows) {
+    if (row.fields[cc] != configuration) {
+      continue;
+    }
+    out.push_back({field(t, row, ca), field(t, row, cols[0]), field(t, row, cols[1]),
+                   field(t, row, cols[2]), field(t, row, cols[3]), field(t, row, cols[4]),
+                   field(t, row, cols[5])});
+  }
+  return out;
+}
+
+/// Record an input and its SHA-256 in the provenance, named relative to `base`.
+void note_input(Json& inputs, const fs::path& path, const fs::path& base) {
+  const fs::path name = base.empty() ? path.lexically_normal() : fs::relative(path, base);
+  inputs[name.generic_string()] = sha256_hex_of_file(path);
+}
+
+}  // namespace
+
+ReportData load_report_data(const ReportInputs& in) {
+  ReportData data;
+  Json inputs = Json::object();
+  std::vector<ConfigurationReport> configurations;
+  if (!in.reduction_json.empty()) {
+    const Json r = read_json(in.reduction_json);
+    note_input(inputs, in.reduction_json, in.provenance_base);
+    if (!r.contains("campaign") || !r.at("campaign").is_object()) {
+      throw Error(in.reduction_json.string() + ": missing key 'campaign'");
+    }
+    const Json& c = r.at("campaign");
+    data.campaign = c.value("name", std::string());
+    data.description = c.value("description", std::string());
+    for (const auto& cfg : c.value("configurations", Json::array())) {
+      ConfigurationReport cr;
+      cr.id = cfg.value("id", std::string());
+      cr.description = cfg.value("description", std::string());
+      cr.pose = cfg.value("pose", std::string());
+      configurations.push_back(std::move(cr));
+    }
+  }
+  if (configurations.empty() && !in.models_dir.empty() && fs::is_directory(in.models_dir)) {
+    std::vector<std::string> ids;
+    for (const auto& e : fs::directory_iterator(in.models_dir)) {
+      if (e.path().extension() == ".json" && fs::is_regular_file(e.path())) {
+        ids.push_back(e.path().stem().string());
+      }
+    }
+    std::sort(ids.begin(), ids.end());
+    for (auto& id : ids) {
+      ConfigurationReport cr;
+      cr.id = std::move(id);
+      configurations.push_back(std::move(cr));
+    }
+  }
+  std::optional<CsvTable> coefficients;
+  if (!in.coefficients_csv.empty()) {
+    coefficients = read_csv_file(in.coefficients_csv);
+    note_input(inputs, in.coefficients_csv, in.provenance_base);
+  }
+  for (auto& cfg : configurations) {
+    if (coefficients) {
+      cfg.points = read_points(*coefficients, cfg.id);
+    }
+    const fs::path model_path = in.models_dir / (cfg.id + ".json");
+    if (!in.models_dir.empty() && fs::exists(model_path)) {
+      cfg.model = aero::read_model_json(model_path);
+      note_input(inputs, model_path, in.provenance_base);
+      if (data.campaign.empty()) {
+        data.campaign = cfg.model->campaign;
+      }
+      if (cfg.pose.empty()) {
+        cfg.pose = cfg.model->pose;
+      }
+    }
+    if (in.validation_dir.empty()) {
+      continue;
+    }
+    const fs::path dir = in.validation_dir / cfg.id;
+    if (fs::exists(dir / "validation.json")) {
+      cfg.validation = read_json(dir / "validation.json");
+      note_input(inputs, dir / "validation.json", in.provenance_base);
+    }
+    if (fs::exists(dir / "trajectory.csv")) {
+      cfg.trajectory = read_trajectory(dir / "trajectory.csv");
+      note_input(inputs, dir / "trajectory.csv", in.provenance_base);
+    }
+    if (fs::exists(dir / "montecarlo.json")) {
+      cfg.montecarlo = read_json(dir / "montecarlo.json");
+      note_input(inputs, dir / "montecarlo.json", in.provenance_base);
+    }
+    if (fs::exists(dir / "montecarlo.csv")) {
+      cfg.montecarlo_draws = read_csv_file(dir / "montecarlo.csv");
+      note_input(inputs, dir / "montecarlo.csv", in.provenance_base);
+    }
+  }
+  data.configurations = std::move(configurations);
+  data.provenance = {
+      {"tool", std::string(kToolName)}, {"version", std::string(kToolVersion)}, {"inputs", inputs}};
+  return data;
+}
+
+fs::path write_report(const ReportInputs& inputs, const fs::path& out_dir) {
+  const RenderedReport r = render_report(load_report_data(inputs));
+  OutputSet out;
+  for (const auto& [id, svg] : r.figures) {
+    out.stage(out_dir / "figures" / (id + ".svg"), svg);
+  }
+  out.stage(out_dir / "report.html", r.html);
+  out.commit();
+  return out_dir / "report.html";
+}
+
+}  // namespace sitfly::report

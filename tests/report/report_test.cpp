@@ -1,0 +1,300 @@
+// Tests of the SVG plotting module and the HTML report.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "common/units.hpp"
+#include "report/report.hpp"
+#include "report/svg_plot.hpp"
+
+namespace sitfly::report {
+namespace {
+
+/// Every element opened is closed in order (XHTML-style well-formedness), no stray '<'.
+/// Returns an empty string when well formed, else what went wrong.
+std::string check_well_formed(const std::string& text) {
+  std::vector<std::string> stack;
+  std::size_t i = 0;
+  while ((i = text.find('<', i)) != std::string::npos) {
+    const std::size_t end = text.find('>', i);
+    if (end == std::string::npos) {
+      return "unterminated tag at " + std::to_string(i);
+    }
+    const std::string tag = text.substr(i + 1, end - i - 1);
+    i = end + 1;
+    if (tag.empty()) {
+      return "empty tag";
+    }
+    if (tag[0] == '!') {
+      continue;  // <!DOCTYPE ...>
+    }
+    if (tag[0] == '/') {
+      if (stack.empty() || stack.back() != tag.substr(1)) {
+        return "closing </" + tag.substr(1) + "> does not match <" +
+               (stack.empty() ? std::string("(none)") : stack.back()) + ">";
+      }
+      stack.pop_back();
+      continue;
+    }
+    if (tag.back() == '/') {
+      continue;  // self-closing
+    }
+    const std::size_t name_end = tag.find_first_of(" \n\t");
+    stack.push_back(tag.substr(0, name_end));
+  }
+  if (!stack.empty()) {
+    return "unclosed <" + stack.back() + ">";
+  }
+  return "";
+}
+
+std::vector<double> attribute_values(const std::string& text, const std::string& attribute) {
+  std::vector<double> out;
+  const std::regex re(attribute + "=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it) {
+    out.push_back(std::stod((*it)[1].str()));
+  }
+  return out;
+}
+
+TEST(NiceTicks, CoversTheRangeOnARoundStep) {
+  EXPECT_EQ(nice_ticks(0.0, 9.3), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  const auto t = nice_ticks(-0.013, 0.042);
+  ASSERT_EQ(t.size(), 8U);
+  EXPECT_NEAR(t.front(), -0.02, 1e-15);
+  EXPECT_NEAR(t.back(), 0.05, 1e-15);
+  // 70 / 6 = 11.7 -> the next step on the 1-2-2.5-5 sequence is 20.
+  EXPECT_EQ(nice_ticks(-30.0, 40.0), (std::vector<double>{-40, -20, 0, 20, 40}));
+  // A degenerate range is widened, not a division by zero.
+  EXPECT_GE(nice_ticks(5.0, 5.0).size(), 2U);
+}
+
+TEST(XmlEscape, EscapesMarkup) {
+  EXPECT_EQ(xml_escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+TEST(Histogram, CountsEveryValueOnce) {
+  const Histogram h = make_histogram({0, 1, 2, 3, 4}, 2);
+  EXPECT_EQ(h.edges, (std::vector<double>{0, 2, 4}));
+  EXPECT_EQ(h.counts, (std::vector<double>{2, 3}));  // 2 opens bin 1; the maximum is in the last
+}
+
+TEST(Plot, CarriesTheDataItDraws) {
+  Plot p({.title = "Cx <test>", .x_label = "alpha (deg)", .y_label = "Cx (-)", .id = "fig-t"});
+  p.band("band", {0, 10, 20}, {0.9, 1.0, 1.1}, {1.1, 1.2, 1.3}, color(0));
+  p.line("fit", {0, 10, 20}, {1.0, 1.1, 1.2}, color(0));
+  p.points("tunnel", {0.5, 10.25, 19.75}, {1.01, 1.125, 1.1875}, {0.01, 0.02, 0.03}, color(1));
+  const std::string svg = p.svg();
+  EXPECT_EQ(check_well_formed(svg), "");
+  EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"fig-t\""), std::string::npos);
+  EXPECT_NE(svg.find("Cx &lt;test&gt;"), std::string::npos);
+  EXPECT_NE(svg.find(">alpha (deg)<"), std::string::npos);
+  EXPECT_NE(svg.find(">Cx (-)<"), std::string::npos);
+  EXPECT_EQ(attribute_values(svg, "data-x"), (std::vector<double>{0.5, 10.25, 19.75}));
+  EXPECT_EQ(attribute_values(svg, "data-y"), (std::vector<double>{1.01, 1.125, 1.1875}));
+  // Same inputs, same bytes.
+  EXPECT_EQ(svg, p.svg());
+}
+
+TEST(Plot, PointsLandWhereTheAxesSay) {
+  // x in [0, 10], y in [0, 10]: the data area is 72..624 px wide, 34..350 px high.
+  Plot p({.title = "t",
+          .x_label = "x",
+          .y_label = "y",
+          .x_min = 0.0,
+          .x_max = 10.0,
+          .y_min = 0.0,
+          .y_max = 10.0,
+          .id = "f"});
+  p.points("", {5.0}, {10.0}, {}, color(0));
+  const std::string svg = p.svg();
+  EXPECT_NE(svg.find("<circle cx=\"348.00\" cy=\"34.00\""), std::string::npos) << svg;
+}
+
+TEST(Plot, HistogramBarsHoldTheirCounts) {
+  Plot p({.title = "h", .x_label = "v (m/s)", .y_label = "draws (-)", .id = "h"});
+  const Histogram h = make_histogram({60, 61, 61.5, 62, 70}, 5);
+  p.histogram("draws", h.edges, h.counts, color(2));
+  const std::string svg = p.svg();
+  EXPECT_EQ(check_well_formed(svg), "");
+  const auto counts = attribute_values(svg, "data-count");
+  ASSERT_EQ(counts.size(), 5U);
+  double total = 0;
+  for (const double c : counts) {
+    total += c;
+  }
+  EXPECT_EQ(total, 5.0);
+  EXPECT_EQ(counts.front(), 3.0);  // 60, 61, 61.5 in [60, 62)
+}
+
+aero::CoefficientModel polynomial(std::vector<double> p, double sigma) {
+  aero::CoefficientModel c;
+  c.structure = {aero::StructureKind::kPolynomial, static_cast<int>(p.size()) - 1};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    c.parameter_names.push_back("p" + std::to_string(i));
+  }
+  c.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+  c.covariance =
+      Eigen::MatrixXd::Identity(c.parameters.size(), c.parameters.size()) * sigma * sigma;
+  c.alpha_min_rad = deg_to_rad(-20.0);
+  c.alpha_max_rad = deg_to_rad(30.0);
+  return c;
+}
+
+ReportData sample_data() {
+  ReportData d;
+  d.campaign = "test-campaign";
+  d.description = "two configurations <synthetic>";
+  for (const std::string id : {"A", "B"}) {
+    ConfigurationReport c;
+    c.id = id;
+    c.description = "configuration " + id;
+    aero::Model m;
+    m.campaign = d.campaign;
+    m.configuration = id;
+    m.reference.area_m2 = 0.25;
+    m.reference.length_m = 0.5;
+    m.coefficients[aero::Coefficient::Cx] = polynomial({0.08, 0.0, 0.1}, 1e-3);
+    m.coefficients[aero::Coefficient::Cz] = polynomial({0.01, 0.2}, 1e-3);
+    m.coefficients[aero::Coefficient::Cm] = polynomial({0.002, -0.05}, 1e-4);
+    c.model = m;
+    c.points = {{-10.0, 0.083, -0.025, 0.0107, 0.001, 0.002, 0.0003},
+                {5.0, 0.081, 0.027, -0.002, 0.001, 0.002, 0.0003},
+                {20.0, 0.092, 0.08, -0.015, 0.001, 0.002, 0.0003}};
+    d.configurations.push_back(std::move(c));
+  }
+  auto& a = d.configurations[0];
+  a.validation = Json::parse(R"({"verdict": "fail",
+    "quasi_steady": {"trim_alpha_deg": 2.29, "C_R": 0.081, "table": [
+      {"altitude_m": 1000, "v_t_mps": 71.5}, {"altitude_m": 500, "v_t_mps": 69.8}]},
+    "checks": [{"name": "speed at 1000 m", "unit": "m/s", "identified": 71.5, "simulated": 71.6,
+                "deviation": 0.0014, "tolerance": 0.02, "tolerance_kind": "relative", "pass": true},
+               {"name": "drift", "unit": "m", "identified": 320, "simulated": 420,
+                "deviation": 0.31, "tolerance": 0.1, "tolerance_kind": "relative", "pass": false}],
+    "stability": {"statement": "stable", "modes": [{"re_per_s": -0.5, "im_rad_per_s": 2.0,
+                  "period_s": 3.14, "time_to_half_s": 1.39, "time_to_double_s": 0,
+                  "kind": "longitudinal damped oscillation"}]}})");
+  Trajectory t;
+  for (int i = 0; i <= 30; ++i) {
+    t.t_s.push_back(i);
+    t.north_m.push_back(10.0 * i);
+    t.east_m.push_back(0.0);
+    t.altitude_m.push_back(2000.0 - 60.0 * i);
+    t.U_mps.push_back(60.0);
+    t.W_mps.push_back(3.0);
+    t.theta_deg.push_back(-88.0);
+    t.alpha_deg.push_back(2.3);
+    t.airspeed_mps.push_back(std::min(60.0, 9.8 * i));
+  }
+  a.trajectory = t;
+  a.montecarlo = Json::parse(R"({"draws": 4, "seed": 7, "metrics": [
+    {"name": "fall time", "column": "fall_time_s", "unit": "s", "count": 4, "mean": 31.5,
+     "std": 1.2, "p2_5": 30.1, "p97_5": 32.9}]})");
+  a.montecarlo_draws = parse_csv("draw,fall_time_s\n0,30\n1,31\n2,32\n3,33\n", "montecarlo.csv");
+  return d;
+}
+
+TEST(Report, HtmlIsWellFormedAndHoldsEveryFigure) {
+  const ReportData data = sample_data();
+  const RenderedReport r = render_report(data);
+  EXPECT_EQ(check_well_formed(r.html), "");
+  const std::vector<std::string> expected = {
+      "fig-cx",         "fig-cz",           "fig-cm",
+      "fig-polar",      "fig-A-body-angle", "fig-A-trajectory",
+      "fig-A-velocity", "fig-A-speed",      "fig-A-mc-fall_time_s"};
+  EXPECT_EQ(data.figure_ids(), expected);
+  for (const auto& id : expected) {
+    EXPECT_NE(r.html.find("<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"" + id + "\""),
+              std::string::npos)
+        << id;
+  }
+  ASSERT_EQ(r.figures.size(), expected.size());
+  for (const auto& [id, svg] : r.figures) {
+    EXPECT_EQ(check_well_formed(svg), "") << id;
+    EXPECT_NE(r.html.find(svg), std::string::npos) << id << " is not inlined";
+  }
+  // Self-contained: no scripts, no external references.
+  EXPECT_EQ(r.html.find("<script"), std::string::npos);
+  const auto count = [&](const std::string& needle) {
+    std::size_t n = 0;
+    for (std::size_t i = r.html.find(needle); i != std::string::npos;
+         i = r.html.find(needle, i + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count("http"), count("xmlns=\"http://www.w3.org/"));  // namespaces only
+  EXPECT_NE(r.html.find("two configurations &lt;synthetic&gt;"), std::string::npos);
+}
+
+TEST(Report, FiguresContainTheDataTheyClaim) {
+  const RenderedReport r = render_report(sample_data());
+  const auto figure = [&](const std::string& id) {
+    for (const auto& [fid, svg] : r.figures) {
+      if (fid == id) {
+        return svg;
+      }
+    }
+    ADD_FAILURE() << "no figure " << id;
+    return std::string();
+  };
+  // Cm figure: the tunnel points of A then B at their alpha and Cm.
+  const std::string cm = figure("fig-cm");
+  EXPECT_EQ(attribute_values(cm, "data-x"), (std::vector<double>{-10, 5, 20, -10, 5, 20}));
+  EXPECT_EQ(attribute_values(cm, "data-y"),
+            (std::vector<double>{0.0107, -0.002, -0.015, 0.0107, -0.002, -0.015}));
+  EXPECT_NE(cm.find(">approach angle alpha (deg)<"), std::string::npos);
+  // Polar: Cx on x, Cz on y.
+  const std::string polar = figure("fig-polar");
+  EXPECT_EQ(attribute_values(polar, "data-x")[0], 0.083);
+  EXPECT_EQ(attribute_values(polar, "data-y")[0], -0.025);
+  // Speed figure: the quasi-steady v_t(h) points.
+  const std::string speed = figure("fig-A-speed");
+  EXPECT_EQ(attribute_values(speed, "data-x"), (std::vector<double>{1000, 500}));
+  EXPECT_EQ(attribute_values(speed, "data-y"), (std::vector<double>{71.5, 69.8}));
+  // Monte Carlo histogram: 4 draws in total, mean line at 31.5.
+  const std::string mc = figure("fig-A-mc-fall_time_s");
+  double total = 0;
+  for (const double c : attribute_values(mc, "data-count")) {
+    total += c;
+  }
+  EXPECT_EQ(total, 4.0);
+  EXPECT_NE(mc.find("data-name=\"mean\" data-x=\"31.5\""), std::string::npos);
+  // The verdict table marks the failed line.
+  EXPECT_NE(r.html.find("<tr class=\"fail\"><td>drift</td>"), std::string::npos);
+  EXPECT_NE(r.html.find("verdict: <span class=\"fail\">fail</span>"), std::string::npos);
+}
+
+TEST(Report, MissingModelDirectoryGivesAnEmptyButValidPage) {
+  ReportInputs in;
+  in.models_dir = "/nonexistent-sitfly-dir";
+  const ReportData d = load_report_data(in);
+  EXPECT_TRUE(d.configurations.empty());
+  EXPECT_EQ(check_well_formed(render_report(d).html), "");
+}
+
+TEST(Report, BadReductionJsonNamesTheFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "sitfly-report-test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "reduction.json";
+  { std::ofstream(file) << "{\"provenance\": {}}"; }
+  ReportInputs in;
+  in.reduction_json = file;
+  try {
+    (void)load_report_data(in);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("reduction.json: missing key 'campaign'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sitfly::report
