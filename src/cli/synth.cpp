@@ -1,13 +1,39 @@
-// `sitfly synth` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly synth SPEC -o CAMPAIGN_DIR [--seed N]`: the virtual tunnel (docs/synth.md).
+#include <cstdint>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "synth/synth.hpp"
 
 namespace sitfly::cli {
 
-int run_synth(const Args& /*args*/) {
-  std::cerr << "sitfly synth: not implemented yet\n";
-  return 3;
+int run_synth(const Args& args) {
+  po::options_description options("sitfly synth options");
+  std::string spec_path;
+  std::string out_dir;
+  std::uint64_t seed = 0;
+  options.add_options()("spec", po::value(&spec_path)->required(), "synth spec (TOML)")(
+      "output,o", po::value(&out_dir)->required(), "campaign directory to write")(
+      "seed", po::value(&seed), "random seed (default: the spec's `seed`, else 1)");
+  po::positional_options_description positional;
+  positional.add("spec", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly synth SPEC -o CAMPAIGN_DIR [--seed N]", options, positional,
+                     vm)) {
+    return 0;
+  }
+  const synth::Spec spec = synth::read_spec(spec_path);
+  synth::Options synth_options;
+  synth_options.seed = vm.count("seed") != 0U ? seed : spec.seed;
+  const synth::Result result = synth::synthesize(spec, synth_options);
+  synth::write_campaign(result, out_dir);
+  for (const auto& d : result.diagnostics) {
+    std::cerr << to_string(d) << "\n";
+  }
+  std::cout << "sitfly synth: wrote " << out_dir << ": " << result.message << "\n";
+  return result.ok ? 0 : 1;
 }
 
 }  // namespace sitfly::cli
