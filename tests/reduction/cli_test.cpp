@@ -1,0 +1,101 @@
+// `sitfly reduce` through the binary (SITFLY_EXE, set by ctest): exit status, stderr
+// summary, outputs present; fatal input gives one line naming the file and status 1.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <algorithm>
+#include <cstdlib>
+
+#include "../campaign/tiny_campaign.hpp"
+#include "common/csv_table.hpp"
+
+namespace sitfly::reduction {
+namespace {
+
+using sitfly::testing::replace_all;
+using sitfly::testing::TinyCampaign;
+
+struct CliRun {
+  int status = -1;
+  std::string err;
+};
+
+CliRun run_reduce(const TinyCampaign& t) {
+  const char* exe = std::getenv("SITFLY_EXE");
+  CliRun r;
+  const auto err = t.dir / "stderr.txt";
+  const std::string cmd = fmt::format("'{}' reduce '{}' -o '{}' 2> '{}'", exe, t.dir.string(),
+                                      (t.dir / "out").string(), err.string());
+  const int rc = std::system(cmd.c_str());
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.err = read_text_file(err);
+  return r;
+}
+
+class ReduceCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::getenv("SITFLY_EXE") == nullptr) {
+      GTEST_SKIP() << "SITFLY_EXE not set (run under ctest)";
+    }
+  }
+};
+
+TEST_F(ReduceCli, ReducesAndSummarisesRejections) {
+  TinyCampaign t("cli-ok");
+  t.runs["runs/A_1.csv"].points.push_back({3, "data", 0, 0, 2.0, {}, 4});
+  t.write();
+  const CliRun r = run_reduce(t);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("2 points reduced from 2 of 2 runs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rejections: 1 wind_off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("runs/A_1.csv:16 [A-1/3]: mean q 2 Pa"), std::string::npos) << r.err;
+  EXPECT_EQ(read_csv_file(t.dir / "out" / "coefficients.csv").rows.size(), 2U);
+  EXPECT_TRUE(std::filesystem::exists(t.dir / "out" / "reduction.json"));
+}
+
+void expect_fatal(const CliRun& r, const std::string& message) {
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "sitfly reduce: " + message + "\n");
+}
+
+TEST_F(ReduceCli, NoManifest) {
+  TinyCampaign t("cli-nomanifest");
+  t.write();
+  std::filesystem::remove(t.dir / "campaign.toml");
+  const CliRun r = run_reduce(t);
+  expect_fatal(r, (t.dir / "campaign.toml").string() +
+                      ": no manifest (campaign.toml) in the campaign directory");
+  EXPECT_FALSE(std::filesystem::exists(t.dir / "out" / "coefficients.csv"));
+}
+
+TEST_F(ReduceCli, MalformedToml) {
+  TinyCampaign t("cli-toml");
+  replace_all(t.manifest, "name = \"tiny\"", "name = tiny");
+  t.write();
+  const CliRun r = run_reduce(t);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("sitfly reduce: campaign.toml:2:", 0), 0U) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
+TEST_F(ReduceCli, UnknownTareReference) {
+  TinyCampaign t("cli-tare");
+  replace_all(t.manifest, "tare = \"A-tare\"", "tare = \"nope\"");
+  t.write();
+  expect_fatal(run_reduce(t),
+               "campaign.toml: run[1].tare: run 'A-1' references unknown tare run 'nope'");
+}
+
+TEST_F(ReduceCli, MissingColumn) {
+  TinyCampaign t("cli-column");
+  t.runs["runs/A_1.csv"].header =
+      "time_s,point,phase,alpha_deg,beta_deg,q_Pa,p_Pa,T_K,N1,N2,AF,S1,RM";
+  t.write();
+  expect_fatal(run_reduce(t),
+               "runs/A_1.csv:3: header lacks column(s) 'S2' (needed: the standard "
+               "columns and every balance channel)");
+}
+
+}  // namespace
+}  // namespace sitfly::reduction
