@@ -1,0 +1,1 @@
+sitfly_add_bench(synth SOURCES synth_bench.cpp DEPS sitfly_synth)
