@@ -1,5 +1,6 @@
 #include "identification/fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -35,6 +36,21 @@ struct PointResidual {
 
 /// Weighted Jacobian of f at p (N x n), rows divided by u_i.
 Eigen::MatrixXd weighted_jacobian(const Structure& s, Coefficient c, const Eigen::VectorXd& p,
+                                  const FitData& d);
+
+/// The columns of `m` not listed in `held`.
+Eigen::MatrixXd drop_columns(const Eigen::MatrixXd& m, const std::vector<int>& held) {
+  Eigen::MatrixXd out(m.rows(), m.cols() - static_cast<Eigen::Index>(held.size()));
+  Eigen::Index k = 0;
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    if (std::find(held.begin(), held.end(), static_cast<int>(j)) == held.end()) {
+      out.col(k++) = m.col(j);
+    }
+  }
+  return out;
+}
+
+Eigen::MatrixXd weighted_jacobian(const Structure& s, Coefficient c, const Eigen::VectorXd& p,
                                   const FitData& d) {
   const Eigen::Index n = p.size();
   Eigen::MatrixXd jac(d.y.size(), n);
@@ -67,11 +83,54 @@ Eigen::VectorXd initial_guess(const Structure& s, Coefficient c, int n, const Fi
     }
     return p;
   }
-  const Eigen::MatrixXd a = weighted_jacobian(s, c, Eigen::VectorXd::Zero(n), d);
-  return a.colPivHouseholderQr().solve(d.y.cwiseProduct(w));
+  const std::vector<int> held = held_parameters(s, c, d.alpha_rad);
+  const Eigen::MatrixXd a =
+      drop_columns(weighted_jacobian(s, c, Eigen::VectorXd::Zero(n), d), held);
+  const Eigen::VectorXd q = a.colPivHouseholderQr().solve(d.y.cwiseProduct(w));
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
+  Eigen::Index k = 0;
+  for (int j = 0; j < n; ++j) {
+    if (std::find(held.begin(), held.end(), j) == held.end()) {
+      p[j] = q[k++];
+    }
+  }
+  return p;
+}
+
+/// 1e-10 sqrt(N) max|J_w| max(1, rms r_w) at the start p.
+double gradient_tolerance(const Structure& s, Coefficient c, const Eigen::VectorXd& p,
+                          const FitData& d) {
+  const Eigen::MatrixXd jac = weighted_jacobian(s, c, p, d);
+  Eigen::VectorXd f(d.y.size());
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    const double cz = d.cz.size() == d.y.size() ? d.cz[i] : 0.0;
+    f[i] = aero::evaluate_structure<double>(s, c, p.data(), d.alpha_rad[i], cz);
+  }
+  const double n = static_cast<double>(d.y.size());
+  const double rms = std::sqrt((d.y - f).cwiseQuotient(d.u).squaredNorm() / n);
+  const double tol = 1e-10 * std::sqrt(n) * jac.cwiseAbs().maxCoeff() * std::max(1.0, rms);
+  return std::isfinite(tol) && tol > 0.0 ? tol : 1e-10;
 }
 
 }  // namespace
+
+std::vector<int> held_parameters(const Structure& structure, Coefficient c,
+                                 const Eigen::VectorXd& alpha_rad) {
+  if (structure.kind != StructureKind::kCrossFlow ||
+      (c != Coefficient::Cx && c != Coefficient::Cz) || alpha_rad.size() == 0) {
+    return {};
+  }
+  if (alpha_rad.cwiseAbs().maxCoeff() < 0.5 * 3.14159265358979323846) {
+    return {2};  // CN1
+  }
+  return {};
+}
+
+int effective_parameter_count(const Structure& structure, Coefficient c,
+                              const Eigen::VectorXd& alpha_rad) {
+  return structure.parameter_count(c) -
+         static_cast<int>(held_parameters(structure, c, alpha_rad).size());
+}
 
 std::string_view loss_name(Loss loss) {
   switch (loss) {
@@ -125,17 +184,20 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
     r.message = fmt::format("structure {} does not apply to {}", structure.label(), aero::name(c));
     return r;
   }
-  if (r.n <= n) {
-    r.message = fmt::format("too few points: {} points for {} parameters", r.n, n);
+  r.held = held_parameters(structure, c, data.alpha_rad);
+  const int n_eff = n - static_cast<int>(r.held.size());
+  if (r.n <= n_eff) {
+    r.message = fmt::format("too few points: {} points for {} parameters", r.n, n_eff);
     return r;
   }
   if (structure.kind == StructureKind::kPolar && data.cz.size() != data.y.size()) {
     r.message = "the polar form needs the fitted Cz at every point";
     return r;
   }
-  r.dof = r.n - n;
+  r.dof = r.n - n_eff;
   const auto check_rank = [&](const Eigen::VectorXd& p) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(weighted_jacobian(structure, c, p, data));
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+        drop_columns(weighted_jacobian(structure, c, p, data), r.held));
     const auto& sv = svd.singularValues();
     const double smax = sv[0];
     const double smin = sv[sv.size() - 1];
@@ -157,6 +219,9 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
   if (!p.allFinite()) {
     p.setZero();
   }
+  for (const int j : r.held) {
+    p[j] = 0.0;
+  }
 
   ceres::Problem::Options problem_options;
   problem_options.enable_fast_removal = false;
@@ -176,13 +241,20 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
     }
     problem.AddResidualBlock(cost, loss, p.data());
   }
+  if (!r.held.empty()) {
+    problem.SetManifold(p.data(), new ceres::SubsetManifold(n, r.held));
+  }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.minimizer_type = ceres::TRUST_REGION;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.max_num_iterations = options.max_iterations;
+  // Tolerances. Ceres's gradient test is absolute (max |J^T r|); roundoff in J^T r at
+  // the optimum grows with the size of J and of r, so the tolerance is set 1e-10 above
+  // that scale: a start already at the least-squares solution then converges at
+  // iteration 0 instead of failing on steps whose model decrease is pure roundoff.
   so.function_tolerance = 1e-12;
-  so.gradient_tolerance = 1e-14;
+  so.gradient_tolerance = gradient_tolerance(structure, c, p, data);
   so.parameter_tolerance = 1e-12;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;

@@ -63,10 +63,26 @@ struct FitResult {
   Eigen::VectorXd weighted_residuals;  ///< (y - f) / u
   double chi2 = 0.0;                   ///< sum of weighted residuals squared (no loss)
   int n = 0;
-  int dof = 0;
+  int dof = 0;            ///< n - effective parameters
+  std::vector<int> held;  ///< parameters held at 0 (held_parameters())
   double reduced_chi2 = 0.0;
   double condition_number = 0.0;  ///< sigma_max / sigma_min of the weighted Jacobian
 };
+
+/// Parameters a single-coefficient fit cannot separate, held at 0 (indices into p).
+/// The cross-flow form of Cx or Cz over |alpha| < 90 deg (cos a > 0) is one such case:
+///   Cx: cos a = cos^3 a + sin^2 a cos a, so (CA0, CA1, CN1) -> (CA0 + t, CA1 - t,
+///       CN1 - t/2) leaves Cx unchanged;
+///   Cz: CN1 2 sin a cos^2 a - CA1 sin a cos^2 a, so (CA1, CN1) -> (CA1 + 2t, CN1 + t)
+///       leaves Cz unchanged.
+/// Holding CN1 = 0 keeps every curve of the family and makes the other three
+/// identifiable (a SubsetManifold in Ceres); the held parameter has zero variance and
+/// the fit log says so. Empty for every other case.
+std::vector<int> held_parameters(const aero::Structure& structure, aero::Coefficient c,
+                                 const Eigen::VectorXd& alpha_rad);
+/// parameter_count(c) minus the held parameters.
+int effective_parameter_count(const aero::Structure& structure, aero::Coefficient c,
+                              const Eigen::VectorXd& alpha_rad);
 
 /// Fit `structure` for coefficient `c`. `initial` (may be null) is a starting point; by
 /// default a linear least-squares solution (exact for every basis but the polar, whose

@@ -77,7 +77,10 @@ Json selection_log(const SelectionResult& sel) {
     if (cand.status == Candidate::Status::kAccepted) {
       e["chi2"] = num(cand.fit.chi2);
       e["reduced_chi2"] = num(cand.fit.reduced_chi2);
-      e["cv"] = cand.scores.cv_ok ? num(cand.scores.cv) : Json(nullptr);
+      if (cand.scores.cv_ok) {  // else the reason says which fold failed
+        e["cv"] = num(cand.scores.cv);
+        e["cv_se"] = num(cand.scores.cv_se);
+      }
       e["aicc"] = num(cand.scores.aicc);
       e["bic"] = num(cand.scores.bic);
       e["pse"] = num(cand.scores.pse);
@@ -91,8 +94,8 @@ Json selection_log(const SelectionResult& sel) {
   return log;
 }
 
-Json fit_json(const Candidate& chosen, const SelectionResult& sel, const SelectionOptions& opt,
-              bool fixed) {
+Json fit_json(Coefficient c, const Candidate& chosen, const SelectionResult& sel,
+              const SelectionOptions& opt, bool fixed) {
   const FitResult& f = chosen.fit;
   const Eigen::VectorXd se = f.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   // Intervals: Student t with N - p dof when the scale was estimated, else normal.
@@ -133,6 +136,17 @@ Json fit_json(const Candidate& chosen, const SelectionResult& sel, const Selecti
                                 "covariance from the stated u",
                                 f.reduced_chi2);
   j["condition_number"] = num(f.condition_number);
+  Json held = Json::array();
+  const auto names = aero::structure_parameter_names(chosen.structure, c);
+  for (const int k : f.held) {
+    held.push_back(names[static_cast<std::size_t>(k)]);
+  }
+  j["held_at_zero"] = held;
+  if (!f.held.empty()) {
+    j["held_note"] =
+        "not separable from the other parameters in a single-coefficient fit over "
+        "|alpha| < 90 deg; held at 0 without loss of generality (zero variance)";
+  }
   j["standard_errors"] = vector_json(se);
   j["ci95_t"] = num(t);
   j["ci95_low"] = vector_json(f.parameters - t * se);
@@ -295,7 +309,7 @@ ConfigurationResult identify_configuration(const std::string& configuration,
     cm.covariance = chosen.fit.covariance;
     cm.alpha_min_rad = lo;
     cm.alpha_max_rad = hi;
-    cm.fit = fit_json(chosen, sel, options.selection, fixed != options.fixed.end());
+    cm.fit = fit_json(c, chosen, sel, options.selection, fixed != options.fixed.end());
     if (chosen.residuals.inadequate) {
       result.diagnostics.push_back(
           {"", 0, configuration, "structure_inadequate",

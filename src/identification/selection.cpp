@@ -235,7 +235,7 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
   for (const auto& s : list) {
     Candidate cand;
     cand.structure = s;
-    cand.parameter_count = s.parameter_count(c);
+    cand.parameter_count = effective_parameter_count(s, c, data.alpha_rad);
     const int p = cand.parameter_count;
     if (p == 0) {
       cand.reason = fmt::format("{} is not defined for {}", s.label(), aero::name(c));
@@ -267,6 +267,7 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
     cand.scores.pse = wssr / n + sigma2_max * p / n;
     // Cross-validation: refit without each fold, warm-started at the full fit.
     double press = 0.0;
+    double press2 = 0.0;  // sum of squared per-point errors squared (for cv_se)
     cand.scores.cv_ok = true;
     for (int f = 0; f < n_folds && cand.scores.cv_ok; ++f) {
       const auto& tr = train_data[static_cast<std::size_t>(f)];
@@ -282,8 +283,14 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
       }
       const Eigen::VectorXd e = (te.y - predict(s, c, ff.parameters, te)).cwiseQuotient(te.u);
       press += e.squaredNorm();
+      press2 += e.array().square().square().sum();
     }
     cand.scores.cv = cand.scores.cv_ok ? press / n : 0.0;
+    if (cand.scores.cv_ok && n > 1) {
+      const double var =
+          std::max(0.0, (press2 / n - cand.scores.cv * cand.scores.cv)) * n / (n - 1);
+      cand.scores.cv_se = std::sqrt(var / n);
+    }
     if (cand.reason.empty()) {
       cand.reason =
           cand.fit.covariance_scaled
@@ -293,39 +300,65 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
     res.candidates.push_back(std::move(cand));
   }
 
-  // Choose: lowest score, ties to fewer parameters.
-  double best = kInf;
-  for (const auto& cand : res.candidates) {
-    if (cand.status == Candidate::Status::kAccepted) {
-      best = std::min(best, score(cand.scores, options.criterion));
-    }
-  }
-  if (!std::isfinite(best)) {
+  res.chosen = choose(res, options.criterion, options.parsimony);
+  if (res.chosen < 0) {
     res.message = "no candidate structure could be fitted";
     for (const auto& cand : res.candidates) {
       res.message += fmt::format("; {}: {}", cand.structure.label(), cand.reason);
     }
     return res;
   }
-  const double tol = 1e-9 * std::abs(best) + 1e-300;
-  for (std::size_t i = 0; i < res.candidates.size(); ++i) {
-    const auto& cand = res.candidates[i];
-    if (cand.status != Candidate::Status::kAccepted) {
-      continue;
-    }
-    const double sc = score(cand.scores, options.criterion);
-    if (sc <= best + tol &&
-        (res.chosen < 0 ||
-         cand.parameter_count <
-             res.candidates[static_cast<std::size_t>(res.chosen)].parameter_count)) {
-      res.chosen = static_cast<int>(i);
-    }
-  }
   res.ok = true;
   res.message = fmt::format("{} chosen by {}",
                             res.candidates[static_cast<std::size_t>(res.chosen)].structure.label(),
                             criterion_name(options.criterion));
   return res;
+}
+
+double parsimony_margin(const Scores& best, Criterion c) {
+  switch (c) {
+    case Criterion::kCrossValidation:
+      return best.cv_se;
+    case Criterion::kAICc:
+    case Criterion::kBIC:
+      return 2.0;
+    case Criterion::kPSE:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+int choose(const SelectionResult& result, Criterion criterion, double parsimony) {
+  double best = kInf;
+  const Candidate* best_cand = nullptr;
+  for (const auto& cand : result.candidates) {
+    if (cand.status == Candidate::Status::kAccepted && score(cand.scores, criterion) < best) {
+      best = score(cand.scores, criterion);
+      best_cand = &cand;
+    }
+  }
+  if (best_cand == nullptr || !std::isfinite(best)) {
+    return -1;
+  }
+  const double tol =
+      parsimony * parsimony_margin(best_cand->scores, criterion) + 1e-9 * std::abs(best) + 1e-300;
+  int chosen = -1;
+  for (std::size_t i = 0; i < result.candidates.size(); ++i) {
+    const auto& cand = result.candidates[i];
+    if (cand.status != Candidate::Status::kAccepted) {
+      continue;
+    }
+    const double sc = score(cand.scores, criterion);
+    if (sc > best + tol) {
+      continue;
+    }
+    const auto& prev = result.candidates[static_cast<std::size_t>(std::max(chosen, 0))];
+    if (chosen < 0 || cand.parameter_count < prev.parameter_count ||
+        (cand.parameter_count == prev.parameter_count && sc < score(prev.scores, criterion))) {
+      chosen = static_cast<int>(i);
+    }
+  }
+  return chosen;
 }
 
 }  // namespace sitfly::identification

@@ -19,7 +19,9 @@
 //         (Morelli's predicted square error, Klein & Morelli eq. 5.98; with the variance
 //         of the data as its bound it over-penalises, so underfits short sweeps)
 // WSSR is floored at 1e-20 of the weighted sum of squares of y so noise-free data do
-// not give ln 0; ties (within 1e-9 relative) go to the candidate with fewer parameters.
+// not give ln 0. Parsimony: among the candidates scoring within parsimony_margin() of
+// the best, the one with the fewest parameters is chosen (with 10-15 candidates, the
+// plain minimum picks a spurious higher-order model on pure noise far too often).
 //
 // The default criterion is BIC: on synthetic sweeps of known structure it picks the
 // true structure most often (tests/identification/selection_test.cpp,
@@ -55,12 +57,19 @@ ResidualTests residual_tests(const Eigen::VectorXd& alpha_rad,
 
 struct Scores {
   double cv = 0.0;
+  double cv_se = 0.0;  ///< standard error of cv (spread of the per-point errors / sqrt N)
   bool cv_ok = false;  ///< every fold refit converged
   double aicc = 0.0;
   double bic = 0.0;
   double pse = 0.0;
 };
 double score(const Scores& s, Criterion c);
+/// How much worse than the best a simpler candidate may score and still be preferred
+/// (parsimony): 2 for aicc and bic (Burnham & Anderson 2002 sec. 2.6: Delta < 2 is no
+/// real evidence against the simpler model; Kass & Raftery 1995 for BIC), one standard
+/// error of the best candidate's cv (the one-standard-error rule, Hastie, Tibshirani &
+/// Friedman, Elements of Statistical Learning, sec. 7.10), 0 for pse.
+double parsimony_margin(const Scores& best, Criterion c);
 
 struct SelectionOptions {
   /// Families tried (default all four).
@@ -70,6 +79,8 @@ struct SelectionOptions {
   int max_fourier_order = 4;     ///< highest harmonic tried
   int max_polynomial_order = 5;  ///< highest degree tried
   Criterion criterion = Criterion::kBIC;
+  /// Multiplier of parsimony_margin() (0: plain minimum of the criterion).
+  double parsimony = 1.0;
   int cv_folds = 5;           ///< k of the k-fold scheme
   int min_runs_for_loro = 3;  ///< leave-one-run-out needs at least this many runs
   FitOptions fit;
@@ -106,5 +117,10 @@ SelectionResult select_structure(aero::Coefficient c, const FitData& data,
                                  const std::vector<int>& run_of_point,
                                  const SelectionOptions& options,
                                  const std::vector<aero::Structure>& structures = {});
+
+/// Index of the candidate `criterion` picks among the accepted ones of `result`
+/// (fewest parameters within parsimony_margin() of the lowest score), or -1 when none
+/// is accepted.
+int choose(const SelectionResult& result, Criterion criterion, double parsimony = 1.0);
 
 }  // namespace sitfly::identification

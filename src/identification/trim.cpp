@@ -59,9 +59,12 @@ aero::Trim find_trim(const aero::Model& model, double scan_step_deg) {
     unstable_text += fmt::format("{}{:.2f}", unstable_text.empty() ? "" : ", ", rad_to_deg(a));
   }
   if (stable.empty()) {
-    trim.statement =
-        fmt::format("no stable trim in {}: Cm {} throughout", range,
-                    unstable.empty() ? (f(lo) > 0.0 ? "> 0" : "< 0") : "crosses zero only upward");
+    trim.statement = unstable.empty() ? fmt::format("no stable trim in {}: Cm {} throughout", range,
+                                                    f(lo) > 0.0 ? "> 0" : "< 0")
+                                      : fmt::format(
+                                            "no stable trim in {}: Cm crosses zero "
+                                            "only upward",
+                                            range);
     if (!unstable.empty()) {
       trim.statement += fmt::format(" (unstable equilibrium at {} deg)", unstable_text);
     }

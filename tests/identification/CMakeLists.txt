@@ -1,3 +1,2 @@
-sitfly_add_test(identification
-  SOURCES fit_test.cpp
-  DEPS sitfly_identification)
+sitfly_add_test(identification SOURCES fit_test.cpp selection_test.cpp identify_test.cpp DEPS
+                    sitfly_identification)

@@ -1,0 +1,202 @@
+// Structure selection on synthetic sweeps of known structure
+// (src/identification/selection.hpp).
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "identification/selection.hpp"
+#include "synthetic.hpp"
+
+namespace sitfly::identification {
+namespace {
+
+using aero::Coefficient;
+using aero::Structure;
+using aero::StructureKind;
+
+struct KnownTruth {
+  Structure structure;
+  std::vector<double> p;
+};
+
+/// Sweep data: `runs` runs of `per_run` points over [-45, 45] deg.
+FitData sweep(const KnownTruth& t, int runs, int per_run, double u, testing::Normal& noise,
+              std::vector<int>* run_of) {
+  const auto a = testing::sweep_rad(-45.0, 45.0, per_run);
+  FitData d;
+  const int n = runs * per_run;
+  d.alpha_rad.resize(n);
+  d.y.resize(n);
+  d.u = Eigen::VectorXd::Constant(n, u);
+  run_of->clear();
+  for (int r = 0; r < runs; ++r) {
+    for (int i = 0; i < per_run; ++i) {
+      const int k = r * per_run + i;
+      d.alpha_rad[k] = a[static_cast<std::size_t>(i)];
+      d.y[k] = aero::evaluate_structure<double>(t.structure, Coefficient::Cm, t.p.data(),
+                                                d.alpha_rad[k], 0.0) +
+               (u > 0 ? u * noise() : 0.0);
+      run_of->push_back(r);
+    }
+  }
+  if (u == 0.0) {
+    d.u.setConstant(1e-3);  // stated u of noise-free data
+  }
+  return d;
+}
+
+SelectionOptions family_only(StructureKind kind) {
+  SelectionOptions o;
+  o.families = {kind};
+  return o;
+}
+
+const std::vector<KnownTruth>& truths() {
+  static const std::vector<KnownTruth> kTruths = {
+      {{StructureKind::kFourier, 1}, {0.1, 0.3, -0.4}},
+      {{StructureKind::kFourier, 2}, {0.1, 0.3, -0.4, 0.12, 0.08}},
+      {{StructureKind::kFourier, 3}, {0.1, 0.3, -0.4, 0.12, 0.08, -0.06, 0.05}},
+      {{StructureKind::kPolynomial, 1}, {0.05, 0.8}},
+      {{StructureKind::kPolynomial, 2}, {0.05, 0.8, -0.5}},
+      {{StructureKind::kPolynomial, 3}, {0.05, 0.8, -0.5, 0.6}},
+      {{StructureKind::kPolynomial, 4}, {0.05, 0.8, -0.5, 0.6, -0.9}},
+  };
+  return kTruths;
+}
+
+TEST(Selection, PicksTrueOrderOnCleanData) {
+  testing::Normal noise(1);
+  std::vector<int> run_of;
+  for (const auto& t : truths()) {
+    for (const double u : {0.0, 1e-4}) {
+      const FitData d = sweep(t, 1, 25, u, noise, &run_of);
+      const auto sel = select_structure(Coefficient::Cm, d, run_of, family_only(t.structure.kind));
+      ASSERT_TRUE(sel.ok) << sel.message;
+      EXPECT_EQ(sel.candidates[static_cast<std::size_t>(sel.chosen)].structure.label(),
+                t.structure.label())
+          << "u = " << u;
+    }
+  }
+}
+
+TEST(Selection, DoesNotOverfitPureNoise) {
+  // Truth: a constant; 60 noise draws of 15 to 60 points; all families offered.
+  testing::Normal noise(2);
+  std::vector<int> run_of;
+  const KnownTruth flat{{StructureKind::kFourier, 0}, {0.02}};
+  int constant = 0;
+  int draws = 0;
+  for (int draw = 0; draw < 20; ++draw) {
+    for (const auto& [runs, per_run] : {std::pair{1, 15}, std::pair{2, 15}, std::pair{3, 20}}) {
+      const FitData d = sweep(flat, runs, per_run, 0.01, noise, &run_of);
+      SelectionOptions o;
+      const auto sel = select_structure(Coefficient::Cm, d, run_of, o);
+      ASSERT_TRUE(sel.ok);
+      ++draws;
+      const auto& chosen = sel.candidates[static_cast<std::size_t>(sel.chosen)];
+      if (chosen.parameter_count == 1) {
+        ++constant;
+      } else {
+        std::cout << "pure noise, N = " << runs * per_run << ": " << chosen.structure.label()
+                  << "\n";
+      }
+      for (const auto& c : sel.candidates) {
+        if (c.status == Candidate::Status::kRefused) {
+          std::cout << "refused " << c.structure.label() << ": " << c.reason << "\n";
+        }
+      }
+    }
+  }
+  std::cout << fmt::format("pure noise: constant chosen in {} of {} draws\n", constant, draws);
+  EXPECT_GE(constant, static_cast<int>(0.85 * draws));
+}
+
+TEST(Selection, CriteriaComparison) {
+  // The default criterion must be the one that picks the true order most often on
+  // sweeps of 15, 30 and 60 points with known noise (plus the pure-noise case).
+  const std::vector<Criterion> all = {Criterion::kCrossValidation, Criterion::kAICc,
+                                      Criterion::kBIC, Criterion::kPSE};
+  std::map<Criterion, int> hits;
+  int cases = 0;
+  testing::Normal noise(3);
+  std::vector<int> run_of;
+  std::vector<KnownTruth> list = truths();
+  list.push_back({{StructureKind::kFourier, 0}, {0.02}});
+  list.push_back({{StructureKind::kPolynomial, 0}, {0.02}});
+  for (const auto& t : list) {
+    for (const auto& [runs, per_run] : {std::pair{1, 15}, std::pair{2, 15}, std::pair{3, 20}}) {
+      for (int draw = 0; draw < 16; ++draw) {
+        const FitData d = sweep(t, runs, per_run, 0.01, noise, &run_of);
+        SelectionOptions o = family_only(t.structure.kind);
+        const auto sel = select_structure(Coefficient::Cm, d, run_of, o);
+        ASSERT_TRUE(sel.ok);
+        ++cases;
+        for (const auto c : all) {
+          const int k = choose(sel, c);
+          if (k >= 0 && sel.candidates[static_cast<std::size_t>(k)].structure.label() ==
+                            t.structure.label()) {
+            ++hits[c];
+          }
+        }
+      }
+    }
+  }
+  const Criterion def = SelectionOptions{}.criterion;
+  std::cout << "true order picked, out of " << cases << " synthetic sweeps:\n";
+  for (const auto c : all) {
+    std::cout << fmt::format("  {:<5} {:4d}{}\n", criterion_name(c), hits[c],
+                             c == def ? "   (default)" : "");
+  }
+  for (const auto c : all) {
+    EXPECT_GE(hits[def], hits[c]) << criterion_name(c) << " beats the default";
+  }
+}
+
+TEST(Selection, LeaveOneRunOutWithThreeRuns) {
+  testing::Normal noise(4);
+  std::vector<int> run_of;
+  const FitData d = sweep(truths()[0], 3, 10, 0.01, noise, &run_of);
+  const auto sel = select_structure(Coefficient::Cm, d, run_of, SelectionOptions{});
+  EXPECT_EQ(sel.cv_scheme, "leave-one-run-out (3 runs)");
+  const FitData d2 = sweep(truths()[0], 1, 20, 0.01, noise, &run_of);
+  const auto sel2 = select_structure(Coefficient::Cm, d2, run_of, SelectionOptions{});
+  EXPECT_EQ(sel2.cv_scheme, "5-fold over alpha ranks (1 runs)");
+}
+
+TEST(Selection, OrdersLimitedByData) {
+  testing::Normal noise(5);
+  std::vector<int> run_of;
+  const FitData d = sweep(truths()[0], 1, 8, 0.01, noise, &run_of);
+  const auto sel = select_structure(Coefficient::Cm, d, run_of, SelectionOptions{});
+  ASSERT_TRUE(sel.ok);
+  for (const auto& c : sel.candidates) {
+    if (c.parameter_count + 3 > 8) {
+      EXPECT_EQ(c.status, Candidate::Status::kNotTried) << c.structure.label();
+      EXPECT_NE(c.reason.find("not tried"), std::string::npos);
+    }
+  }
+}
+
+TEST(ResidualTests, RunsAndDurbinWatsonByHand) {
+  Eigen::VectorXd a(8);
+  a << 0, 1, 2, 3, 4, 5, 6, 7;
+  Eigen::VectorXd e(8);
+  e << 1, 1, 1, 1, -1, -1, -1, -1;  // two runs: systematic
+  const auto t = residual_tests(a, e);
+  EXPECT_EQ(t.runs, 2);
+  EXPECT_DOUBLE_EQ(t.runs_expected, 5.0);
+  // var = 2*16*(32-8)/(64*7) = 768/448
+  EXPECT_NEAR(t.runs_z, (2.0 - 5.0) / std::sqrt(768.0 / 448.0), 1e-12);
+  EXPECT_TRUE(t.inadequate);
+  EXPECT_DOUBLE_EQ(t.durbin_watson, 4.0 / 8.0);
+  e << 1, -1, 1, -1, 1, -1, 1, -1;  // alternating: no pattern of misfit
+  const auto u = residual_tests(a, e);
+  EXPECT_EQ(u.runs, 8);
+  EXPECT_FALSE(u.inadequate);
+  EXPECT_DOUBLE_EQ(u.durbin_watson, 28.0 / 8.0);
+}
+
+}  // namespace
+}  // namespace sitfly::identification
