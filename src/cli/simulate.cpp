@@ -1,13 +1,278 @@
-// `sitfly simulate` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly simulate`: fly an identified jumper in the 6-DOF simulator. Parses options,
+// builds the Scenario from the stage libraries (aero model, body, atmosphere, wind) and
+// writes DIR/trajectory.csv and DIR/summary.json. No physics here.
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
+
+#include "aero/model.hpp"
+#include "atmosphere/wind.hpp"
+#include "body/body.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/sha256.hpp"
+#include "common/units.hpp"
+#include "common/version.hpp"
+#include "simulation/identified_aero.hpp"
+#include "simulation/output.hpp"
+#include "simulation/simulate.hpp"
 
 namespace sitfly::cli {
+namespace {
 
-int run_simulate(const Args& /*args*/) {
-  std::cerr << "sitfly simulate: not implemented yet\n";
-  return 3;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool looks_like_file(const std::string& arg) {
+  return arg.find('/') != std::string::npos || std::filesystem::path(arg).extension() == ".toml";
+}
+
+// "t:CONF,t:CONF,..." -> knots with configuration indices.
+simulation::ConfigurationSchedule parse_schedule(const std::string& text,
+                                                 const std::vector<std::string>& names) {
+  simulation::ConfigurationSchedule s;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t colon = item.find(':');
+    const auto t = colon == std::string::npos ? std::nullopt : parse_double(item.substr(0, colon));
+    if (!t) {
+      throw Error(fmt::format("--schedule: '{}' is not TIME:CONFIGURATION", item));
+    }
+    const std::string conf = item.substr(colon + 1);
+    int idx = -1;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == conf) {
+        idx = static_cast<int>(i);
+      }
+    }
+    if (idx < 0) {
+      throw Error(
+          fmt::format("--schedule: configuration '{}' is not among the --model files", conf));
+    }
+    s.knots.emplace_back(*t, idx);
+    if (comma == std::string::npos) {
+      break;
+    }
+    start = comma + 1;
+  }
+  return s;
+}
+
+}  // namespace
+
+int run_simulate(const Args& args) {
+  po::options_description options("sitfly simulate options");
+  std::vector<std::string> model_files;
+  std::string schedule_arg, pose_arg, pose_schedule_arg, pose_dir_arg, wind_arg, output_arg;
+  std::string table_name = "paper", mode_arg = "6dof", integrator_arg = "rk4";
+  std::string gravity_arg = "inverse-square";
+  double mass_kg = 70.0, height_m = kNaN, rig_kg = 8.0;
+  double altitude_m = 2000.0, open_m = 0.0, ground_m = 0.0;
+  double speed_mps = 0.0, pitch_deg = kNaN, heading_deg = 0.0, roll_deg = 0.0;
+  simulation::Options sim;
+  simulation::IdentifiedAero::Options aero_opt;
+  auto& d = aero_opt.derivatives;
+  // clang-format off
+  options.add_options()
+    ("model,m", po::value(&model_files)->required()->composing(),
+     "identified model <configuration>.json (repeat for a configuration schedule)")
+    ("schedule", po::value(&schedule_arg),
+     "configuration schedule TIME:CONF,... (weights linear between knots); default: the "
+     "first model throughout")
+    ("pose", po::value(&pose_arg), "body pose name or .toml file (default: the model's pose)")
+    ("pose-schedule", po::value(&pose_schedule_arg),
+     "pose schedule .toml (limbs moving in flight; replaces --pose for the mass geometry)")
+    ("pose-dir", po::value(&pose_dir_arg), "pose directory (default: data/poses)")
+    ("mass", po::value(&mass_kg)->default_value(70.0), "exit mass, body + rig, kg")
+    ("height", po::value(&height_m), "stature L, m (default: the model's full_scale_length_m)")
+    ("rig-mass", po::value(&rig_kg)->default_value(8.0), "parachute container mass, kg")
+    ("table", po::value(&table_name)->default_value("paper"), "segment table: paper | de-leva")
+    ("altitude", po::value(&altitude_m)->default_value(2000.0), "drop altitude, m")
+    ("open-altitude", po::value(&open_m)->default_value(0.0), "opening altitude (stop), m")
+    ("ground-altitude", po::value(&ground_m)->default_value(0.0), "ground elevation, m")
+    ("wind", po::value(&wind_arg), "wind profile CSV (docs/simulation.md); default: calm")
+    ("initial-speed", po::value(&speed_mps)->default_value(0.0),
+     "initial horizontal ground speed along the heading, m/s (aircraft throw)")
+    ("pitch", po::value(&pitch_deg), "initial pitch (ZYX theta), deg (default: vertical-fall trim)")
+    ("roll", po::value(&roll_deg)->default_value(0.0), "initial roll (ZYX phi), deg")
+    ("heading", po::value(&heading_deg)->default_value(0.0), "initial heading (ZYX psi), deg")
+    ("mode", po::value(&mode_arg)->default_value("6dof"), "6dof | longitudinal")
+    ("integrator", po::value(&integrator_arg)->default_value("rk4"), "rk4 | dormand-prince")
+    ("step", po::value(&sim.step_s)->default_value(1e-3), "RK4 step (Dormand-Prince first step), s")
+    ("rtol", po::value(&sim.relative_tolerance)->default_value(1e-9), "Dormand-Prince relative tolerance")
+    ("atol", po::value(&sim.absolute_tolerance)->default_value(1e-9), "Dormand-Prince absolute tolerance")
+    ("max-step", po::value(&sim.max_step_s)->default_value(0.5), "Dormand-Prince largest step, s")
+    ("output-interval", po::value(&sim.output_interval_s)->default_value(0.1),
+     "trajectory sampling, s (0: every step)")
+    ("max-time", po::value(&sim.max_time_s)->default_value(600.0), "longest flight, s")
+    ("speed-interval", po::value(&sim.speed_report_interval_m)->default_value(250.0),
+     "speed_at table every this many m")
+    ("divergence-beta", po::value(&sim.divergence_beta_deg)->default_value(15.0),
+     "report lateral divergence when |beta| exceeds this, deg")
+    ("gravity", po::value(&gravity_arg)->default_value("inverse-square"), "inverse-square | constant")
+    ("reference-area", po::value(&aero_opt.reference_area_m2), "full-scale S, m^2 (default S (L/h)^2)")
+    ("reference-length", po::value(&aero_opt.reference_length_m), "full-scale reference length, m (default L)")
+    ("Cy-beta", po::value(&d.Cy_beta), "side-force derivative, 1/rad (default: estimate)")
+    ("Cl-beta", po::value(&d.Cl_beta), "rolling-moment derivative, 1/rad (default: 0)")
+    ("Cn-beta", po::value(&d.Cn_beta), "yawing-moment derivative, 1/rad (default: estimate)")
+    ("Clp", po::value(&d.Clp), "roll damping (default: strip estimate)")
+    ("Clr", po::value(&d.Clr), "roll due to yaw rate (default: 0)")
+    ("Cmq", po::value(&d.Cmq), "pitch damping (default: strip estimate)")
+    ("Cnp", po::value(&d.Cnp), "yaw due to roll rate (default: 0)")
+    ("Cnr", po::value(&d.Cnr), "yaw damping (default: strip estimate)")
+    ("output,o", po::value(&output_arg)->required(), "output directory");
+  // clang-format on
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly simulate --model FILE.json [options] -o DIR", options, {}, vm)) {
+    return 0;
+  }
+
+  // Integrator, mode, gravity.
+  if (integrator_arg == "rk4") {
+    sim.integrator = simulation::Integrator::kRk4;
+  } else if (integrator_arg == "dormand-prince" || integrator_arg == "dopri5") {
+    sim.integrator = simulation::Integrator::kDormandPrince;
+  } else {
+    throw Error(fmt::format("--integrator: '{}' is not rk4 or dormand-prince", integrator_arg));
+  }
+  simulation::Mode mode = simulation::Mode::kFull6Dof;
+  if (mode_arg == "longitudinal") {
+    mode = simulation::Mode::kLongitudinal;
+  } else if (mode_arg != "6dof") {
+    throw Error(fmt::format("--mode: '{}' is not 6dof or longitudinal", mode_arg));
+  }
+  simulation::Environment env;
+  if (gravity_arg == "constant") {
+    env.gravity = simulation::GravityModel::kConstant;
+  } else if (gravity_arg != "inverse-square") {
+    throw Error(fmt::format("--gravity: '{}' is not inverse-square or constant", gravity_arg));
+  }
+
+  Json inputs = Json::object();
+  // Aerodynamics.
+  std::vector<aero::Model> models;
+  for (const auto& f : model_files) {
+    models.push_back(aero::read_model_json(f));
+    inputs[f] = sha256_hex_of_file(f);
+  }
+  if (std::isnan(height_m)) {
+    height_m = models.front().reference.full_scale_length_m;
+  }
+  aero_opt.stature_m = height_m;
+  std::vector<std::shared_ptr<const simulation::AeroModel>> adapters;
+  std::vector<std::string> names;
+  for (const auto& m : models) {
+    adapters.push_back(std::make_shared<simulation::IdentifiedAero>(m, aero_opt));
+    names.push_back(m.configuration);
+  }
+  std::shared_ptr<const simulation::AeroModel> aero = adapters.front();
+  if (adapters.size() > 1 || !schedule_arg.empty()) {
+    aero = std::make_shared<simulation::BlendedAero>(adapters, names,
+                                                     schedule_arg.empty()
+                                                         ? simulation::ConfigurationSchedule{}
+                                                         : parse_schedule(schedule_arg, names));
+  }
+
+  // Body.
+  const auto table = body::table_source_from_name(table_name);
+  if (!table) {
+    throw Error(fmt::format("--table: '{}' is not paper or de-leva", table_name));
+  }
+  body::Jumper::Options jopt;
+  jopt.table = *table;
+  jopt.rig_mass_kg = rig_kg;
+  const auto jumper =
+      std::make_shared<const body::Jumper>(body::make_jumper(mass_kg, height_m, jopt));
+  const std::filesystem::path pose_dir =
+      pose_dir_arg.empty() ? body::default_pose_directory() : std::filesystem::path(pose_dir_arg);
+  Json scenario_json;
+  std::unique_ptr<simulation::MassModel> mass;
+  if (!pose_schedule_arg.empty()) {
+    const auto sched = std::make_shared<const body::PoseSchedule>(
+        body::read_pose_schedule(pose_schedule_arg, pose_dir));
+    inputs[pose_schedule_arg] = sha256_hex_of_file(pose_schedule_arg);
+    mass = std::make_unique<simulation::MassModel>(std::function<body::MassState(double)>(
+        [jumper, sched](double t) { return body::mass_state(*jumper, *sched, t); }));
+    scenario_json["pose_schedule"] = pose_schedule_arg;
+  } else {
+    std::string pose_name = pose_arg.empty() ? models.front().pose : pose_arg;
+    if (pose_name.empty()) {
+      throw Error(fmt::format("{}: the model names no pose; give --pose", model_files.front()));
+    }
+    const body::Pose pose = looks_like_file(pose_name) ? body::read_pose(pose_name)
+                                                       : body::find_pose(pose_name, pose_dir);
+    const std::filesystem::path pose_file = looks_like_file(pose_name)
+                                                ? std::filesystem::path(pose_name)
+                                                : pose_dir / (pose_name + ".toml");
+    inputs[pose_file.string()] = sha256_hex_of_file(pose_file);
+    body::MassState ms;
+    ms.properties = body::mass_properties(*jumper, pose);
+    mass = std::make_unique<simulation::MassModel>(ms);
+    scenario_json["pose"] = pose.name;
+  }
+  if (!wind_arg.empty()) {
+    env.wind = atmosphere::read_wind_csv(wind_arg);
+    inputs[wind_arg] = sha256_hex_of_file(wind_arg);
+  }
+
+  simulation::Scenario scenario;
+  scenario.dynamics =
+      std::make_shared<const simulation::Dynamics>(std::move(*mass), aero, std::move(env), mode);
+  scenario.initial.altitude_m = altitude_m;
+  const double psi = deg_to_rad(heading_deg);
+  scenario.initial.v_WRo_W_mps = {speed_mps * std::cos(psi), speed_mps * std::sin(psi), 0.0};
+  scenario.initial.phi_rad = deg_to_rad(roll_deg);
+  scenario.initial.theta_rad = std::isnan(pitch_deg) ? kNaN : deg_to_rad(pitch_deg);
+  scenario.initial.psi_rad = psi;
+  scenario.open_altitude_m = open_m;
+  scenario.ground_altitude_m = ground_m;
+
+  const simulation::Result result = simulation::simulate(scenario, sim);
+
+  scenario_json["models"] = model_files;
+  scenario_json["mass_kg"] = mass_kg;
+  scenario_json["stature_m"] = height_m;
+  scenario_json["rig_mass_kg"] = rig_kg;
+  scenario_json["segment_table"] = table_name;
+  scenario_json["drop_altitude_m"] = altitude_m;
+  scenario_json["open_altitude_m"] = open_m;
+  scenario_json["ground_altitude_m"] = ground_m;
+  scenario_json["initial_speed_mps"] = speed_mps;
+  scenario_json["heading_deg"] = heading_deg;
+  scenario_json["wind"] = wind_arg.empty() ? Json(nullptr) : Json(wind_arg);
+  const body::MassProperties mp0 = scenario.dynamics->mass_state(0.0).properties;
+  scenario_json["mass_properties_t0"] =
+      Json{{"mass_kg", mp0.mass_kg},
+           {"com_m", to_json_array(mp0.com_m)},
+           {"inertia_about_ref_kgm2", to_json_array(mp0.inertia_about_ref_kgm2)}};
+  Json provenance{{"tool", std::string(kToolName)},
+                  {"version", std::string(kToolVersion)},
+                  {"inputs", inputs},
+                  {"arguments", args}};
+  simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
+
+  const auto& s = result.summary;
+  std::cout << fmt::format(
+      "{}: {}\nfall time {} s, drift {} m, max speed {} m/s at {} m, end speed {} m/s, trim "
+      "alpha {} deg, {} s outside the alpha range\n",
+      simulation::name(result.status), result.message, format_double(s.fall_time_s, 6),
+      format_double(s.drift_m, 6), format_double(s.max_speed_mps, 5),
+      format_double(s.max_speed_altitude_m, 5), format_double(s.end_speed_mps, 5),
+      format_double(s.trim_alpha_deg, 4), format_double(s.time_outside_alpha_range_s, 4));
+  if (s.lateral.detected) {
+    std::cout << s.lateral.statement << "\n";
+  }
+  std::cout << fmt::format("wrote {}/trajectory.csv and {}/summary.json\n", output_arg, output_arg);
+  return result.status == simulation::Status::kFailed ? 1 : 0;
 }
 
 }  // namespace sitfly::cli

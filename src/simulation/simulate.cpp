@@ -278,7 +278,15 @@ Result simulate(const Scenario& scenario, const Options& options) {
   double t = 0.0;
   long output_index = 1;
   const bool every_step = options.output_interval_s <= 0.0;
-  auto output_time = [&](long k) { return static_cast<double>(k) * options.output_interval_s; };
+  // Output instants k * interval; when the interval is 1/n s they are computed as k / n,
+  // which is the correctly rounded decimal (0.3, not 0.30000000000000004).
+  const double per_second = every_step ? 0.0 : 1.0 / options.output_interval_s;
+  const bool whole_per_second =
+      !every_step && std::abs(per_second - std::round(per_second)) < 1e-9 && per_second >= 1.0;
+  auto output_time = [&](long k) {
+    return whole_per_second ? static_cast<double>(k) / std::round(per_second)
+                            : static_cast<double>(k) * options.output_interval_s;
+  };
 
   Sample start;  // sample at (t, x), filled by the derivative evaluation at the step start
   StateVector k1 = dyn.derivative(t, x, &start);

@@ -1,0 +1,1 @@
+sitfly_add_bench(simulation SOURCES simulation_bench.cpp DEPS sitfly_simulation)

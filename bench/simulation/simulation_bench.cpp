@@ -1,0 +1,118 @@
+// Speed of the 6-DOF simulator: RK4 steps per second on the full 6-DOF model with
+// identified aerodynamics (a Fourier-3 model of the bundled campaign's kind, or the model
+// file named by $SITFLY_BENCH_MODEL), and the wall time of the paper's case
+// (70 kg, 1.7 m, at rest at 2000 m, to the ground, 1 ms steps).
+//
+// Run: build-*/bench/simulation/bench_simulation  (prints steps/s and the case's time)
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "aero/model.hpp"
+#include "simulation/identified_aero.hpp"
+#include "simulation/simulate.hpp"
+
+namespace sitfly::simulation {
+namespace {
+
+aero::CoefficientModel fourier(std::vector<double> p) {
+  aero::CoefficientModel c;
+  c.structure = {aero::StructureKind::kFourier, static_cast<int>(p.size() - 1) / 2};
+  c.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+  c.covariance = Eigen::MatrixXd::Zero(c.parameters.size(), c.parameters.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    c.parameter_names.push_back("p" + std::to_string(k));
+  }
+  c.alpha_min_rad = -0.6;
+  c.alpha_max_rad = 0.8;
+  return c;
+}
+
+// A sit-fly-like model: C_R ~ 0.08 near trim, L/D ~ 0.15, stable trim near 10 deg.
+aero::Model bench_model() {
+  if (const char* file = std::getenv("SITFLY_BENCH_MODEL")) {
+    return aero::read_model_json(file);
+  }
+  aero::Model m;
+  m.campaign = "bench";
+  m.configuration = "A";
+  m.reference.area_m2 = 0.25;
+  m.reference.length_m = 0.5;
+  m.coefficients[aero::Coefficient::Cx] = fourier({0.075, 0.01, 0.0, -0.004, 0.0, 0.001, 0.0});
+  m.coefficients[aero::Coefficient::Cz] = fourier({0.0, 0.0, 0.06, 0.0, 0.01, 0.0, -0.004});
+  m.coefficients[aero::Coefficient::Cm] = fourier({0.002, 0.0, -0.012, 0.0, 0.002, 0.0, 0.0});
+  m.coefficients[aero::Coefficient::Cy] = fourier({0.0, 0.0, 0.001, 0.0, 0.0, 0.0, 0.0});
+  m.coefficients[aero::Coefficient::Cl] = fourier({0.0, 0.0, 0.0005, 0.0, 0.0, 0.0, 0.0});
+  m.coefficients[aero::Coefficient::Cn] = fourier({0.0, 0.0, 0.0008, 0.0, 0.0, 0.0, 0.0});
+  return m;
+}
+
+body::MassState bench_mass() {
+  body::MassState s;
+  auto& p = s.properties;
+  p.mass_kg = 70.0;
+  p.com_m = {-0.12, 0.0, 0.06};
+  p.static_moments_kgm = p.mass_kg * p.com_m;
+  Eigen::Matrix3d Jc;
+  Jc << 6.0, -0.05, -0.8, -0.05, 9.5, -0.02, -0.8, -0.02, 7.0;
+  p.inertia_about_com_kgm2 = Jc;
+  p.inertia_about_ref_kgm2 = Jc + p.mass_kg * (p.com_m.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                               p.com_m * p.com_m.transpose());
+  return s;
+}
+
+Scenario paper_case() {
+  IdentifiedAero::Options o;
+  o.stature_m = 1.7;
+  auto aero = std::make_shared<IdentifiedAero>(bench_model(), o);
+  Scenario sc;
+  sc.dynamics = std::make_shared<const Dynamics>(MassModel(bench_mass()), aero, Environment{});
+  sc.initial.altitude_m = 2000.0;
+  return sc;
+}
+
+void BM_Rk4Steps6Dof(benchmark::State& state) {
+  const Scenario sc = paper_case();
+  StateVector x = initial_state(sc).to_vector();
+  const StateVector x0 = x;
+  double t = 0.0;
+  const double h = 1e-3;
+  for (auto _ : state) {
+    x = integrator_step(*sc.dynamics, Integrator::kRk4, t, x, h);
+    x.segment<4>(3).normalize();
+    t += h;
+    if (-x(2) < 100.0) {  // stay in the air
+      x = x0;
+      t = 0.0;
+    }
+    benchmark::DoNotOptimize(x);
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Rk4Steps6Dof);
+
+void BM_PaperCase(benchmark::State& state) {
+  const Scenario sc = paper_case();
+  Options opt;
+  opt.integrator = state.range(0) == 0 ? Integrator::kRk4 : Integrator::kDormandPrince;
+  double fall = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    const Result r = simulate(sc, opt);
+    fall = r.summary.fall_time_s;
+    steps = r.summary.steps;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["fall_time_s"] = fall;
+  state.counters["steps"] = static_cast<double>(steps);
+  state.SetLabel(std::string(name(opt.integrator)));
+}
+BENCHMARK(BM_PaperCase)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sitfly::simulation
+
+BENCHMARK_MAIN();
