@@ -61,7 +61,7 @@ std::string text_report(const body::Jumper& jumper, const body::Pose& pose,
     out += fmt::format("dS/dt (kg m/s)                  {}\n", row(ms.static_moments_rate_kgmps));
     out += fmt::format("dJ_Ro/dt (kg m^2/s)             {}\n",
                        components_line(ms.inertia_about_ref_rate_kgm2ps));
-    out += fmt::format("relative ang. momentum (kg m^2/s) {}\n",
+    out += fmt::format("h_rel of the limbs (kg m^2/s)   {}\n",
                        row(ms.relative_angular_momentum_kgm2ps));
   }
   return out;
