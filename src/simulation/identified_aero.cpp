@@ -87,6 +87,31 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
       model_.trim.found ? model_.trim.alpha_rad : 0.5 * (range_.first + range_.second);
   const Derivatives def = default_derivatives(model_, derivative_alpha_rad_,
                                               options_.pitch_extent_over_L, options_.span_over_L);
+  if (options_.table_step_deg > 0.0) {
+    tabulated_ = true;
+    for (std::size_t i = 0; i < aero::kAllCoefficients.size(); ++i) {
+      const aero::Coefficient c = aero::kAllCoefficients[i];
+      const auto it = model_.coefficients.find(c);
+      if (it == model_.coefficients.end()) {
+        continue;
+      }
+      Table& t = tables_[i];
+      const double lo = it->second.alpha_min_rad, hi = it->second.alpha_max_rad;
+      t.lo = lo;
+      t.cells =
+          std::max(1, static_cast<int>(std::ceil((hi - lo) / deg_to_rad(options_.table_step_deg))));
+      t.step = (hi - lo) / t.cells;
+      const double h = 1e-5;
+      for (int k = 0; k <= t.cells; ++k) {
+        const double a = k == t.cells ? hi : lo + k * t.step;
+        t.value.push_back(model_.value(c, a));
+        // Slope by central difference inside the range, one-sided at its ends (value()
+        // clamps outside).
+        const double a1 = std::max(lo, a - h), a2 = std::min(hi, a + h);
+        t.slope.push_back((model_.value(c, a2) - model_.value(c, a1)) / (a2 - a1));
+      }
+    }
+  }
   const Derivatives& given = options_.derivatives;
   auto pick = [](double g, double d) { return std::isnan(g) ? d : g; };
   derivatives_.Cy_beta = pick(given.Cy_beta, def.Cy_beta);
@@ -99,10 +124,40 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
   derivatives_.Cnr = pick(given.Cnr, def.Cnr);
 }
 
+double IdentifiedAero::Table::at(double alpha_rad) const {
+  if (cells == 0) {
+    return 0.0;
+  }
+  // Clamped to the range like aero::Model::value; cubic Hermite inside a cell.
+  const double u_total = std::clamp((alpha_rad - lo) / step, 0.0, static_cast<double>(cells));
+  const int k = std::min(static_cast<int>(u_total), cells - 1);
+  const double u = u_total - k;
+  const double u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+               h11 = u3 - u2;
+  const auto i = static_cast<std::size_t>(k);
+  return h00 * value[i] + h10 * step * slope[i] + h01 * value[i + 1] + h11 * step * slope[i + 1];
+}
+
+aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
+  if (!tabulated_) {
+    return model_.evaluate(alpha_rad);
+  }
+  aero::Coefficients c;
+  c.Cx = tables_[0].at(alpha_rad);
+  c.Cy = tables_[1].at(alpha_rad);
+  c.Cz = tables_[2].at(alpha_rad);
+  c.Cl = tables_[3].at(alpha_rad);
+  c.Cm = tables_[4].at(alpha_rad);
+  c.Cn = tables_[5].at(alpha_rad);
+  c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
+  return c;
+}
+
 AeroLoads IdentifiedAero::loads(const AirData& air) const {
   AeroLoads out;
   const double V = air.airspeed_mps;
-  const aero::Coefficients c = model_.evaluate(air.alpha_rad);
+  const aero::Coefficients c = coefficients(air.alpha_rad);
   out.in_alpha_range = c.in_range;
   if (!(V > 0.0)) {
     return out;
@@ -152,7 +207,9 @@ Json IdentifiedAero::describe() const {
       {"derivatives", derivatives_json(derivatives_)},
       {"derivative_source", source},
       {"strip_extent_over_L", options_.pitch_extent_over_L},
-      {"strip_span_over_L", options_.span_over_L}};
+      {"strip_span_over_L", options_.span_over_L},
+      {"evaluation", tabulated_ ? "cubic Hermite table of Model::value" : "Model::evaluate"},
+      {"table_step_deg", options_.table_step_deg}};
 }
 
 // ---- Blends -------------------------------------------------------------------------------

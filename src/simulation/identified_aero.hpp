@@ -40,12 +40,20 @@
 // (Etkin & Reid, "Dynamics of Flight", 3rd ed., sec. 5.7 for the strip argument). Any
 // NaN in Options means "use the default estimate"; derivatives() tells what was used.
 //
+// Speed: by default each coefficient is tabulated once, at construction, every
+// Options::table_step_deg (0.1 deg) over its own identified range with its slope (central
+// difference of aero::Model::value, step 1e-5 rad), and evaluated by cubic Hermite
+// interpolation (error ~ h^4/384 |C''''|, below 1e-10 for the bundled models; a test
+// holds it to 1e-9 of Model::value). table_step_deg = 0 evaluates Model::evaluate()
+// directly (slower: a Fourier-3 model costs ~36 trigonometric calls per evaluation).
+//
 // Outside the identified alpha range: aero::Model::value() holds every coefficient at
 // the nearest end of its range (the documented fallback of model.hpp); the restoring
 // Cm at the ends of a stable model pushes alpha back. loads() flags it
 // (in_alpha_range = false) and the simulator reports the time spent there.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
@@ -76,6 +84,7 @@ class IdentifiedAero final : public AeroModel {
         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
     double pitch_extent_over_L = 0.6;  ///< l/L of the strip estimate
     double span_over_L = 0.5;          ///< b/L of the strip estimate
+    double table_step_deg = 0.1;       ///< Hermite table spacing; 0: exact Model::evaluate
   };
 
   /// Throws sitfly::Error (naming the model's configuration) when the model lacks Cx or
@@ -96,6 +105,8 @@ class IdentifiedAero final : public AeroModel {
   const Eigen::Vector3d& p_RoMrc_B() const { return p_RoMrc_B_; }
   /// alpha where the default derivatives were taken (the model's trim, else mid-range).
   double derivative_alpha_rad() const { return derivative_alpha_rad_; }
+  /// The six coefficients at alpha as loads() uses them (table or exact).
+  aero::Coefficients coefficients(double alpha_rad) const;
 
  private:
   aero::Model model_;
@@ -106,6 +117,15 @@ class IdentifiedAero final : public AeroModel {
   double derivative_alpha_rad_ = 0.0;
   Eigen::Vector3d p_RoMrc_B_ = Eigen::Vector3d::Zero();
   std::pair<double, double> range_{0.0, 0.0};
+  // Hermite tables, one per coefficient (Cx, Cy, Cz, Cl, Cm, Cn); empty = not identified.
+  struct Table {
+    double lo = 0.0, step = 0.0;
+    int cells = 0;
+    std::vector<double> value, slope;  // at lo + k step, k = 0..cells
+    double at(double alpha_rad) const;
+  };
+  std::array<Table, 6> tables_;
+  bool tabulated_ = false;
 };
 
 /// A time schedule of configurations: knots (t_s, index) in time order. Before the first

@@ -145,6 +145,36 @@ TEST(IdentifiedAero, OutsideTheRangeHoldsTheEndsAndFlagsIt) {
   EXPECT_LT((l.F_B - F).norm(), 1e-9 * F.norm());
 }
 
+TEST(IdentifiedAero, HermiteTableMatchesTheModelEvaluation) {
+  // A Fourier-3 model (the identified kind) on [-40, 50] deg: table vs Model::value.
+  aero::Model m = test_model();
+  auto fourier = [](std::vector<double> p) {
+    aero::CoefficientModel c = poly({0.0});
+    c.structure = {aero::StructureKind::kFourier, 3};
+    c.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), 7);
+    c.covariance = Eigen::MatrixXd::Zero(7, 7);
+    c.parameter_names = {"a0", "a1", "b1", "a2", "b2", "a3", "b3"};
+    c.alpha_min_rad = deg_to_rad(-40.0);
+    c.alpha_max_rad = deg_to_rad(50.0);
+    return c;
+  };
+  m.coefficients[aero::Coefficient::Cx] = fourier({0.08, 0.02, 0.01, -0.01, 0.005, 0.002, -0.003});
+  m.coefficients[aero::Coefficient::Cz] = fourier({0.0, 0.01, 0.07, 0.0, 0.02, 0.0, -0.01});
+  m.coefficients[aero::Coefficient::Cm] = fourier({0.004, 0.0, -0.02, 0.001, 0.003, 0.0, 0.001});
+  const IdentifiedAero fast(m, stature(1.7));
+  IdentifiedAero::Options o = stature(1.7);
+  o.table_step_deg = 0.0;
+  const IdentifiedAero exact(m, o);
+  for (double a = -1.0; a <= 1.2; a += 0.000731) {
+    const aero::Coefficients f = fast.coefficients(a);
+    const aero::Coefficients e = exact.coefficients(a);
+    EXPECT_NEAR(f.Cx, e.Cx, 1e-9) << a;
+    EXPECT_NEAR(f.Cz, e.Cz, 1e-9) << a;
+    EXPECT_NEAR(f.Cm, e.Cm, 1e-9) << a;
+    EXPECT_EQ(f.in_range, e.in_range) << a;
+  }
+}
+
 TEST(IdentifiedAero, RefusesAModelWithoutLift) {
   aero::Model m = test_model();
   m.coefficients.erase(aero::Coefficient::Cz);
