@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -22,27 +23,109 @@ std::string_view trim(std::string_view s) {
 constexpr std::size_t kMaxFields = 256;
 constexpr std::size_t kInitialBuffer = std::size_t{1} << 20;
 
-// Split on commas into `fields` (at most kMaxFields); returns the number of fields.
-std::size_t split(std::string_view line, std::array<std::string_view, kMaxFields>& fields) {
-  std::size_t n = 0;
+// The comma-separated fields of one line, as offsets (no per-call initialisation of a
+// big array: only the entries written are read). A plain byte loop: fields are short, so
+// this beats a memchr call per field.
+struct Fields {
+  std::size_t count = 0;  // kMaxFields + 1 when there are more fields than that
+  const char* base = nullptr;
+  std::array<std::uint32_t, kMaxFields + 1>
+      start;  // start[i]: offset of field i; start[count]: len + 1
+
+  explicit Fields(std::string_view line) : base(line.data()) {
+    start[0] = 0;
+    std::size_t n = 0;
+    const auto len = static_cast<std::uint32_t>(line.size());
+    for (std::uint32_t i = 0; i < len; ++i) {
+      if (base[i] == ',') {
+        if (n == kMaxFields - 1) {
+          count = kMaxFields + 1;
+          return;
+        }
+        start[++n] = i + 1;
+      }
+    }
+    start[++n] = len + 1;
+    count = n;
+  }
+  std::string_view operator[](std::size_t i) const {
+    return {base + start[i], static_cast<std::size_t>(start[i + 1] - 1 - start[i])};
+  }
+};
+
+// The text of field `index` without splitting the whole line (empty view past the end).
+std::string_view field_at(std::string_view line, std::size_t index) {
   const char* p = line.data();
   const char* const end = p + line.size();
-  while (true) {
-    const auto* comma =
-        static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
-    const char* stop = comma != nullptr ? comma : end;
-    if (n == kMaxFields) {
-      return kMaxFields + 1;
+  for (std::size_t k = 0; k < index; ++k) {
+    while (p != end && *p != ',') {
+      ++p;
     }
-    fields[n++] = std::string_view(p, static_cast<std::size_t>(stop - p));
-    if (comma == nullptr) {
-      return n;
+    if (p == end) {
+      return {};
     }
-    p = comma + 1;
+    ++p;
   }
+  const char* start = p;
+  while (p != end && *p != ',') {
+    ++p;
+  }
+  return {start, static_cast<std::size_t>(p - start)};
 }
 
 enum class NumberStatus { kOk, kNonNumeric, kNotFinite };
+
+constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Clinger's fast path (W. D. Clinger, "How to read floating point numbers accurately",
+// PLDI 1990): a decimal with at most 19 significant digits whose mantissa m < 2^53 and
+// exponent |e| <= 22 is exactly m * 10^e or m / 10^-e, one correctly rounded IEEE
+// operation, hence the same double std::from_chars gives. Returns false when the text is
+// not of that simple form (then std::from_chars decides).
+bool parse_simple_decimal(const char* p, const char* end, double& value) {
+  bool negative = false;
+  if (p != end && *p == '-') {
+    negative = true;
+    ++p;
+  }
+  std::uint64_t mantissa = 0;
+  int digits = 0;
+  int exponent = 0;
+  bool any = false;
+  for (; p != end && *p >= '0' && *p <= '9'; ++p) {
+    any = true;
+    if (mantissa != 0 || *p != '0') {
+      if (++digits > 19) {
+        return false;
+      }
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+    }
+  }
+  if (p != end && *p == '.') {
+    ++p;
+    for (; p != end && *p >= '0' && *p <= '9'; ++p) {
+      any = true;
+      --exponent;
+      if (mantissa != 0 || *p != '0') {
+        if (++digits > 19) {
+          return false;
+        }
+        mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+      }
+    }
+  }
+  if (!any || p != end || mantissa > (std::uint64_t{1} << 53) || exponent < -22) {
+    return false;  // exponents, long or odd forms: std::from_chars
+  }
+  const auto m = static_cast<double>(mantissa);
+  value = exponent < 0 ? m / kPow10[-exponent] : m;
+  if (negative) {
+    value = -value;
+  }
+  return true;
+}
 
 NumberStatus parse_number(std::string_view text, double& value) {
   text = trim(text);
@@ -53,6 +136,9 @@ NumberStatus parse_number(std::string_view text, double& value) {
     return NumberStatus::kNonNumeric;
   }
   const char* end = text.data() + text.size();
+  if (parse_simple_decimal(text.data(), end, value)) {
+    return NumberStatus::kOk;
+  }
   const auto r = std::from_chars(text.data(), end, value);
   if (r.ec == std::errc::result_out_of_range) {
     return NumberStatus::kNotFinite;
@@ -64,6 +150,10 @@ NumberStatus parse_number(std::string_view text, double& value) {
 }
 
 }  // namespace
+
+bool parse_run_number(std::string_view text, double& value) {
+  return parse_number(text, value) == NumberStatus::kOk;
+}
 
 std::vector<std::string> locate_columns(const std::vector<std::string>& header,
                                         const std::array<std::string, 6>& channels,
@@ -96,8 +186,18 @@ std::vector<std::string> locate_columns(const std::vector<std::string>& header,
 
 LineStatus parse_run_line(std::string_view line, const RunColumns& columns, PhaseFilter filter,
                           RunSample& sample, std::string& rule, std::string& message) {
-  std::array<std::string_view, kMaxFields> fields;
-  const std::size_t n = split(line, fields);
+  if (filter == PhaseFilter::kZeroOnly) {
+    // Zero pass: look at the phase first; only zero lines are split and parsed.
+    const std::string_view ph = trim(field_at(line, columns.phase));
+    if (ph == "data") {
+      return LineStatus::kOtherPhase;
+    }
+    if (ph != "zero") {
+      return LineStatus::kSkipped;
+    }
+  }
+  const Fields fields(line);
+  const std::size_t n = fields.count;
   if (n != columns.field_count) {
     if (filter == PhaseFilter::kZeroOnly) {
       return LineStatus::kSkipped;
@@ -199,8 +299,8 @@ RunFileReader::RunFileReader(const std::filesystem::path& path, std::string disp
       continue;
     }
     has_header_ = true;
-    std::array<std::string_view, kMaxFields> fields;
-    const std::size_t n = split(t, fields);
+    const Fields fields(t);
+    const std::size_t n = fields.count;
     if (n > kMaxFields) {
       throw Error(
           fmt::format("{}:{}: header has more than {} columns", name_, line_number_, kMaxFields));

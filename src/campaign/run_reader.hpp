@@ -69,6 +69,11 @@ std::vector<std::string> locate_columns(const std::vector<std::string>& header,
                                         const std::array<std::string, 6>& channels,
                                         RunColumns& columns);
 
+/// Parse one numeric field as the reader does (blanks trimmed, optional '+'): false for
+/// text that is not a finite number. Simple decimals take Clinger's exact fast path, the
+/// rest std::from_chars; both give the correctly rounded double.
+bool parse_run_number(std::string_view text, double& value);
+
 /// Outcome of parsing one line.
 enum class LineStatus { kSample, kRejected, kSkipped, kOtherPhase };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sitfly::reduction {
 
@@ -21,13 +22,26 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x) {
   if (s.n < 2) {
     return s;
   }
-  // Lag-k autocovariance with the 1/n normalisation (Geyer 1992).
+  // Lag-k autocovariance with the 1/n normalisation (Geyer 1992), on centred samples.
+  std::vector<double> d(x.begin(), x.end());
+  for (double& v : d) {
+    v -= s.mean;
+  }
   auto gamma = [&](std::size_t k) {
-    double acc = 0.0;
-    for (std::size_t i = 0; i + k < s.n; ++i) {
-      acc += (x[i] - s.mean) * (x[i + k] - s.mean);
+    const double* a = d.data();
+    const double* b = d.data() + k;
+    const std::size_t m = s.n - k;
+    double acc0 = 0.0;
+    double acc1 = 0.0;
+    std::size_t i = 0;
+    for (; i + 1 < m; i += 2) {
+      acc0 += a[i] * b[i];
+      acc1 += a[i + 1] * b[i + 1];
     }
-    return acc / n;
+    if (i < m) {
+      acc0 += a[i] * b[i];
+    }
+    return (acc0 + acc1) / n;
   };
   const double gamma0 = gamma(0);
   s.standard_deviation = std::sqrt(gamma0 * n / (n - 1.0));

@@ -304,7 +304,7 @@ WallCorrected correct_for_walls(const Vector6d& Cu, double q_Pa, const WallGeome
   WallCorrected out;
   const double area = g.section_area_m2;
   if (g.section == campaign::TestSection::kClosed) {
-    out.eps_sb = g.corrections.solid_blockage_factor * g.volume_m3 / std::pow(area, 1.5);
+    out.eps_sb = g.corrections.solid_blockage_factor * g.volume_m3 / (area * std::sqrt(area));
     out.eps_wb = 0.5 * g.corrections.maskell_theta * Cu[0] * g.reference_area_m2 / area;
   }
   const double f = 1.0 + out.eps_sb + out.eps_wb;

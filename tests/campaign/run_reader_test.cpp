@@ -2,6 +2,10 @@
 // Diagnostic, phase filters, buffer refills across long files.
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <random>
+
 #include "campaign/run_reader.hpp"
 #include "tiny_campaign.hpp"
 
@@ -79,6 +83,48 @@ TEST(ParseRunLine, Problems) {
       parse_run_line("1,1,data,0,0,,1,1,1,2,3,4,5,6", cols, PhaseFilter::kAll, s, rule, message),
       LineStatus::kRejected);
   EXPECT_EQ(rule, "non_numeric");
+}
+
+TEST(ParseRunNumber, FastPathGivesTheSameDoubleAsFromChars) {
+  // Random decimals of every length the fast path takes (and some it hands over).
+  std::mt19937_64 rng(42);
+  for (int i = 0; i < 200000; ++i) {
+    const int int_digits = static_cast<int>(rng() % 8);
+    const int frac_digits = static_cast<int>(rng() % 14);
+    std::string text = (rng() % 2 != 0U) ? "-" : "";
+    for (int k = 0; k < int_digits; ++k) {
+      text += static_cast<char>('0' + rng() % 10);
+    }
+    if (int_digits == 0) {
+      text += '0';
+    }
+    if (frac_digits > 0) {
+      text += '.';
+      for (int k = 0; k < frac_digits; ++k) {
+        text += static_cast<char>('0' + rng() % 10);
+      }
+    }
+    double fast = 0.0;
+    double reference = 0.0;
+    ASSERT_TRUE(parse_run_number(text, fast)) << text;
+    std::from_chars(text.data(), text.data() + text.size(), reference);
+    ASSERT_EQ(fast, reference) << text;
+    ASSERT_EQ(std::signbit(fast), std::signbit(reference)) << text;
+  }
+  double v = 0.0;
+  EXPECT_TRUE(parse_run_number(" +1.5e-3 ", v));
+  EXPECT_EQ(v, 1.5e-3);
+  EXPECT_TRUE(parse_run_number("12345678901234567890123.5", v));  // long: from_chars
+  EXPECT_EQ(v, 12345678901234567890123.5);
+  EXPECT_TRUE(parse_run_number("0.1000000000000000055511151231257827", v));
+  EXPECT_EQ(v, 0.1);
+  EXPECT_TRUE(parse_run_number(".5", v));
+  EXPECT_EQ(v, 0.5);
+  EXPECT_FALSE(parse_run_number("1.2.3", v));
+  EXPECT_FALSE(parse_run_number("-", v));
+  EXPECT_FALSE(parse_run_number(".", v));
+  EXPECT_FALSE(parse_run_number("inf", v));
+  EXPECT_FALSE(parse_run_number("1e400", v));
 }
 
 TEST(ParseRunLine, PhaseFilters) {

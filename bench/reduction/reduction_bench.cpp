@@ -1,0 +1,211 @@
+// End-to-end throughput of `sitfly reduce` (read_campaign + reduce_campaign: parsing,
+// zeros, calibration, tares, corrections, statistics) on a generated campaign, and the
+// process's peak memory (getrusage ru_maxrss) after each size, to show that memory does
+// not grow with the number of runs (run files are streamed).
+//
+// The campaign is written by a small generator of its own in the setup (not by the synth
+// stage): one tare run and N wind runs of 1,000,000 samples each (1000 points of 1000
+// samples, AR(1) noise on every channel), a direct calibration with quadratic terms.
+// Run: build-*/bench/reduction/bench_reduction   (SITFLY_BENCH_DIR overrides /tmp)
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "campaign/campaign.hpp"
+#include "campaign/run_reader.hpp"
+#include "reduction/reduce.hpp"
+
+namespace {
+
+constexpr int kPointsPerRun = 1000;
+constexpr int kSamplesPerPoint = 1000;
+
+double peak_rss_MiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: KiB
+}
+
+// Uniform in [-1, 1) from a seeded mt19937_64 (no std:: distributions: portable output).
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-52 - 1.0;
+}
+
+void write_run(const std::filesystem::path& path, bool wind, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  fmt::memory_buffer buf;
+  fmt::format_to(std::back_inserter(buf),
+                 "# generator: bench_reduction\n"
+                 "time_s,point,phase,alpha_deg,beta_deg,q_Pa,p_Pa,T_K,"
+                 "N1,N2,AF,S1,S2,RM\n");
+  double t = 0.0;
+  double noise[6] = {};
+  const int points = wind ? kPointsPerRun : 41;
+  for (int p = -1; p <= points; ++p) {
+    const bool zero = p < 0 || p == points;
+    const int n = zero ? 200 : (wind ? kSamplesPerPoint : 200);
+    const double alpha =
+        zero ? 0.0 : -30.0 + 70.0 * std::max(0, std::min(p, points - 1)) / std::max(1, points - 1);
+    const double q = (zero || !wind) ? 0.05 : 980.0;
+    const double a = alpha * M_PI / 180.0;
+    // Readings (mV/V) of weight change and aerodynamic loads, roughly.
+    const double base[6] = {
+        0.02 * std::sin(a) + (wind && !zero ? 0.3 : 0.0), 0.01, 0.05 * (1 - std::cos(a)), 0.001,
+        wind && !zero ? 0.2 * std::cos(a) : 0.0,          0.002};
+    for (int k = 0; k < n; ++k) {
+      t += 0.001;
+      fmt::format_to(std::back_inserter(buf), "{:.3f},{},{},{:.2f},0,{:.2f},101325,288.15", t,
+                     zero ? 0 : p + 1, zero ? "zero" : "data", alpha, q + 2.0 * uniform(rng));
+      for (int c = 0; c < 6; ++c) {
+        noise[c] = 0.8 * noise[c] + 0.002 * uniform(rng);  // AR(1): correlated samples
+        fmt::format_to(std::back_inserter(buf), ",{:.5f}", base[c] + noise[c]);
+      }
+      buf.push_back('\n');
+      if (buf.size() > (1U << 20)) {
+        std::fwrite(buf.data(), 1, buf.size(), f);
+        buf.clear();
+      }
+    }
+  }
+  std::fwrite(buf.data(), 1, buf.size(), f);
+  std::fclose(f);
+}
+
+std::filesystem::path make_campaign(int wind_runs) {
+  const char* root = std::getenv("SITFLY_BENCH_DIR");
+  const auto dir =
+      std::filesystem::path(root != nullptr ? root : "/tmp") /
+      fmt::format("sitfly-bench-reduction-{}-{}", static_cast<long>(::getpid()), wind_runs);
+  std::filesystem::create_directories(dir / "runs");
+  std::string manifest = R"(format = "tunnel-campaign/1"
+name = "bench"
+[facility]
+test_section = "closed"
+width_m = 1.2
+height_m = 1.2
+upflow_deg = 0.3
+q_uncertainty_rel = 0.003
+alpha_uncertainty_deg = 0.05
+[model]
+reference_area_m2 = 0.25
+reference_length_m = 0.5
+volume_m3 = 0.0021
+mrc_from_bmc_m = [0.02, 0.0, -0.015]
+[balance]
+calibration = "balance.toml"
+[[configuration]]
+id = "A"
+[[run]]
+id = "A-tare"
+file = "runs/tare.csv"
+configuration = "A"
+kind = "tare"
+)";
+  for (int r = 0; r < wind_runs; ++r) {
+    manifest += fmt::format(
+        "[[run]]\nid = \"A-{}\"\nfile = \"runs/wind_{}.csv\"\nconfiguration = "
+        "\"A\"\nkind = \"wind\"\ntare = \"A-tare\"\n",
+        r + 1, r + 1);
+  }
+  std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "wb");
+  std::fputs(manifest.c_str(), f);
+  std::fclose(f);
+  std::string q = "quadratic = [\n";
+  for (int i = 0; i < 6; ++i) {
+    q += "  [";
+    for (int k = 0; k < 21; ++k) {
+      q += fmt::format("{}{}", k > 0 ? ", " : "", (k == i || k == 20 - i) ? 0.5 : 0.0);
+    }
+    q += "],\n";
+  }
+  q += "]\n";
+  f = std::fopen((dir / "balance.toml").c_str(), "wb");
+  std::fputs(("format = \"balance-calibration/1\"\naxes = \"body\"\nform = \"direct\"\n"
+              "channels = [\"N1\", \"N2\", \"AF\", \"S1\", \"S2\", \"RM\"]\n"
+              "linear = [[0,0,200,0,0,0],[0,0,0,100,100,0],[125,125,0,0,0,0],"
+              "[0,0,0,0,0,8],[7.5,-7.5,0,0,0,0],[0,0,0,6,-6,0]]\n" +
+              q +
+              "capacity = [1000, 1000, 1000, 100, 100, 100]\n"
+              "load_uncertainty = [0.08, 0.06, 0.08, 0.006, 0.008, 0.006]\n")
+                 .c_str(),
+             f);
+  std::fclose(f);
+  write_run(dir / "runs/tare.csv", false, 1);
+  for (int r = 0; r < wind_runs; ++r) {
+    write_run(dir / fmt::format("runs/wind_{}.csv", r + 1), true,
+              100 + static_cast<std::uint64_t>(r));
+  }
+  return dir;
+}
+
+void BM_ReduceCampaign(benchmark::State& state) {
+  const int runs = static_cast<int>(state.range(0));
+  const auto dir = make_campaign(runs);
+  std::size_t samples = 0;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const auto campaign = sitfly::campaign::read_campaign(dir);
+    const auto result = sitfly::reduction::reduce_campaign(campaign);
+    samples = result.counts.samples_read;
+    points = result.points.size();
+    benchmark::DoNotOptimize(result.points.data());
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MiB"] = peak_rss_MiB();
+  std::fprintf(stderr,
+               "bench_reduction: %d wind runs, %zu samples, %zu points, peak RSS %.1f MiB\n", runs,
+               samples, points, peak_rss_MiB());
+}
+
+// The streaming reader alone (one data pass over one 1M-sample run file): the parsing
+// share of the end-to-end figure.
+void BM_ReadRunFile(benchmark::State& state) {
+  const auto dir = make_campaign(1);
+  std::size_t samples = 0;
+  const std::array<std::string, 6> channels = {"N1", "N2", "AF", "S1", "S2", "RM"};
+  for (auto _ : state) {
+    sitfly::campaign::RunFileReader reader(dir / "runs/wind_1.csv", "wind_1.csv", channels);
+    sitfly::campaign::RunSample s;
+    sitfly::Diagnostic d;
+    samples = 0;
+    double sum = 0.0;
+    while (reader.next(s, d, static_cast<sitfly::campaign::PhaseFilter>(state.range(0))) != 0) {
+      sum += s.raw[0];
+      ++samples;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_ReadRunFile)
+    ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kDataOnly))
+    ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kZeroOnly))
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
+// Smaller first: ru_maxrss is the process's peak so far, so if the 10-run campaign does not
+// raise it, memory does not grow with the number of runs.
+BENCHMARK(BM_ReduceCampaign)->Arg(1)->Arg(3)->Arg(10)->Iterations(1)->Unit(benchmark::kSecond);
+
+BENCHMARK_MAIN();
