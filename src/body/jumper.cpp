@@ -179,71 +179,65 @@ Jumper make_jumper(double total_mass_kg, double stature_m, const Jumper::Options
   const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
 
+  // Reference length of a segment kind: the table's own, or else the chain's.
+  auto length_m = [&](SegmentKind kind, double chain_fraction) {
+    const double f = j.table[kind].length_fraction;
+    return (f > 0.0 ? f : chain_fraction) * H;
+  };
+  auto com_fraction = [&](SegmentKind kind) { return j.table[kind].com_fraction; };
+  // One segment: mass from the table, CoM `p_joint_com_m` from its joint (in S), own
+  // inertia m k^2 with k = radius-of-gyration fraction x reference length.
   auto set = [&](Segment s, SegmentKind kind, Segment parent, const Eigen::Vector3d& joint_m,
-                 double chain_length_fraction, const Eigen::Vector3d& com_from_joint_per_length_m) {
-    // com_from_joint_per_length_m: CoM offset from the joint in units of the reference
-    // length, given as a function of that length by the caller.
+                 double reference_length_m, const Eigen::Vector3d& p_joint_com_m) {
     const SegmentParameters& p = j.table[kind];
-    const double length_m =
-        (p.length_fraction > 0.0 ? p.length_fraction : chain_length_fraction) * H;
     auto& d = j.segments[idx(s)];
     d.segment = s;
     d.parent = parent;
     d.mass_kg = p.mass_fraction * j.body_mass_kg;
     d.p_parent_joint_m = joint_m;
-    d.p_joint_com_m = com_from_joint_per_length_m * length_m;
-    const Eigen::Vector3d k_m = p.radius_of_gyration_fraction * length_m;
+    d.p_joint_com_m = p_joint_com_m;
+    const Eigen::Vector3d k_m = p.radius_of_gyration_fraction * reference_length_m;
     d.inertia_about_com_kgm2 = (d.mass_kg * k_m.cwiseProduct(k_m)).asDiagonal();
-    return length_m;
-  };
-  auto com_along = [&](SegmentKind kind, const Eigen::Vector3d& axis) {
-    return j.table[kind].com_fraction * axis;
   };
 
-  // Trunk: CoM at com_fraction of the reference length below the top (shoulder level).
-  {
-    const SegmentParameters& p = j.table[SegmentKind::kTrunk];
-    set(Segment::kTrunk, SegmentKind::kTrunk, Segment::kTrunk, Eigen::Vector3d::Zero(), pr.trunk,
-        -(1.0 - p.com_fraction) * ex);
-  }
-  // Head: from the neck joint (shoulder level, midline); CoM com_fraction L below the
-  // vertex, the vertex head_neck H above the neck joint.
-  {
-    const SegmentParameters& p = j.table[SegmentKind::kHead];
-    const double L = (p.length_fraction > 0.0 ? p.length_fraction : pr.head_neck);
-    // offset from the neck joint per unit reference length
-    const Eigen::Vector3d per_length = (-pr.head_neck / L + p.com_fraction) * ex;
-    set(Segment::kHead, SegmentKind::kHead, Segment::kTrunk, -pr.trunk * H * ex, pr.head_neck,
-        per_length);
-  }
+  // Trunk (joint = Ro): CoM com_fraction L below its top at shoulder level.
+  const double L_trunk = length_m(SegmentKind::kTrunk, pr.trunk);
+  set(Segment::kTrunk, SegmentKind::kTrunk, Segment::kTrunk, Eigen::Vector3d::Zero(), L_trunk,
+      -(1.0 - com_fraction(SegmentKind::kTrunk)) * L_trunk * ex);
+  // Head: joint at the neck (shoulder level, midline), vertex head_neck H above it, CoM
+  // com_fraction L below the vertex.
+  const double L_head = length_m(SegmentKind::kHead, pr.head_neck);
+  set(Segment::kHead, SegmentKind::kHead, Segment::kTrunk, -pr.trunk * H * ex, L_head,
+      (-pr.head_neck * H + com_fraction(SegmentKind::kHead) * L_head) * ex);
   for (int side = 0; side < 2; ++side) {
     const double y = side == 0 ? 1.0 : -1.0;
     auto seg = [side](Segment right) {
       return static_cast<Segment>(static_cast<int>(right) + side);
     };
+    // A limb segment: CoM com_fraction L down its axis (+x of S) from its joint.
+    auto limb = [&](Segment right, SegmentKind kind, Segment parent, const Eigen::Vector3d& joint,
+                    double chain_fraction) {
+      const double L = length_m(kind, chain_fraction);
+      set(seg(right), kind, parent, joint, L, com_fraction(kind) * L * ex);
+    };
     const Eigen::Vector3d shoulder(-pr.trunk * H, y * pr.shoulder_half_width * H,
                                    pr.shoulder_depth * H);
-    set(seg(Segment::kRightUpperArm), SegmentKind::kUpperArm, Segment::kTrunk, shoulder,
-        pr.upper_arm, com_along(SegmentKind::kUpperArm, ex));
-    set(seg(Segment::kRightForearm), SegmentKind::kForearm, seg(Segment::kRightUpperArm),
-        pr.upper_arm * H * ex, pr.forearm, com_along(SegmentKind::kForearm, ex));
-    set(seg(Segment::kRightHand), SegmentKind::kHand, seg(Segment::kRightForearm),
-        pr.forearm * H * ex, pr.hand, com_along(SegmentKind::kHand, ex));
+    limb(Segment::kRightUpperArm, SegmentKind::kUpperArm, Segment::kTrunk, shoulder, pr.upper_arm);
+    limb(Segment::kRightForearm, SegmentKind::kForearm, seg(Segment::kRightUpperArm),
+         pr.upper_arm * H * ex, pr.forearm);
+    limb(Segment::kRightHand, SegmentKind::kHand, seg(Segment::kRightForearm), pr.forearm * H * ex,
+         pr.hand);
     const Eigen::Vector3d hip(0.0, y * pr.hip_half_width * H, 0.0);
-    set(seg(Segment::kRightThigh), SegmentKind::kThigh, Segment::kTrunk, hip, pr.thigh,
-        com_along(SegmentKind::kThigh, ex));
-    set(seg(Segment::kRightShank), SegmentKind::kShank, seg(Segment::kRightThigh),
-        pr.thigh * H * ex, pr.shank, com_along(SegmentKind::kShank, ex));
-    // Foot: heel-to-toe axis at half the ankle height, heel behind the ankle; CoM
-    // com_fraction L forward of the heel.
-    {
-      const SegmentParameters& p = j.table[SegmentKind::kFoot];
-      const double L = (p.length_fraction > 0.0 ? p.length_fraction : pr.foot);
-      const Eigen::Vector3d heel_per_length =
-          (0.5 * pr.ankle_height / L) * ex + (pr.heel_behind_ankle / L) * ez;
-      set(seg(Segment::kRightFoot), SegmentKind::kFoot, seg(Segment::kRightShank),
-          pr.shank * H * ex, pr.foot, heel_per_length - p.com_fraction * ez);
-    }
+    limb(Segment::kRightThigh, SegmentKind::kThigh, Segment::kTrunk, hip, pr.thigh);
+    limb(Segment::kRightShank, SegmentKind::kShank, seg(Segment::kRightThigh), pr.thigh * H * ex,
+         pr.shank);
+    // Foot: heel-to-toe axis (-z of S) at half the ankle height, heel behind the ankle,
+    // CoM com_fraction L forward of the heel.
+    const double L_foot = length_m(SegmentKind::kFoot, pr.foot);
+    const Eigen::Vector3d p_ankle_heel =
+        0.5 * pr.ankle_height * H * ex + pr.heel_behind_ankle * H * ez;
+    set(seg(Segment::kRightFoot), SegmentKind::kFoot, seg(Segment::kRightShank), pr.shank * H * ex,
+        L_foot, p_ankle_heel - com_fraction(SegmentKind::kFoot) * L_foot * ez);
   }
   // Rig: a uniform box fixed to the trunk (its joint is Ro).
   {

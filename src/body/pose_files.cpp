@@ -200,7 +200,7 @@ std::filesystem::path default_pose_directory(const std::filesystem::path& execut
   if (!exe.empty()) {
     std::filesystem::path dir = std::filesystem::weakly_canonical(exe, ec).parent_path();
     for (; !dir.empty(); dir = dir.parent_path()) {
-      const auto candidate = dir / "data" / "poses";
+      auto candidate = dir / "data" / "poses";
       if (std::filesystem::is_directory(candidate, ec)) {
         return candidate;
       }
