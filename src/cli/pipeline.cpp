@@ -1,13 +1,56 @@
-// `sitfly pipeline` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly pipeline CAMPAIGN_DIR`: reduce -> identify -> validate -> report (docs/report.md).
+#include <unistd.h>
+
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "pipeline/pipeline.hpp"
 
 namespace sitfly::cli {
 
-int run_pipeline(const Args& /*args*/) {
-  std::cerr << "sitfly pipeline: not implemented yet\n";
-  return 3;
+int run_pipeline(const Args& args) {
+  pipeline::PipelineOptions o;
+  std::string campaign_dir;
+  std::string root = ".";
+  unsigned long long seed = o.seed;
+  po::options_description od("pipeline options");
+  od.add_options()                                                              //
+      ("campaign", po::value(&campaign_dir)->required(), "campaign directory")  //
+      ("out,o", po::value(&root)->default_value(root),
+       "root of identification/<campaign>/ and reports/<campaign>/")  //
+      ("montecarlo", po::value(&o.montecarlo_draws)->default_value(o.montecarlo_draws),
+       "Monte Carlo draws per configuration (0: none)")                           //
+      ("seed", po::value(&seed)->default_value(seed), "Monte Carlo master seed")  //
+      ("threads", po::value(&o.threads)->default_value(o.threads), "Monte Carlo threads")(
+          "mass", po::value(&o.flight.mass_kg)->default_value(o.flight.mass_kg), "exit mass, kg")(
+          "stature", po::value(&o.flight.stature_m)->default_value(o.flight.stature_m),
+          "stature, m")  //
+      ("altitude", po::value(&o.flight.drop_altitude_m)->default_value(o.flight.drop_altitude_m),
+       "drop altitude, m");
+  po::positional_options_description pos;
+  pos.add("campaign", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly pipeline CAMPAIGN_DIR [options]", od, pos, vm)) {
+    return 0;
+  }
+  o.seed = seed;
+  o.output_root = root;
+  o.progress = [](const std::string& line) { std::cout << line << "\n" << std::flush; };
+  if (isatty(STDERR_FILENO) != 0) {
+    o.montecarlo_progress = [](long done, long total) {
+      std::cerr << fmt::format("\rmonte carlo {}/{}", done, total) << (done == total ? "\n" : "")
+                << std::flush;
+    };
+  }
+  const pipeline::PipelineResult r = pipeline::run_pipeline(campaign_dir, o);
+  for (const auto& v : r.verdicts) {
+    std::cout << fmt::format("configuration {}: {}\n", v.configuration, v.pass ? "pass" : "FAIL");
+  }
+  std::cout << "report: " << r.report_html.string() << "\n";
+  return r.pass ? 0 : 4;
 }
 
 }  // namespace sitfly::cli

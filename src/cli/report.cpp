@@ -1,13 +1,43 @@
-// `sitfly report` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly report`: the self-contained HTML report of a campaign (docs/report.md).
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "report/report.hpp"
 
 namespace sitfly::cli {
 
-int run_report(const Args& /*args*/) {
-  std::cerr << "sitfly report: not implemented yet\n";
-  return 3;
+int run_report(const Args& args) {
+  report::ReportInputs in;
+  std::string identification;
+  std::string validation;
+  std::string out;
+  po::options_description od("report options");
+  od.add_options()  //
+      ("identification", po::value(&identification)->required(),
+       "directory with coefficients.csv, reduction.json and <configuration>.json")  //
+      ("validation", po::value(&validation),
+       "directory with <configuration>/validation.json, trajectory.csv, montecarlo.*")  //
+      ("out,o", po::value(&out)->required(), "output directory (report.html, figures/)");
+  po::positional_options_description pos;
+  pos.add("identification", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly report IDENTIFICATION_DIR [--validation DIR] -o DIR", od, pos,
+                     vm)) {
+    return 0;
+  }
+  const std::filesystem::path dir(identification);
+  if (std::filesystem::exists(dir / "coefficients.csv")) {
+    in.coefficients_csv = dir / "coefficients.csv";
+  }
+  if (std::filesystem::exists(dir / "reduction.json")) {
+    in.reduction_json = dir / "reduction.json";
+  }
+  in.models_dir = dir;
+  in.validation_dir = validation;
+  in.provenance_base = out;
+  std::cout << "report: " << report::write_report(in, out).string() << "\n";
+  return 0;
 }
 
 }  // namespace sitfly::cli

@@ -189,11 +189,17 @@ void validation_section(Page& page, const ConfigurationReport& cfg) {
   const Json& v = *cfg.validation;
   const Json qs = v.value("quasi_steady", Json::object());
   page.html += "<h3>Quasi-steady prediction (trim about the centre of mass)</h3>\n";
-  page.html += table({"trim alpha (deg)", "dCm/dalpha (1/rad)", "Cx", "Cz", "C_R", "L/D",
-                      "glide angle (deg)", "fall time (s)", "drift (m)"},
-                     {{num(qs, "trim_alpha_deg"), num(qs, "dCm_dalpha_per_rad"), num(qs, "Cx"),
-                       num(qs, "Cz"), num(qs, "C_R"), num(qs, "lift_to_drag"),
-                       num(qs, "glide_angle_deg"), num(qs, "fall_time_s"), num(qs, "drift_m")}});
+  page.html += table(
+      {"trim alpha (deg)", "dCm/dalpha (1/rad)", "Cx", "Cz", "C_R", "L/D", "glide angle (deg)",
+       "fall time at v_t (s)", "drift at v_t (m)", "fall time from rest (s)",
+       "drift from rest (m)"},
+      {{num(qs, "trim_alpha_deg"), num(qs, "dCm_dalpha_per_rad"), num(qs, "Cx"), num(qs, "Cz"),
+        num(qs, "C_R"), num(qs, "lift_to_drag"), num(qs, "glide_angle_deg"), num(qs, "fall_time_s"),
+        num(qs, "drift_m"), num(qs, "point_mass_fall_time_s"), num(qs, "point_mass_drift_m")}});
+  const Json sim = v.value("simulation", Json::object());
+  page.html += "<p>Full 6-DOF (estimated lateral derivatives): fall time " +
+               num(sim, "fall_time_s") + " s, drift " + num(sim, "drift_m") + " m. " +
+               esc(sim.value("lateral_divergence", std::string())) + "</p>\n";
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> classes;
   for (const auto& c : v.value("checks", Json::array())) {

@@ -117,7 +117,10 @@ ReportData load_report_data(const ReportInputs& in) {
   if (configurations.empty() && !in.models_dir.empty() && fs::is_directory(in.models_dir)) {
     std::vector<std::string> ids;
     for (const auto& e : fs::directory_iterator(in.models_dir)) {
-      if (e.path().extension() == ".json" && fs::is_regular_file(e.path())) {
+      const std::string stem = e.path().stem().string();
+      // identify and reduce write their logs beside the models.
+      if (e.path().extension() == ".json" && fs::is_regular_file(e.path()) &&
+          stem != "identification" && stem != "reduction") {
         ids.push_back(e.path().stem().string());
       }
     }

@@ -1,0 +1,99 @@
+#include "pipeline/pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include "campaign/campaign.hpp"
+#include "common/units.hpp"
+#include "identification/io.hpp"
+#include "reduction/reduce.hpp"
+#include "reduction/writer.hpp"
+#include "report/report.hpp"
+
+namespace sitfly::pipeline {
+
+namespace fs = std::filesystem;
+
+PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions& o) {
+  const auto say = [&](const std::string& line) {
+    if (o.progress) {
+      o.progress(line);
+    }
+  };
+  PipelineResult res;
+
+  // 1. reduce
+  const campaign::Campaign campaign = campaign::read_campaign(campaign_dir);
+  res.campaign = campaign.name;
+  res.identification_dir = o.output_root / "identification" / campaign.name;
+  res.report_dir = o.output_root / "reports" / campaign.name;
+  say(fmt::format("reduce: campaign {} ({} runs)", campaign.name, campaign.runs.size()));
+  const reduction::Options reduce_options;
+  const reduction::Result reduced = reduction::reduce_campaign(campaign, reduce_options);
+  reduction::write_outputs(campaign, reduced, reduce_options, res.identification_dir);
+  say(fmt::format("reduce: {} points reduced, {} rejected, {} diagnostics -> {}",
+                  reduced.counts.points_reduced, reduced.counts.points_rejected,
+                  reduced.diagnostics.size(),
+                  (res.identification_dir / "coefficients.csv").string()));
+
+  // 2. identify
+  const fs::path coefficients = res.identification_dir / "coefficients.csv";
+  const identification::IdentifyFilesResult identified =
+      identification::identify_files(coefficients, res.identification_dir, {});
+  for (const auto& c : identified.configurations) {
+    const auto& t = c.model.trim;
+    say(fmt::format(
+        "identify: configuration {}: {} coefficients, trim {}", c.model.configuration,
+        c.model.coefficients.size(),
+        t.found ? fmt::format("{:.3f} deg (MRC)", rad_to_deg(t.alpha_rad)) : t.statement));
+  }
+
+  // 3. validate (+ Monte Carlo) each configuration
+  const fs::path validation_dir = res.report_dir / "validation";
+  res.pass = !identified.configurations.empty();
+  for (const auto& c : identified.configurations) {
+    const aero::Model& model = c.model;
+    const fs::path model_file = res.identification_dir / (model.configuration + ".json");
+    const fs::path table_file = res.identification_dir / (model.configuration + ".csv");
+    const fs::path out = validation_dir / model.configuration;
+    validation::ValidateOptions vo;
+    vo.flight = o.flight;
+    vo.table_csv = table_file;
+    const Json provenance =
+        validation::validation_provenance(model_file, table_file, out, o.flight);
+    const validation::ValidationResult v = validation::validate(model, vo);
+    validation::write_validation(out, model, v, vo, provenance);
+    int passed = 0;
+    for (const auto& check : v.checks) {
+      passed += check.pass ? 1 : 0;
+    }
+    say(fmt::format("validate: configuration {}: {} ({} of {} checks pass); {}",
+                    model.configuration, v.pass ? "pass" : "FAIL", passed, v.checks.size(),
+                    v.stability.statement));
+    res.verdicts.push_back({model.configuration, v.pass, v.stability.statement});
+    res.pass = res.pass && v.pass;
+    if (o.montecarlo_draws > 0) {
+      validation::MonteCarloOptions mc;
+      mc.draws = o.montecarlo_draws;
+      mc.seed = o.seed;
+      mc.threads = o.threads;
+      mc.progress = o.montecarlo_progress;
+      const auto draws = validation::run_montecarlo(model, o.flight, mc);
+      validation::write_montecarlo(out, draws, mc, provenance);
+      say(fmt::format("monte carlo: configuration {}: {} draws -> {}", model.configuration,
+                      draws.size(), (out / "montecarlo.json").string()));
+    }
+  }
+
+  // 4. report
+  report::ReportInputs in;
+  in.coefficients_csv = coefficients;
+  in.reduction_json = res.identification_dir / "reduction.json";
+  in.models_dir = res.identification_dir;
+  in.validation_dir = validation_dir;
+  in.provenance_base = o.output_root;
+  res.report_html = report::write_report(in, res.report_dir);
+  say("report: " + res.report_html.string());
+  return res;
+}
+
+}  // namespace sitfly::pipeline

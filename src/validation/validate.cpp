@@ -1,0 +1,282 @@
+#include "validation/validate.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/number_format.hpp"
+#include "common/units.hpp"
+#include "simulation/identified_aero.hpp"
+
+namespace sitfly::validation {
+namespace {
+
+using aero::Coefficient;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Check relative_check(std::string name, std::string unit, double identified, double simulated,
+                     double tolerance) {
+  Check c{std::move(name), std::move(unit), identified, simulated, 0.0,
+          tolerance,       "relative",      false,      ""};
+  c.deviation = simulated / identified - 1.0;
+  c.pass = std::isfinite(c.deviation) && std::abs(c.deviation) <= tolerance;
+  return c;
+}
+
+Check absolute_check(std::string name, std::string unit, double identified, double simulated,
+                     double tolerance) {
+  Check c{std::move(name), std::move(unit), identified, simulated, 0.0,
+          tolerance,       "absolute",      false,      ""};
+  c.deviation = simulated - identified;
+  c.pass = std::isfinite(c.deviation) && std::abs(c.deviation) <= tolerance;
+  return c;
+}
+
+/// Airspeed of the 6-DOF where Ro passed `altitude_m` (summary.speed_at), NaN if absent.
+double airspeed_at(const simulation::Summary& s, double altitude_m) {
+  for (const auto& row : s.speed_at) {
+    if (std::abs(row.altitude_m - altitude_m) < 1e-6) {
+      return row.airspeed_mps;
+    }
+  }
+  return kNaN;
+}
+
+/// Root of the model's Cm (about the MRC) nearest `alpha0`, scanning +-5 deg.
+double cm_root_near(const aero::Model& model, double alpha0) {
+  const auto cm = [&](double a) { return model.value(Coefficient::Cm, a); };
+  const double step = deg_to_rad(0.05);
+  for (int k = 0; k <= 100; ++k) {
+    for (const double sense : {1.0, -1.0}) {
+      double lo = alpha0 + sense * k * step;
+      double hi = lo + step;
+      if ((cm(lo) > 0.0) == (cm(hi) > 0.0)) {
+        continue;
+      }
+      for (int i = 0; i < 100 && hi - lo > 1e-13; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        ((cm(mid) > 0.0) == (cm(lo) > 0.0) ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+  }
+  return kNaN;
+}
+
+/// The identified aerodynamics at the jumper's scale (simulation/identified_aero.hpp).
+std::shared_ptr<const simulation::AeroModel> make_aero(const aero::Model& model,
+                                                       const FlightSetup& setup) {
+  simulation::IdentifiedAero::Options options;
+  options.stature_m = setup.stature_m;
+  return std::make_shared<const simulation::IdentifiedAero>(model, options);
+}
+
+}  // namespace
+
+Flight make_flight(const aero::Model& model, const FlightSetup& setup) {
+  Flight f;
+  const std::filesystem::path dir =
+      setup.pose_directory.empty() ? body::default_pose_directory() : setup.pose_directory;
+  const std::string pose_name = setup.pose.empty() ? model.pose : setup.pose;
+  if (pose_name.empty()) {
+    throw Error(fmt::format("configuration {}: the model names no pose (give --pose)",
+                            model.configuration));
+  }
+  f.pose = body::find_pose(pose_name, dir);
+  const body::Jumper jumper = body::make_jumper(setup.mass_kg, setup.stature_m);
+  f.mass = body::mass_properties(jumper, f.pose);
+  body::MassState mass_state;
+  mass_state.properties = f.mass;
+
+  simulation::Environment environment;  // US 1976, calm, inverse-square gravity
+  f.scenario.dynamics = std::make_shared<const simulation::Dynamics>(
+      simulation::MassModel(mass_state), make_aero(model, setup), environment, setup.mode);
+  f.scenario.initial.altitude_m = setup.drop_altitude_m;
+  f.scenario.ground_altitude_m = setup.ground_altitude_m;
+  f.options.integrator = setup.integrator;
+  f.options.step_s = setup.step_s;
+  f.options.output_interval_s = setup.output_interval_s;
+
+  f.flight_case.mass_kg = f.mass.mass_kg;
+  f.flight_case.stature_m = setup.stature_m;
+  f.flight_case.p_RoBcm_B_m = f.mass.com_m;
+  f.flight_case.drop_altitude_m = setup.drop_altitude_m;
+  f.flight_case.ground_altitude_m = setup.ground_altitude_m;
+  return f;
+}
+
+std::vector<Check> consistency_checks(const aero::Model& model, const Tolerances& tol,
+                                      const CsvTable* table) {
+  std::vector<Check> checks;
+  if (model.trim.found && model.has(Coefficient::Cm)) {
+    const double root = cm_root_near(model, model.trim.alpha_rad);
+    Check c =
+        absolute_check("recorded trim alpha (MRC) is a root of Cm", "deg",
+                       rad_to_deg(model.trim.alpha_rad), rad_to_deg(root), tol.trim_record_deg);
+    c.note = "identified: model.trim; simulated: root of the model's Cm(alpha)";
+    checks.push_back(c);
+    const double da = 1e-5;
+    const double slope = (model.value(Coefficient::Cm, model.trim.alpha_rad + da) -
+                          model.value(Coefficient::Cm, model.trim.alpha_rad - da)) /
+                         (2 * da);
+    Check s = relative_check("recorded dCm/dalpha at trim (MRC)", "1/rad",
+                             model.trim.dCm_dalpha_per_rad, slope, tol.trim_slope_rel);
+    s.note = "identified: model.trim; simulated: slope of the model's Cm(alpha)";
+    checks.push_back(s);
+  }
+  if (table != nullptr) {
+    const std::size_t ca = table->require_column("alpha_deg");
+    for (const auto c : aero::kAllCoefficients) {
+      const auto col = table->column(aero::name(c));
+      if (!col || !model.has(c)) {
+        continue;
+      }
+      double worst = -1.0;
+      Check chk = absolute_check(fmt::format("tabulated {} equals the model", aero::name(c)), "-",
+                                 0.0, 0.0, tol.table_abs);
+      for (const auto& row : table->rows) {
+        const auto a = parse_double(row.fields[ca]);
+        const auto v = parse_double(row.fields[*col]);
+        if (!a || !v) {
+          throw Error(fmt::format("{}:{}: alpha_deg or {} is not a number", table->source, row.line,
+                                  aero::name(c)));
+        }
+        const double m = model.value(c, deg_to_rad(*a));
+        if (std::abs(*v - m) > worst) {
+          worst = std::abs(*v - m);
+          chk = absolute_check(chk.name, "-", *v, m, tol.table_abs);
+          chk.note =
+              fmt::format("worst row: line {} of {}, alpha {} deg", row.line,
+                          std::filesystem::path(table->source).filename().string(), row.fields[ca]);
+        }
+      }
+      checks.push_back(chk);
+    }
+  }
+  return checks;
+}
+
+ValidationResult validate(const aero::Model& model, const ValidateOptions& o) {
+  ValidationResult r;
+  std::optional<CsvTable> table;
+  if (!o.table_csv.empty()) {
+    table = read_csv_file(o.table_csv);
+  }
+  r.checks = consistency_checks(model, o.tolerances, table ? &*table : nullptr);
+
+  r.flight = make_flight(model, o.flight);
+  const atmosphere::Us1976 air;
+  r.quasi_steady = predict_quasi_steady(model, r.flight.flight_case, air, o.quasi_steady);
+  r.simulation = simulation::simulate(r.flight.scenario, r.flight.options);
+  if (o.flight.mode == simulation::Mode::kLongitudinal) {
+    r.longitudinal_simulation = r.simulation;
+  } else {
+    FlightSetup plane = o.flight;
+    plane.mode = simulation::Mode::kLongitudinal;
+    const Flight f = make_flight(model, plane);
+    r.longitudinal_simulation = simulation::simulate(f.scenario, f.options);
+  }
+  for (const auto& d : r.simulation.diagnostics) {
+    r.diagnostics.push_back(d);
+  }
+  const auto& qs = r.quasi_steady;
+  const auto& sum = r.longitudinal_simulation.summary;
+  const bool flew = r.longitudinal_simulation.status == simulation::Status::kOk;
+  if (!qs.ok) {
+    Check c = absolute_check("stable trim about the CoM exists", "-", 1.0, 0.0, 0.0);
+    c.note = qs.message;
+    r.checks.push_back(c);
+  } else {
+    for (const auto& row : qs.table) {
+      Check c = relative_check(fmt::format("speed at {} m", format_double(row.altitude_m)), "m/s",
+                               row.point_mass_speed_mps, airspeed_at(sum, row.altitude_m),
+                               o.tolerances.speed_rel);
+      c.note =
+          fmt::format("identified: point-mass fall at trim (v_t here {:.4g} m/s)", row.v_t_mps);
+      r.checks.push_back(c);
+    }
+    Check t = relative_check("fall time", "s", qs.point_mass_fall_time_s,
+                             flew ? sum.fall_time_s : kNaN, o.tolerances.fall_time_rel);
+    t.note = "identified: point-mass fall from rest at the trim coefficients";
+    r.checks.push_back(t);
+    Check d = relative_check("drift", "m", qs.point_mass_drift_m, flew ? sum.drift_m : kNaN,
+                             o.tolerances.drift_rel);
+    d.note = "identified: point-mass fall from rest at the trim coefficients";
+    r.checks.push_back(d);
+    Check a = absolute_check("angle of attack (mean of the last 5 s)", "deg",
+                             rad_to_deg(qs.trim_alpha_rad), sum.mean_alpha_last_5s_deg,
+                             o.tolerances.trim_alpha_deg);
+    a.note = "identified: trim about the CoM";
+    r.checks.push_back(a);
+  }
+  for (const auto* run : {&r.simulation, &r.longitudinal_simulation}) {
+    if (run->status != simulation::Status::kOk) {
+      r.diagnostics.push_back({"", 0, model.configuration, "simulation_failed",
+                               "a 6-DOF flight ended with " +
+                                   std::string(simulation::name(run->status)) + ": " +
+                                   run->message});
+    }
+  }
+  if (r.simulation.summary.lateral.detected) {
+    r.diagnostics.push_back(
+        {"", 0, model.configuration, "lateral_divergence", r.simulation.summary.lateral.statement});
+  }
+  if (qs.ok) {
+    r.stability = analyse_stability(*r.flight.scenario.dynamics, qs, o.stability);
+  } else {
+    r.stability.message = r.stability.statement = "not analysed: " + qs.message;
+  }
+  r.pass = !r.checks.empty();
+  for (const auto& c : r.checks) {
+    r.pass = r.pass && c.pass;
+  }
+  return r;
+}
+
+DrawMetrics fly_draw(const aero::Model& model, const Flight& base, const FlightSetup& setup,
+                     const std::vector<double>& altitudes_m) {
+  const simulation::Dynamics& d = *base.scenario.dynamics;
+  simulation::Scenario scenario = base.scenario;
+  scenario.dynamics = std::make_shared<const simulation::Dynamics>(
+      d.mass(), make_aero(model, setup), d.environment(), d.mode());
+  simulation::Options options = base.options;
+  options.record_trajectory = false;
+  const simulation::Result res = simulation::simulate(scenario, options);
+  DrawMetrics m;
+  m.ok = res.status == simulation::Status::kOk;
+  m.message = m.ok ? "" : std::string(simulation::name(res.status)) + ": " + res.message;
+  for (const double h : altitudes_m) {
+    m.speed_at_altitude_mps.push_back(airspeed_at(res.summary, h));
+  }
+  m.fall_time_s = res.summary.fall_time_s;
+  m.drift_m = res.summary.drift_m;
+  return m;
+}
+
+std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
+                                       const MonteCarloOptions& options) {
+  // The longitudinal 6-DOF, as the agreement table (validate.hpp, step 3).
+  FlightSetup plane = setup;
+  plane.mode = simulation::Mode::kLongitudinal;
+  const Flight base = make_flight(model, plane);
+  const DrawSimulator simulator = [&](const aero::Model& drawn) {
+    return fly_draw(drawn, base, plane, options.altitudes_m);
+  };
+  return run_draws(model, simulator, options);
+}
+
+Json flight_setup_json(const FlightSetup& s) {
+  return {{"mass_kg", s.mass_kg},
+          {"stature_m", s.stature_m},
+          {"pose", s.pose},
+          {"drop_altitude_m", s.drop_altitude_m},
+          {"ground_altitude_m", s.ground_altitude_m},
+          {"integrator", std::string(simulation::name(s.integrator))},
+          {"step_s", s.step_s},
+          {"output_interval_s", s.output_interval_s},
+          {"mode", std::string(simulation::name(s.mode))}};
+}
+
+}  // namespace sitfly::validation

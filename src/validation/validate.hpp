@@ -1,0 +1,167 @@
+// `sitfly validate`: does the identified model fly the way it says it should?
+//
+// For one identified configuration (aero::Model) and one jumper (mass, stature, pose):
+//
+//  1. Identification consistency: the products the identification recorded must be what
+//     the model's own curves give. (a) The stored trim (model.trim, about the MRC) must
+//     be a root of the model's Cm(alpha) (within `trim_record_deg`, and the stored slope
+//     must match the curve's); (b) when the tabulated model
+//     (`<configuration>.csv` from identify/export: alpha_deg and coefficient columns) is
+//     given, every tabulated value must equal the model at that alpha within
+//     `table_abs`. A model or table altered after fitting fails here.
+//  2. Quasi-steady prediction from the model alone (quasi_steady.hpp): trim about the
+//     jumper's CoM, C_R, v_t(h), glide angle, fall time and drift.
+//  3. The 6-DOF flight of the same jumper from rest (simulation/simulate.hpp; identified
+//     aerodynamics at full scale, US 1976 atmosphere, calm air), twice: in the mode of
+//     the setup (full 6-DOF by default: trajectory.csv, summary.json, the report's
+//     figures) and in the simulator's longitudinal mode (motion held in the vertical
+//     plane). The tunnel swept alpha at beta = 0 only, so the lateral derivatives the full
+//     6-DOF flies are estimates (simulation/identified_aero.hpp) and its heading wanders
+//     (the lift turns with it, which shortens the straight-line drift); the agreement
+//     table therefore checks the identified (longitudinal) model on the longitudinal run.
+//  4. The agreement table, identified vs simulated, each line with its stated tolerance
+//     and a verdict: speed at each table altitude and fall time and drift (longitudinal
+//     6-DOF vs the point-mass fall from rest at trim, relative), mean angle of attack
+//     over the last 5 s vs the trim alpha (absolute).
+//  5. Stability of the steady fall (stability.hpp).
+//
+// The verdict is "pass" only when every check passes; the CLI exits non-zero otherwise.
+// Monte Carlo over the identification covariance is in montecarlo.hpp; this file gives
+// the per-draw simulator (fly_draw) so both fly the same jumper the same way.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aero/model.hpp"
+#include "body/body.hpp"
+#include "common/csv_table.hpp"
+#include "common/error.hpp"
+#include "common/json.hpp"
+#include "simulation/simulate.hpp"
+#include "validation/montecarlo.hpp"
+#include "validation/quasi_steady.hpp"
+#include "validation/stability.hpp"
+
+namespace sitfly::validation {
+
+/// The jumper and the numerics of the flights (the `sitfly simulate` options that
+/// validate accepts).
+struct FlightSetup {
+  double mass_kg = 70.0;                 ///< exit mass, kg (paper's test case)
+  double stature_m = 1.7;                ///< m
+  std::string pose;                      ///< body pose; empty: the model's pose
+  std::filesystem::path pose_directory;  ///< empty: body::default_pose_directory()
+  double drop_altitude_m = 2000.0;
+  double ground_altitude_m = 0.0;
+  simulation::Integrator integrator = simulation::Integrator::kRk4;
+  double step_s = 2e-3;            ///< RK4 step, s
+  double output_interval_s = 0.1;  ///< trajectory sampling, s
+  simulation::Mode mode = simulation::Mode::kFull6Dof;
+};
+
+/// Tolerances of the agreement table (defaults and why: docs/validation.md).
+struct Tolerances {
+  double speed_rel = 0.02;        ///< 6-DOF airspeed vs v_t(h)
+  double fall_time_rel = 0.02;    ///< 6-DOF vs point-mass fall time
+  double drift_rel = 0.10;        ///< 6-DOF vs point-mass drift
+  double trim_alpha_deg = 1.0;    ///< mean alpha (last 5 s) vs quasi-steady trim
+  double trim_record_deg = 0.01;  ///< stored trim alpha vs the root of the model's Cm
+  double trim_slope_rel = 0.02;   ///< stored dCm/dalpha vs the curve's
+  double table_abs = 1e-9;        ///< tabulated coefficient vs model
+};
+
+struct ValidateOptions {
+  FlightSetup flight;
+  Tolerances tolerances;
+  QuasiSteadyOptions quasi_steady;
+  StabilityOptions stability;
+  std::filesystem::path table_csv;  ///< tabulated model to check (empty: none)
+};
+
+/// One line of the agreement table.
+struct Check {
+  std::string name;
+  std::string unit;
+  double identified = 0.0;
+  double simulated = 0.0;
+  double deviation = 0.0;  ///< relative (simulated/identified - 1) or absolute
+  double tolerance = 0.0;
+  std::string tolerance_kind;  ///< "relative" or "absolute"
+  bool pass = false;
+  std::string note;
+};
+
+/// A jumper ready to fly: mass properties, dynamics, scenario and integrator options.
+struct Flight {
+  body::Pose pose;
+  body::MassProperties mass;
+  FlightCase flight_case;
+  simulation::Scenario scenario;
+  simulation::Options options;
+};
+
+/// Build the flight of `model` for `setup`. Throws sitfly::Error (unknown pose, bad
+/// mass, model without Cx/Cz).
+Flight make_flight(const aero::Model& model, const FlightSetup& setup);
+
+struct ValidationResult {
+  Flight flight;
+  QuasiSteadyResult quasi_steady;
+  simulation::Result simulation;               ///< in FlightSetup::mode (trajectory.csv)
+  simulation::Result longitudinal_simulation;  ///< vertical plane: the checks fly this
+  StabilityResult stability;
+  std::vector<Check> checks;
+  bool pass = false;
+  std::vector<Diagnostic> diagnostics;
+};
+
+/// Steps 1-5 of the header.
+ValidationResult validate(const aero::Model& model, const ValidateOptions& options);
+
+/// The checks of step 1 alone (exposed for tests).
+std::vector<Check> consistency_checks(const aero::Model& model, const Tolerances& tolerances,
+                                      const CsvTable* table);
+
+/// One Monte Carlo flight: `model` flown by the jumper, air and numerics of `base`
+/// (from make_flight; only the aerodynamics change), no trajectory kept.
+DrawMetrics fly_draw(const aero::Model& model, const Flight& base, const FlightSetup& setup,
+                     const std::vector<double>& altitudes_m);
+
+/// Monte Carlo of `model` flown as `setup` in the longitudinal 6-DOF (as the agreement
+/// table): the draws of the shard in `options`.
+std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
+                                       const MonteCarloOptions& options);
+
+/// The settings of a FlightSetup as JSON (provenance of every validation output).
+Json flight_setup_json(const FlightSetup& setup);
+
+/// Provenance of validate's outputs: tool, version, the model (and table) with their
+/// SHA-256 named relative to `out_dir` (so outputs do not depend on where the tree is),
+/// and the flight settings. Nothing that depends on threads or shards.
+Json validation_provenance(const std::filesystem::path& model_file,
+                           const std::filesystem::path& table_file,
+                           const std::filesystem::path& out_dir, const FlightSetup& setup);
+
+/// validation.json (keys in docs/validation.md).
+Json validation_json(const aero::Model& model, const ValidationResult& result,
+                     const ValidateOptions& options, const Json& provenance);
+
+/// Write DIR/validation.json, DIR/trajectory.csv and DIR/summary.json (one OutputSet).
+void write_validation(const std::filesystem::path& dir, const aero::Model& model,
+                      const ValidationResult& result, const ValidateOptions& options,
+                      const Json& provenance);
+
+/// Write DIR/montecarlo.json and DIR/montecarlo.csv (a complete set of draws).
+void write_montecarlo(const std::filesystem::path& dir, const std::vector<DrawResult>& draws,
+                      const MonteCarloOptions& options, const Json& provenance);
+/// Write DIR/montecarlo-shard-<i>-of-<n>.json; returns its path.
+std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
+                                             const std::vector<DrawResult>& draws,
+                                             const MonteCarloOptions& options,
+                                             const Json& provenance);
+
+}  // namespace sitfly::validation

@@ -1,0 +1,89 @@
+// Validation of the bundled campaign's committed identification (identification/
+// sitfly-2010/, written by `sitfly pipeline`): it passes; a model altered after fitting
+// fails with a verdict that names the broken check; the real Monte Carlo is the same
+// with one and two threads.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "aero/model.hpp"
+#include "common/units.hpp"
+#include "validation/validate.hpp"
+
+namespace sitfly::validation {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDir = fs::path(SITFLY_SOURCE_DIR) / "identification" / "sitfly-2010";
+
+ValidateOptions options_for(const std::string& configuration) {
+  ValidateOptions o;
+  o.flight.pose_directory = fs::path(SITFLY_SOURCE_DIR) / "data" / "poses";
+  o.table_csv = kDir / (configuration + ".csv");
+  return o;
+}
+
+const Check* find(const ValidationResult& r, const std::string& name) {
+  for (const auto& c : r.checks) {
+    if (c.name == name) {
+      return &c;
+    }
+  }
+  return nullptr;
+}
+
+TEST(Bundled, EveryConfigurationValidates) {
+  for (const std::string id : {"A", "B", "C"}) {
+    const aero::Model m = aero::read_model_json(kDir / (id + ".json"));
+    const ValidationResult r = validate(m, options_for(id));
+    for (const auto& c : r.checks) {
+      EXPECT_TRUE(c.pass) << id << ": " << c.name << " identified " << c.identified << " simulated "
+                          << c.simulated;
+    }
+    EXPECT_TRUE(r.pass) << id;
+    EXPECT_TRUE(r.stability.ok) << r.stability.message;
+    EXPECT_LT(r.stability.equilibrium_residual, 1e-6 * 70 * kStandardGravity_mps2);
+    // Contract 6: C_R ~ 0.07-0.10 at trim, L/D of order 0.1-0.2.
+    EXPECT_GT(r.quasi_steady.C_R, 0.05) << id;
+    EXPECT_LT(r.quasi_steady.C_R, 0.15) << id;
+  }
+}
+
+TEST(Bundled, ModelAlteredAfterFittingFails) {
+  aero::Model m = aero::read_model_json(kDir / "A.json");
+  // Shift the pitching moment after the fit: the recorded trim and the table no longer
+  // describe the model that flies.
+  m.coefficients.at(aero::Coefficient::Cm).parameters(0) += 0.01;
+  const ValidationResult r = validate(m, options_for("A"));
+  EXPECT_FALSE(r.pass);
+  const Check* trim = find(r, "recorded trim alpha (MRC) is a root of Cm");
+  ASSERT_NE(trim, nullptr);
+  EXPECT_FALSE(trim->pass);
+  const Check* table = find(r, "tabulated Cm equals the model");
+  ASSERT_NE(table, nullptr);
+  EXPECT_FALSE(table->pass);
+  const Json j = validation_json(m, r, options_for("A"), Json::object());
+  EXPECT_EQ(j.at("verdict"), "fail");
+}
+
+TEST(Bundled, MonteCarloIsTheSameWithOneAndTwoThreads) {
+  const aero::Model m = aero::read_model_json(kDir / "A.json");
+  FlightSetup setup = options_for("A").flight;
+  setup.drop_altitude_m = 600.0;  // short flights: the property, not the figures
+  setup.step_s = 5e-3;
+  MonteCarloOptions o;
+  o.draws = 6;
+  o.altitudes_m = {500.0, 250.0};
+  o.threads = 1;
+  const auto one = run_montecarlo(m, setup, o);
+  o.threads = 2;
+  const auto two = run_montecarlo(m, setup, o);
+  EXPECT_EQ(montecarlo_csv(one, o.altitudes_m), montecarlo_csv(two, o.altitudes_m));
+  for (const auto& d : one) {
+    EXPECT_TRUE(d.metrics.ok) << d.metrics.message;
+  }
+}
+
+}  // namespace
+}  // namespace sitfly::validation
