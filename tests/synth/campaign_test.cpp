@@ -101,12 +101,12 @@ TEST(Synthesize, RunFilesStartAndEndWithZerosAndCountSamples) {
                                            "q_Pa",   "p_Pa",  "T_K",   "N1",        "N2",
                                            "AF",     "S1",    "S2",    "RM"};
   EXPECT_EQ(t.header, header);
-  ASSERT_EQ(t.rows.size(), 50U + 71U * 100U + 50U);
+  ASSERT_EQ(t.rows.size(), 50U + 71U * 300U + 50U);
   EXPECT_EQ(t.rows.front().fields[2], "zero");
   EXPECT_EQ(t.rows.back().fields[2], "zero");
   EXPECT_EQ(t.rows[50].fields[1], "1");
   EXPECT_EQ(t.rows[50].fields[3], "-30");
-  EXPECT_EQ(t.rows[50 + 70 * 100].fields[3], "40");
+  EXPECT_EQ(t.rows[50 + 70 * 300].fields[3], "40");
   double previous = -1.0;
   for (const auto& row : t.rows) {
     const double time = parse_double(row.fields[0]).value();
@@ -220,7 +220,7 @@ TEST(Synthesize, NoisyOracleMeansScatterAsTheWakeNoisePredicts) {
   }
   const double rms = std::sqrt(sum2 / static_cast<double>(points.size()));
   const double phi = std::exp(-0.005 / 0.04);
-  const double N = 100.0;
+  const double N = s.acquisition.samples_per_point;
   const double factor = (1.0 + phi) / (1.0 - phi) -
                         2.0 * phi * (1.0 - std::pow(phi, N)) / (N * (1.0 - phi) * (1.0 - phi));
   const double predicted = 0.003 * std::sqrt(factor / N);
