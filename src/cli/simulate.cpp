@@ -74,7 +74,7 @@ int run_simulate(const Args& args) {
   std::vector<std::string> model_files;
   std::string schedule_arg, pose_arg, pose_schedule_arg, pose_dir_arg, wind_arg, output_arg;
   std::string table_name = "paper", mode_arg = "6dof", integrator_arg = "rk4";
-  std::string gravity_arg = "inverse-square";
+  std::string gravity_arg = "inverse-square", lateral_arg = "auto";
   double mass_kg = 70.0, height_m = kNaN, rig_kg = 8.0;
   double altitude_m = 2000.0, open_m = 0.0, ground_m = 0.0;
   double speed_mps = 0.0, pitch_deg = kNaN, heading_deg = 0.0, roll_deg = 0.0;
@@ -121,6 +121,8 @@ int run_simulate(const Args& args) {
     ("gravity", po::value(&gravity_arg)->default_value("inverse-square"), "inverse-square | constant")
     ("reference-area", po::value(&aero_opt.reference_area_m2), "full-scale S, m^2 (default S (L/h)^2)")
     ("reference-length", po::value(&aero_opt.reference_length_m), "full-scale reference length, m (default L)")
+    ("lateral-zero-beta", po::value(&lateral_arg)->default_value("auto"),
+     "identified Cy, Cl, Cn at beta = 0: auto (kept where > 3 u at trim) | identified | zero")
     ("Cy-beta", po::value(&d.Cy_beta), "side-force derivative, 1/rad (default: estimate)")
     ("Cl-beta", po::value(&d.Cl_beta), "rolling-moment derivative, 1/rad (default: 0)")
     ("Cn-beta", po::value(&d.Cn_beta), "yawing-moment derivative, 1/rad (default: estimate)")
@@ -155,6 +157,18 @@ int run_simulate(const Args& args) {
     env.gravity = simulation::GravityModel::kConstant;
   } else if (gravity_arg != "inverse-square") {
     throw Error(fmt::format("--gravity: '{}' is not inverse-square or constant", gravity_arg));
+  }
+
+  using Lateral = simulation::IdentifiedAero::Options::LateralAtZeroBeta;
+  if (lateral_arg == "auto") {
+    aero_opt.lateral_at_zero_beta = Lateral::kAuto;
+  } else if (lateral_arg == "identified") {
+    aero_opt.lateral_at_zero_beta = Lateral::kIdentified;
+  } else if (lateral_arg == "zero") {
+    aero_opt.lateral_at_zero_beta = Lateral::kZero;
+  } else {
+    throw Error(
+        fmt::format("--lateral-zero-beta: '{}' is not auto, identified or zero", lateral_arg));
   }
 
   Json inputs = Json::object();

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::simulation {
@@ -87,6 +88,35 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
       model_.trim.found ? model_.trim.alpha_rad : 0.5 * (range_.first + range_.second);
   const Derivatives def = default_derivatives(model_, derivative_alpha_rad_,
                                               options_.pitch_extent_over_L, options_.span_over_L);
+  {
+    using L = Options::LateralAtZeroBeta;
+    const std::pair<aero::Coefficient, bool*> lateral[] = {{aero::Coefficient::Cy, &use_cy_},
+                                                           {aero::Coefficient::Cl, &use_cl_},
+                                                           {aero::Coefficient::Cn, &use_cn_}};
+    for (const auto& [c, use] : lateral) {
+      const std::string key(aero::name(c));
+      if (!model_.has(c)) {
+        *use = false;
+        lateral_decisions_[key] = "not identified: 0";
+        continue;
+      }
+      const double v = model_.value(c, derivative_alpha_rad_);
+      const double u = model_.standard_uncertainty(c, derivative_alpha_rad_);
+      if (options_.lateral_at_zero_beta == L::kIdentified) {
+        *use = true;
+        lateral_decisions_[key] = "identified";
+      } else if (options_.lateral_at_zero_beta == L::kZero) {
+        *use = false;
+        lateral_decisions_[key] = "zero (symmetric jumper)";
+      } else {
+        const double k = options_.lateral_significance_sigma;
+        *use = std::abs(v) > k * u;
+        lateral_decisions_[key] = fmt::format(
+            "{}: |{}| {} {} u = {} at the trim alpha", *use ? "identified" : "zero",
+            format_double(v, 4), *use ? ">" : "<=", format_double(k), format_double(k * u, 4));
+      }
+    }
+  }
   if (options_.table_step_deg > 0.0) {
     tabulated_ = true;
     for (std::size_t i = 0; i < aero::kAllCoefficients.size(); ++i) {
@@ -140,16 +170,20 @@ double IdentifiedAero::Table::at(double alpha_rad) const {
 }
 
 aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
-  if (!tabulated_) {
-    return model_.evaluate(alpha_rad);
-  }
   aero::Coefficients c;
+  if (!tabulated_) {
+    c = model_.evaluate(alpha_rad);
+    c.Cy = use_cy_ ? c.Cy : 0.0;
+    c.Cl = use_cl_ ? c.Cl : 0.0;
+    c.Cn = use_cn_ ? c.Cn : 0.0;
+    return c;
+  }
   c.Cx = tables_[0].at(alpha_rad);
-  c.Cy = tables_[1].at(alpha_rad);
+  c.Cy = use_cy_ ? tables_[1].at(alpha_rad) : 0.0;
   c.Cz = tables_[2].at(alpha_rad);
-  c.Cl = tables_[3].at(alpha_rad);
+  c.Cl = use_cl_ ? tables_[3].at(alpha_rad) : 0.0;
   c.Cm = tables_[4].at(alpha_rad);
-  c.Cn = tables_[5].at(alpha_rad);
+  c.Cn = use_cn_ ? tables_[5].at(alpha_rad) : 0.0;
   c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
   return c;
 }
@@ -209,7 +243,8 @@ Json IdentifiedAero::describe() const {
       {"strip_extent_over_L", options_.pitch_extent_over_L},
       {"strip_span_over_L", options_.span_over_L},
       {"evaluation", tabulated_ ? "cubic Hermite table of Model::value" : "Model::evaluate"},
-      {"table_step_deg", options_.table_step_deg}};
+      {"table_step_deg", options_.table_step_deg},
+      {"lateral_at_zero_beta", lateral_decisions_}};
 }
 
 // ---- Blends -------------------------------------------------------------------------------

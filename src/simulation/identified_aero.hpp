@@ -40,6 +40,19 @@
 // (Etkin & Reid, "Dynamics of Flight", 3rd ed., sec. 5.7 for the strip argument). Any
 // NaN in Options means "use the default estimate"; derivatives() tells what was used.
 //
+// Lateral coefficients at beta = 0: the identified Cy(alpha), Cl(alpha), Cn(alpha) of a
+// nominally symmetric jumper are asymmetry plus noise. Options::lateral_at_zero_beta:
+// kIdentified flies them as identified; kZero sets them to 0 (symmetric jumper); kAuto
+// (default) keeps a coefficient only if it is significant at the trim alpha,
+// |C(alpha_t)| > k u(alpha_t) with u the 1-sigma band of the fitted mean
+// (Model::standard_uncertainty) and k = Options::lateral_significance_sigma = 3, else
+// sets it to 0 - one decision per coefficient for the whole flight, listed in
+// describe(). k = 3, not 2: three configurations x three coefficients are nine tests,
+// and at 2 sigma a symmetric jumper would get at least one spurious asymmetry in ~37 %
+// of campaigns (at 3 sigma in ~2.4 %). (A roll moment of Cl = 5e-5 spins the jumper
+// about the vertical at ~0.6 rad/s against the weak estimated roll damping, which
+// averages the lift out and kills the drift: such a value must be measured, not noise.)
+//
 // Speed: by default each coefficient is tabulated once, at construction, every
 // Options::table_step_deg (0.1 deg) over its own identified range with its slope (central
 // difference of aero::Model::value, step 1e-5 rad), and evaluated by cubic Hermite
@@ -85,6 +98,9 @@ class IdentifiedAero final : public AeroModel {
     double pitch_extent_over_L = 0.6;  ///< l/L of the strip estimate
     double span_over_L = 0.5;          ///< b/L of the strip estimate
     double table_step_deg = 0.1;       ///< Hermite table spacing; 0: exact Model::evaluate
+    enum class LateralAtZeroBeta { kAuto, kIdentified, kZero };
+    LateralAtZeroBeta lateral_at_zero_beta = LateralAtZeroBeta::kAuto;
+    double lateral_significance_sigma = 3.0;  ///< k of the kAuto rule
   };
 
   /// Throws sitfly::Error (naming the model's configuration) when the model lacks Cx or
@@ -126,6 +142,8 @@ class IdentifiedAero final : public AeroModel {
   };
   std::array<Table, 6> tables_;
   bool tabulated_ = false;
+  bool use_cy_ = true, use_cl_ = true, use_cn_ = true;  // lateral coefficients at beta = 0
+  Json lateral_decisions_ = Json::object();
 };
 
 /// A time schedule of configurations: knots (t_s, index) in time order. Before the first

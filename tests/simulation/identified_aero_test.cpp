@@ -175,6 +175,28 @@ TEST(IdentifiedAero, HermiteTableMatchesTheModelEvaluation) {
   }
 }
 
+TEST(IdentifiedAero, LateralCoefficientsAtZeroBetaKeptOnlyWhenSignificant) {
+  aero::Model m = test_model();
+  m.coefficients[aero::Coefficient::Cl] = poly({5e-5});
+  m.coefficients[aero::Coefficient::Cl].covariance(0, 0) = 2e-5 * 2e-5;  // 2.5 sigma
+  m.coefficients[aero::Coefficient::Cn] = poly({2e-3});
+  m.coefficients[aero::Coefficient::Cn].covariance(0, 0) = 1e-4 * 1e-4;  // 20 sigma
+  using L = IdentifiedAero::Options::LateralAtZeroBeta;
+  auto with = [&](L rule) {
+    IdentifiedAero::Options o = stature(1.7);
+    o.lateral_at_zero_beta = rule;
+    return IdentifiedAero(m, o).coefficients(0.1);
+  };
+  EXPECT_EQ(with(L::kAuto).Cl, 0.0);
+  EXPECT_NEAR(with(L::kAuto).Cn, 2e-3, 1e-15);
+  EXPECT_NEAR(with(L::kIdentified).Cl, 5e-5, 1e-15);
+  EXPECT_EQ(with(L::kZero).Cn, 0.0);
+  const IdentifiedAero a(m, stature(1.7));
+  EXPECT_EQ(a.describe()["lateral_at_zero_beta"]["Cl"],
+            "zero: |5e-05| <= 3 u = 6e-05 at the trim alpha");
+  EXPECT_EQ(a.describe()["lateral_at_zero_beta"]["Cy"], "not identified: 0");
+}
+
 TEST(IdentifiedAero, RefusesAModelWithoutLift) {
   aero::Model m = test_model();
   m.coefficients.erase(aero::Coefficient::Cz);
