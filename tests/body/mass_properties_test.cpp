@@ -47,7 +47,7 @@ std::vector<Pose> bundled_poses() {
   return poses;
 }
 
-TEST(SegmentTables, MassFractionsSumToOne) {
+TEST(BodySegmentTables, MassFractionsSumToOne) {
   for (const auto& t : {paper_segment_table(), de_leva_segment_table()}) {
     double sum = 0.0;
     for (int k = 0; k < kSegmentKindCount; ++k) {
@@ -58,7 +58,7 @@ TEST(SegmentTables, MassFractionsSumToOne) {
   }
 }
 
-TEST(SegmentTables, PaperTableValues) {
+TEST(BodySegmentTables, PaperTableValues) {
   const SegmentTable t = paper_segment_table();
   EXPECT_DOUBLE_EQ(t[SegmentKind::kTrunk].mass_fraction, 0.43);
   EXPECT_DOUBLE_EQ(t[SegmentKind::kThigh].mass_fraction, 0.12);
@@ -66,7 +66,7 @@ TEST(SegmentTables, PaperTableValues) {
   EXPECT_DOUBLE_EQ(t[SegmentKind::kFoot].com_fraction, 0.44);
 }
 
-TEST(Solids, FrustumTaperPutsTheCentroidWhereAsked) {
+TEST(BodySolids, FrustumTaperPutsTheCentroidWhereAsked) {
   for (double f : {0.30, 0.42, 0.44, 0.47, 0.5}) {
     const double k = frustum_taper_for_centroid(f);
     // Centroid by direct midpoint integration of s A(s), A ~ (1 + (k - 1) s)^2.
@@ -83,7 +83,7 @@ TEST(Solids, FrustumTaperPutsTheCentroidWhereAsked) {
   EXPECT_NEAR(frustum_taper_for_centroid(0.5), 1.0, 1e-12);
 }
 
-TEST(Solids, UntaperedFrustumIsACylinder) {
+TEST(BodySolids, UntaperedFrustumIsACylinder) {
   // Solid cylinder, radius r, length L: I_x = m r^2/2, I_y = m (3 r^2 + L^2)/12.
   const double L = 0.4, r = 0.05;
   const Eigen::Vector3d k = frustum_radii_of_gyration(L, r, r, 0.5);
@@ -94,7 +94,7 @@ TEST(Solids, UntaperedFrustumIsACylinder) {
   EXPECT_NEAR((k - e).norm(), 0.0, 1e-15);
 }
 
-TEST(Solids, ConeAboutItsCentroid) {
+TEST(BodySolids, ConeAboutItsCentroid) {
   // A cone is a frustum with k -> 0 (centroid at L/4 from the base). Standard results
   // (any statics table): I_axis = 3 m r^2/10, I_perp(centroid) = 3 m (r^2/20 + L^2/80).
   const double L = 0.3, r = 0.06;
@@ -103,7 +103,7 @@ TEST(Solids, ConeAboutItsCentroid) {
   EXPECT_NEAR(k.y() * k.y(), 3.0 * (r * r / 20.0 + L * L / 80.0), 1e-9);
 }
 
-TEST(MassProperties, HandComputedTwoSegments) {
+TEST(BodyMassProperties, HandComputedTwoSegments) {
   // Only the trunk (2 kg at (-0.5, 0, 0), own inertia diag(0.1, 0.2, 0.3)) and the right
   // thigh (1 kg, hip at (0, 0.1, 0), CoM 0.2 m down the thigh, own diag(0.01, 0.05, 0.04))
   // carry mass. Hip flexed 90 deg: Ry(90) sends the thigh's x to -z_B, its z to +x_B, so
@@ -143,7 +143,7 @@ TEST(MassProperties, HandComputedTwoSegments) {
   expect_matrix_near(mp.inertia_about_com_kgm2, expected - point_tensor(3.0, mp.com_m), 1e-15);
 }
 
-TEST(MassProperties, ParallelAxisConsistency) {
+TEST(BodyMassProperties, ParallelAxisConsistency) {
   for (const auto table : {TableSource::kPaper, TableSource::kDeLeva}) {
     const Jumper j = make_jumper(78.0, 1.82, with_table(table));
     for (const Pose& pose : bundled_poses()) {
@@ -162,7 +162,7 @@ TEST(MassProperties, ParallelAxisConsistency) {
   }
 }
 
-TEST(MassProperties, SymmetricPoseHasNoLateralProducts) {
+TEST(BodyMassProperties, SymmetricPoseHasNoLateralProducts) {
   const Jumper j = make_jumper(70.0, 1.7);
   for (const Pose& pose : bundled_poses()) {
     const MassProperties mp = mass_properties(j, pose);
@@ -189,7 +189,7 @@ TEST(MassProperties, SymmetricPoseHasNoLateralProducts) {
   EXPECT_NEAR(r.Jxz, l.Jxz, 1e-12);
 }
 
-TEST(MassProperties, PositiveDefiniteAndTriangleInequalities) {
+TEST(BodyMassProperties, PositiveDefiniteAndTriangleInequalities) {
   for (const auto table : {TableSource::kPaper, TableSource::kDeLeva}) {
     const Jumper j = make_jumper(70.0, 1.7, with_table(table));
     std::vector<Pose> poses = bundled_poses();
@@ -213,7 +213,7 @@ TEST(MassProperties, PositiveDefiniteAndTriangleInequalities) {
   }
 }
 
-TEST(MassProperties, StandingMatchesPublishedWholeBodyValues) {
+TEST(BodyMassProperties, StandingMatchesPublishedWholeBodyValues) {
   // 70 kg, 1.7 m, no rig: about the horizontal axes 10-13 kg m^2, about the long axis
   // 0.8-1.4 kg m^2, CoM at 55-58 % of stature from the soles (Dempster / de Leva /
   // Hanavan-type models; issue 4).
@@ -236,7 +236,7 @@ TEST(MassProperties, StandingMatchesPublishedWholeBodyValues) {
   }
 }
 
-TEST(MassProperties, JointSenses) {
+TEST(BodyMassProperties, JointSenses) {
   const Jumper j = make_jumper(70.0, 1.7);
   const auto zero = place_segments(j, JointVector::Zero());
   auto com_after = [&](Joint joint, double deg, Segment s) {
@@ -269,7 +269,7 @@ TEST(MassProperties, JointSenses) {
             com0(Segment::kRightHand).y() + 0.1);
 }
 
-TEST(MassProperties, RigAndScaling) {
+TEST(BodyMassProperties, RigAndScaling) {
   // The rig adds its mass on the back: CoM moves toward +z; total mass is as given.
   const Jumper with_rig = make_jumper(70.0, 1.7);
   const Jumper without = make_jumper(70.0, 1.7, no_rig());
@@ -285,7 +285,7 @@ TEST(MassProperties, RigAndScaling) {
   expect_matrix_near(c.inertia_about_com_kgm2, 8.0 * b.inertia_about_com_kgm2, 1e-10);
 }
 
-TEST(MassProperties, BadJumperInputsThrow) {
+TEST(BodyMassProperties, BadJumperInputsThrow) {
   try {
     make_jumper(-1.0, 1.7);
     FAIL() << "no throw";
@@ -302,7 +302,7 @@ TEST(MassProperties, BadJumperInputsThrow) {
   }
 }
 
-TEST(PrincipalAxes, DiagonalisesAndIsRightHanded) {
+TEST(BodyPrincipalAxes, DiagonalisesAndIsRightHanded) {
   const Jumper j = make_jumper(70.0, 1.7);
   const MassProperties mp = mass_properties(j, find_pose("sitfly-a", kPoseDir));
   const PrincipalAxes pa = principal_axes(mp.inertia_about_com_kgm2);

@@ -25,7 +25,7 @@ std::string error_of(const std::function<void()>& f) {
   return "no error";
 }
 
-TEST(PoseFile, SymmetricAndPerSideKeys) {
+TEST(BodyPoseFile, SymmetricAndPerSideKeys) {
   const Pose p = parse_pose(R"(
 name = "x"
 description = "test"
@@ -43,7 +43,7 @@ neck_flexion = -10
   EXPECT_EQ(p[Joint::kRightHipFlexion], 0.0);
 }
 
-TEST(PoseFile, Errors) {
+TEST(BodyPoseFile, Errors) {
   EXPECT_EQ(error_of([] { parse_pose("[joints_deg]\nknee = 3\n", "p.toml"); }).substr(0, 48),
             "p.toml:2: joints_deg.knee: unknown joint 'knee' ");
   EXPECT_EQ(error_of([] { parse_pose("[joints_deg]\nknee_flexion = 200\n", "p.toml"); }),
@@ -59,7 +59,7 @@ TEST(PoseFile, Errors) {
       << missing;
 }
 
-TEST(PoseFile, NameMustMatchFileName) {
+TEST(BodyPoseFile, NameMustMatchFileName) {
   const auto dir = std::filesystem::temp_directory_path() / "sitfly-body-test-poses";
   write_file_atomic(dir / "mine.toml", "name = \"other\"\n");
   EXPECT_EQ(error_of([&] { read_pose(dir / "mine.toml"); }),
@@ -67,7 +67,7 @@ TEST(PoseFile, NameMustMatchFileName) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(PoseFile, BundledPosesLoad) {
+TEST(BodyPoseFile, BundledPosesLoad) {
   const auto names = list_poses(kPoseDir);
   for (const char* required :
        {"standing", "belly-to-earth", "sitfly-a", "sitfly-b", "sitfly-c", "sitfly-paper"}) {
@@ -82,7 +82,7 @@ TEST(PoseFile, BundledPosesLoad) {
   EXPECT_DOUBLE_EQ(find_pose("sitfly-b", kPoseDir)[Joint::kLeftKneeFlexion], deg_to_rad(45.0));
 }
 
-TEST(JointNames, RoundTrip) {
+TEST(BodyJointNames, RoundTrip) {
   for (int i = 0; i < kJointCount; ++i) {
     const auto j = static_cast<Joint>(i);
     EXPECT_EQ(joint_from_name(name(j)), j);
@@ -91,7 +91,7 @@ TEST(JointNames, RoundTrip) {
   EXPECT_FALSE(joint_from_name("elbow").has_value());
 }
 
-TEST(ScheduleFile, ParsesKeyframesWithOverrides) {
+TEST(BodyScheduleFile, ParsesKeyframesWithOverrides) {
   const PoseSchedule s = parse_pose_schedule(R"(
 name = "sit-to-box"
 interpolation = "smoothstep"
@@ -115,7 +115,7 @@ time_s = 3
   EXPECT_EQ(s.keyframes[2].pose.angles_rad, JointVector::Zero());  // no pose: standing
 }
 
-TEST(ScheduleFile, Errors) {
+TEST(BodyScheduleFile, Errors) {
   EXPECT_EQ(error_of([] { parse_pose_schedule("name = \"a\"\n", "s.toml", kPoseDir); }),
             "s.toml: needs at least one [[keyframe]]");
   EXPECT_EQ(error_of([] {
@@ -138,7 +138,7 @@ TEST(ScheduleFile, Errors) {
             "s.toml:3: unknown key 'keyframe[0].speed' (allowed: time_s, pose, joints_deg)");
 }
 
-TEST(DefaultPoseDirectory, EnvironmentWins) {
+TEST(BodyPoseDirectory, EnvironmentWins) {
   ::setenv("SITFLY_DATA_DIR", "/some/where", 1);
   EXPECT_EQ(default_pose_directory(), std::filesystem::path("/some/where/poses"));
   ::unsetenv("SITFLY_DATA_DIR");

@@ -42,7 +42,7 @@ Motion random_motion(std::uint64_t seed) {
   return m;
 }
 
-TEST(MassStateRates, AgreeWithCentralDifferences) {
+TEST(BodyMassStateRates, AgreeWithCentralDifferences) {
   const double h = 1e-6;
   for (const auto table : {TableSource::kPaper, TableSource::kDeLeva}) {
     const Jumper j = make_jumper(70.0, 1.7, with_table(table));
@@ -62,7 +62,7 @@ TEST(MassStateRates, AgreeWithCentralDifferences) {
   }
 }
 
-TEST(MassStateRates, RelativeAngularMomentumFromFiniteDifferences) {
+TEST(BodyMassStateRates, RelativeAngularMomentumFromFiniteDifferences) {
   // h_rel = sum m_i p_i x v_i + I_i w_i, with v_i and w_i (hat(w) = Rdot R^T)
   // differenced from the placements.
   const double h = 1e-6;
@@ -86,7 +86,7 @@ TEST(MassStateRates, RelativeAngularMomentumFromFiniteDifferences) {
   }
 }
 
-TEST(MassStateRates, RigidPoseHasNoRates) {
+TEST(BodyMassStateRates, RigidPoseHasNoRates) {
   const Jumper j = make_jumper(70.0, 1.7);
   const MassState ms =
       mass_state(j, find_pose("sitfly-a", kPoseDir).angles_rad, JointVector::Zero());
@@ -95,7 +95,7 @@ TEST(MassStateRates, RigidPoseHasNoRates) {
   EXPECT_EQ(ms.relative_angular_momentum_kgm2ps.norm(), 0.0);
 }
 
-TEST(MassStateRates, HandComputedSwingingThigh) {
+TEST(BodyMassStateRates, HandComputedSwingingThigh) {
   // Only the right thigh has mass m, a point at distance d down the thigh from the hip
   // at (0, y_h, 0). Hip flexion q at rate r: p = (d cos q, y_h, -d sin q),
   // v = r (-d sin q, 0, -d cos q), h = m p x v: h_y = m r d^2 (the thigh swings about
@@ -134,7 +134,7 @@ PoseSchedule two_pose_schedule(PoseSchedule::Interpolation interp) {
   return s;
 }
 
-TEST(PoseScheduleTest, LinearInterpolationAndHolds) {
+TEST(BodyPoseSchedule, LinearInterpolationAndHolds) {
   const PoseSchedule s = two_pose_schedule(PoseSchedule::Interpolation::kLinear);
   const JointVector a = s.keyframes[0].pose.angles_rad;
   const JointVector b = s.keyframes[1].pose.angles_rad;
@@ -148,7 +148,7 @@ TEST(PoseScheduleTest, LinearInterpolationAndHolds) {
   EXPECT_NEAR((s.rates_radps(3.0) - (s.keyframes[2].pose.angles_rad - b)).norm(), 0.0, 1e-15);
 }
 
-TEST(PoseScheduleTest, MassStateRatesAlongScheduleMatchDifferences) {
+TEST(BodyPoseSchedule, MassStateRatesAlongScheduleMatchDifferences) {
   const Jumper j = make_jumper(70.0, 1.7);
   const double h = 1e-6;
   for (const auto interp :
