@@ -281,6 +281,7 @@ RunFileReader::RunFileReader(const std::filesystem::path& path, std::string disp
   if (!file_) {
     throw Error(fmt::format("{}: cannot open run file ({})", name_, std::strerror(errno)));
   }
+  std::setvbuf(file_.get(), nullptr, _IONBF, 0);  // read straight into buffer_, no stdio copy
   std::string_view line;
   while (read_line(line)) {
     const std::string_view t = trim(line);
