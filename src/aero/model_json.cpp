@@ -261,10 +261,15 @@ Model read_model_json(const std::filesystem::path& path) {
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for numbers beyond double (e.g. 7e422).
     throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
   }
-  return model_from_json(j, path.string());
+  try {
+    return model_from_json(j, path.string());
+  } catch (const Json::exception& e) {
+    throw Error(fmt::format("{}: malformed model: {}", path.string(), e.what()));
+  }
 }
 
 }  // namespace sitfly::aero

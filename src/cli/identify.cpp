@@ -1,13 +1,132 @@
-// `sitfly identify` - PLACEHOLDER until its stage lands; replaced by the stage's owner.
+// `sitfly identify COEFFICIENTS_CSV -o DIR`: identified models per configuration
+// (src/identification/io.hpp; docs/identification.md).
 #include <iostream>
+#include <sstream>
 
+#include <fmt/format.h>
+
+#include "aero/model.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "common/error.hpp"
+#include "identification/io.hpp"
 
 namespace sitfly::cli {
+namespace {
 
-int run_identify(const Args& /*args*/) {
-  std::cerr << "sitfly identify: not implemented yet\n";
-  return 3;
+std::vector<aero::StructureKind> parse_families(const std::string& text) {
+  std::vector<aero::StructureKind> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "fourier") {
+      out.push_back(aero::StructureKind::kFourier);
+    } else if (item == "polynomial") {
+      out.push_back(aero::StructureKind::kPolynomial);
+    } else if (item == "crossflow") {
+      out.push_back(aero::StructureKind::kCrossFlow);
+    } else if (item == "polar") {
+      out.push_back(aero::StructureKind::kPolar);
+    } else {
+      throw Error(
+          fmt::format("--candidates: unknown family '{}' (fourier, polynomial, "
+                      "crossflow, polar)",
+                      item));
+    }
+  }
+  if (out.empty()) {
+    throw Error("--candidates: give at least one family");
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_identify(const Args& args) {
+  po::options_description opts("identify options");
+  std::string csv;
+  std::string out_dir;
+  std::string campaign;
+  std::string candidates = "fourier,polynomial,crossflow,polar";
+  std::string criterion = "bic";
+  std::string loss = "none";
+  std::vector<std::string> fixed;
+  identification::IdentifyFilesOptions o;
+  opts.add_options()("coefficients", po::value(&csv)->required(), "coefficients.csv")(
+      "output,o", po::value(&out_dir)->required(), "output directory")(
+      "campaign", po::value(&campaign), "campaign name (default: from reduction.json)")(
+      "candidates", po::value(&candidates)->default_value(candidates),
+      "structure families tried, comma separated")(
+      "max-fourier-order", po::value(&o.identify.selection.max_fourier_order)->default_value(4),
+      "highest harmonic tried")(
+      "max-polynomial-order",
+      po::value(&o.identify.selection.max_polynomial_order)->default_value(5),
+      "highest polynomial degree tried")(
+      "criterion", po::value(&criterion)->default_value(criterion), "bic | aicc | cv | pse")(
+      "parsimony", po::value(&o.identify.selection.parsimony)->default_value(1.0),
+      "multiplier of the parsimony margin (0: plain minimum)")(
+      "loss", po::value(&loss)->default_value(loss), "none | huber | cauchy")(
+      "loss-scale", po::value(&o.identify.selection.fit.loss_scale)->default_value(2.0),
+      "robust-loss scale in units of each point's u")(
+      "structure", po::value(&fixed)->composing(),
+      "fix a structure, e.g. Cm=fourier-2 (repeatable)")(
+      "grid-step", po::value(&o.grid_step_deg)->default_value(1.0),
+      "step of DIR/<configuration>.csv, deg")("reference-area",
+                                              po::value(&o.reference_area_m2)->default_value(0.25),
+                                              "S, m^2, only without reduction.json")(
+      "reference-length", po::value(&o.reference_length_m)->default_value(0.5),
+      "h, m, only without reduction.json");
+  po::positional_options_description pos;
+  pos.add("coefficients", 1);
+  po::variables_map vm;
+  if (!parse_options(args, "sitfly identify COEFFICIENTS_CSV -o DIR [options]", opts, pos, vm)) {
+    return 0;
+  }
+  o.campaign_name = campaign;
+  o.identify.selection.families = parse_families(candidates);
+  const auto crit = identification::criterion_from_name(criterion);
+  if (!crit) {
+    throw Error(fmt::format("--criterion: unknown '{}' (bic, aicc, cv, pse)", criterion));
+  }
+  o.identify.selection.criterion = *crit;
+  if (loss == "none") {
+    o.identify.selection.fit.loss = identification::Loss::kNone;
+  } else if (loss == "huber") {
+    o.identify.selection.fit.loss = identification::Loss::kHuber;
+  } else if (loss == "cauchy") {
+    o.identify.selection.fit.loss = identification::Loss::kCauchy;
+  } else {
+    throw Error(fmt::format("--loss: unknown '{}' (none, huber, cauchy)", loss));
+  }
+  if (!(o.identify.selection.fit.loss_scale > 0.0)) {
+    throw Error("--loss-scale must be positive");
+  }
+  for (const auto& f : fixed) {
+    const auto eq = f.find('=');
+    const auto c = aero::coefficient_from_name(f.substr(0, eq));
+    const auto s = eq == std::string::npos ? std::nullopt : aero::parse_structure(f.substr(eq + 1));
+    if (!c || !s) {
+      throw Error(
+          fmt::format("--structure '{}': expected COEFFICIENT=STRUCTURE, e.g. "
+                      "Cm=fourier-2",
+                      f));
+    }
+    o.identify.fixed[*c] = *s;
+  }
+  const auto res = identification::identify_files(csv, out_dir, o);
+  for (const auto& d : res.diagnostics) {
+    std::cerr << to_string(d) << "\n";
+  }
+  for (const auto& r : res.configurations) {
+    std::string line = fmt::format("{}:", r.model.configuration);
+    for (const auto& [c, cm] : r.model.coefficients) {
+      line += fmt::format(" {}={}", aero::name(c), cm.structure.label());
+    }
+    std::cout << line << "; " << r.model.trim.statement << "\n";
+  }
+  std::cout << fmt::format("wrote {} files to {} ({} diagnostics)\n", res.written.size(), out_dir,
+                           res.diagnostics.size());
+  return 0;
 }
 
 }  // namespace sitfly::cli

@@ -127,7 +127,7 @@ CampaignInfo read_campaign_block(const std::filesystem::path& path) {
   Json j;
   try {
     j = Json::parse(read_text_file(path));
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
   }
   if (!j.is_object() || !j.contains("campaign") || !j["campaign"].is_object()) {
@@ -212,7 +212,7 @@ IdentifyFilesResult identify_files(const std::filesystem::path& csv,
       if (j.contains("provenance")) {
         reduction_provenance = j["provenance"];
       }
-    } catch (const Json::parse_error&) {
+    } catch (const Json::exception&) {
       // Parsed above already; unreachable.
     }
   } else {

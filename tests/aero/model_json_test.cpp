@@ -118,6 +118,18 @@ TEST(ModelJson, ErrorsNameTheKey) {
   EXPECT_EQ(error_of(j), "B.json: key 'coefficients.Cz.covariance': matrix is not symmetric");
 }
 
+TEST(ModelJson, NumberBeyondDoubleIsAnError) {
+  // fuzz/regressions/fuzz_model_json/crash-4e447c...: nlohmann throws out_of_range.
+  const auto path = std::filesystem::path(SITFLY_BINARY_DIR) / "test_aero" / "overflow.json";
+  std::filesystem::create_directories(path.parent_path());
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("[7e422", f);
+    std::fclose(f);
+  }
+  EXPECT_THROW(read_model_json(path), Error);
+}
+
 TEST(ModelJson, NotJsonIsAnError) {
   const auto path = std::filesystem::path(SITFLY_BINARY_DIR) / "test_aero" / "bad.json";
   std::filesystem::create_directories(path.parent_path());

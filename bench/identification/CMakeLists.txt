@@ -1,0 +1,1 @@
+sitfly_add_bench(identification SOURCES identify_bench.cpp DEPS sitfly_identification)

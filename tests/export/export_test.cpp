@@ -1,0 +1,307 @@
+// Export formats (src/export/export.hpp): the JSBSim file is well-formed XML and its
+// tables equal the model at the grid; CSV and JSON tables equal the model.
+#include <cctype>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "aero/table.hpp"
+#include "common/csv_table.hpp"
+#include "common/number_format.hpp"
+#include "common/units.hpp"
+#include "export/export.hpp"
+
+namespace sitfly::exporting {
+namespace {
+
+using aero::Coefficient;
+using aero::StructureKind;
+
+// ---- a minimal XML reader: elements, attributes, text, comments, declaration ------
+struct Node {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+  std::vector<std::unique_ptr<Node>> children;
+  std::string text;
+  std::vector<const Node*> all(const std::string& n) const {
+    std::vector<const Node*> out;
+    for (const auto& c : children) {
+      if (c->name == n) {
+        out.push_back(c.get());
+      }
+    }
+    return out;
+  }
+  const Node* child(const std::string& n) const {
+    const auto v = all(n);
+    return v.size() == 1 ? v[0] : nullptr;
+  }
+  std::string attribute(const std::string& n) const {
+    for (const auto& [k, v] : attributes) {
+      if (k == n) {
+        return v;
+      }
+    }
+    return "";
+  }
+};
+
+class XmlReader {
+ public:
+  explicit XmlReader(std::string s) : s_(std::move(s)) {}
+  std::unique_ptr<Node> document() {
+    skip_misc();
+    auto root = element();
+    skip_misc();
+    if (pos_ != s_.size()) {
+      throw std::runtime_error("content after the root element");
+    }
+    return root;
+  }
+
+ private:
+  void skip_space() {
+    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) {
+      ++pos_;
+    }
+  }
+  bool starts(const char* t) const { return s_.compare(pos_, std::strlen(t), t) == 0; }
+  void skip_misc() {
+    while (true) {
+      skip_space();
+      if (starts("<?")) {
+        const auto e = s_.find("?>", pos_);
+        if (e == std::string::npos)
+          throw std::runtime_error("unterminated declaration");
+        pos_ = e + 2;
+      } else if (starts("<!--")) {
+        const auto e = s_.find("-->", pos_ + 4);
+        if (e == std::string::npos)
+          throw std::runtime_error("unterminated comment");
+        if (s_.substr(pos_ + 4, e - pos_ - 4).find("--") != std::string::npos)
+          throw std::runtime_error("'--' inside a comment");
+        pos_ = e + 3;
+      } else {
+        return;
+      }
+    }
+  }
+  std::string name() {
+    const auto b = pos_;
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) ||
+                                s_[pos_] == '_' || s_[pos_] == '-' || s_[pos_] == ':')) {
+      ++pos_;
+    }
+    if (b == pos_)
+      throw std::runtime_error("expected a name at " + std::to_string(pos_));
+    return s_.substr(b, pos_ - b);
+  }
+  static std::string unescape(const std::string& t) {
+    std::string out;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] == '<')
+        throw std::runtime_error("raw '<' in text");
+      if (t[i] != '&') {
+        out += t[i];
+        continue;
+      }
+      const auto e = t.find(';', i);
+      if (e == std::string::npos)
+        throw std::runtime_error("bad entity");
+      const auto ent = t.substr(i + 1, e - i - 1);
+      if (ent == "amp")
+        out += '&';
+      else if (ent == "lt")
+        out += '<';
+      else if (ent == "gt")
+        out += '>';
+      else if (ent == "quot")
+        out += '"';
+      else if (ent == "apos")
+        out += '\'';
+      else
+        throw std::runtime_error("unknown entity " + ent);
+      i = e;
+    }
+    return out;
+  }
+  std::unique_ptr<Node> element() {
+    if (!starts("<"))
+      throw std::runtime_error("expected '<'");
+    ++pos_;
+    auto n = std::make_unique<Node>();
+    n->name = name();
+    while (true) {
+      skip_space();
+      if (starts("/>")) {
+        pos_ += 2;
+        return n;
+      }
+      if (starts(">")) {
+        ++pos_;
+        break;
+      }
+      const auto k = name();
+      skip_space();
+      if (!starts("="))
+        throw std::runtime_error("expected '='");
+      ++pos_;
+      skip_space();
+      const char q = s_[pos_];
+      if (q != '"' && q != '\'')
+        throw std::runtime_error("expected a quote");
+      const auto e = s_.find(q, pos_ + 1);
+      n->attributes.emplace_back(k, unescape(s_.substr(pos_ + 1, e - pos_ - 1)));
+      pos_ = e + 1;
+    }
+    while (true) {
+      const auto lt = s_.find('<', pos_);
+      if (lt == std::string::npos)
+        throw std::runtime_error("unterminated element " + n->name);
+      n->text += unescape(s_.substr(pos_, lt - pos_));
+      pos_ = lt;
+      if (starts("<!--")) {
+        skip_misc();
+        continue;
+      }
+      if (starts("</")) {
+        pos_ += 2;
+        if (name() != n->name)
+          throw std::runtime_error("mismatched end tag of " + n->name);
+        skip_space();
+        if (!starts(">"))
+          throw std::runtime_error("expected '>'");
+        ++pos_;
+        return n;
+      }
+      n->children.push_back(element());
+    }
+  }
+  std::string s_;
+  std::size_t pos_ = 0;
+};
+
+TEST(XmlReader, RejectsMalformed) {
+  EXPECT_THROW(XmlReader("<a><b></a>").document(), std::runtime_error);
+  EXPECT_THROW(XmlReader("<a>x < y</a>").document(), std::runtime_error);
+  EXPECT_THROW(XmlReader("<a><!-- x -- y --></a>").document(), std::runtime_error);
+  EXPECT_NO_THROW(
+      XmlReader("<?xml version=\"1.0\"?><!-- c --><a k='v'>t &amp; u<b/></a>").document());
+}
+
+aero::Model model() {
+  aero::Model m;
+  m.campaign = "synthetic";
+  m.configuration = "A";
+  m.pose = "sitfly-a";
+  m.reference.area_m2 = 0.25;
+  m.reference.length_m = 0.5;
+  m.reference.mrc_in_body_m = Eigen::Vector3d(0.01, 0.0, -0.02);
+  const auto add = [&](Coefficient c, aero::Structure s, std::vector<double> p) {
+    aero::CoefficientModel cm;
+    cm.structure = s;
+    cm.parameter_names = aero::structure_parameter_names(s, c);
+    cm.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+    cm.covariance = Eigen::MatrixXd::Identity(cm.parameters.size(), cm.parameters.size()) * 1e-6;
+    cm.alpha_min_rad = deg_to_rad(-30.5);
+    cm.alpha_max_rad = deg_to_rad(40.0);
+    m.coefficients[c] = cm;
+  };
+  add(Coefficient::Cz, {StructureKind::kCrossFlow, 0}, {0.3, 0.4, 0.0, 1.1});
+  add(Coefficient::Cx, {StructureKind::kPolar, 0}, {0.8, 0.3, 0.1});
+  add(Coefficient::Cm, {StructureKind::kFourier, 2}, {0.02, 0.01, -0.1, 0.003, 0.002});
+  add(Coefficient::Cn, {StructureKind::kPolynomial, 1}, {0.001, 0.004});
+  return m;
+}
+
+TEST(Jsbsim, ParsesAndTablesEqualTheModel) {
+  const aero::Model m = model();
+  const std::string xml = export_jsbsim(m, ExportOptions{});
+  const auto root = XmlReader(xml).document();
+  ASSERT_EQ(root->name, "aerodynamics");
+  const auto axes = root->all("axis");
+  ASSERT_EQ(axes.size(), 4U);
+  const std::map<std::string, Coefficient> axis_of = {{"DRAG", Coefficient::Cx},
+                                                      {"LIFT", Coefficient::Cz},
+                                                      {"PITCH", Coefficient::Cm},
+                                                      {"YAW", Coefficient::Cn}};
+  for (const Node* axis : axes) {
+    const Coefficient c = axis_of.at(axis->attribute("name"));
+    const Node* fn = axis->child("function");
+    ASSERT_NE(fn, nullptr);
+    const Node* prod = fn->child("product");
+    ASSERT_NE(prod, nullptr);
+    std::vector<std::string> props;
+    for (const Node* p : prod->all("property")) {
+      props.push_back(p->text);
+    }
+    std::vector<std::string> expected = {"aero/qbar-psf", "metrics/Sw-sqft"};
+    if (c == Coefficient::Cm || c == Coefficient::Cn) {
+      expected.push_back("metrics/cbarw-ft");
+    }
+    EXPECT_EQ(props, expected);
+    const Node* table = prod->child("table");
+    ASSERT_NE(table, nullptr);
+    const Node* iv = table->child("independentVar");
+    ASSERT_NE(iv, nullptr);
+    EXPECT_EQ(iv->attribute("lookup"), "row");
+    EXPECT_EQ(iv->text, "aero/alpha-rad");
+    std::istringstream data(table->child("tableData")->text);
+    std::string a_text;
+    std::string v_text;
+    int rows = 0;
+    double last = -1e9;
+    while (data >> a_text >> v_text) {
+      const double a = *parse_double(a_text);
+      const double v = *parse_double(v_text);
+      EXPECT_GT(a, last);  // strictly increasing breakpoints
+      last = a;
+      EXPECT_EQ(v, m.value(c, a)) << "alpha " << a;  // exact: shortest round-trip text
+      ++rows;
+    }
+    EXPECT_EQ(rows, 72);  // -30.5, -30 .. 40
+  }
+  EXPECT_NE(xml.find("clamps a table lookup outside its range"), std::string::npos);
+  const double scale = 1.7 / 0.5;  // full-scale stature / tunnel reference length
+  EXPECT_NE(xml.find("<wingarea unit=\"M2\"> " + format_double(0.25 * scale * scale) + " <"),
+            std::string::npos);
+  EXPECT_NE(xml.find("<chord unit=\"M\"> 1.7 </chord>"), std::string::npos);
+}
+
+TEST(Csv, TableEqualsModel) {
+  const aero::Model m = model();
+  const auto t = parse_csv(export_csv(m, ExportOptions{2.0}), "A.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"alpha_deg", "Cx", "Cz", "Cm", "Cn", "u_Cx", "u_Cz",
+                                                "u_Cm", "u_Cn"}));
+  EXPECT_EQ(t.rows.front().fields[0], "-30.5");
+  EXPECT_EQ(t.rows.back().fields[0], "40");
+  for (const auto& row : t.rows) {
+    const double a = deg_to_rad(*parse_double(row.fields[0]));
+    EXPECT_EQ(*parse_double(row.fields[3]), m.value(Coefficient::Cm, a));
+    EXPECT_EQ(*parse_double(row.fields[7]), m.standard_uncertainty(Coefficient::Cm, a));
+  }
+}
+
+TEST(Json, TableEqualsModel) {
+  const aero::Model m = model();
+  const Json j = Json::parse(export_json(m, ExportOptions{}));
+  EXPECT_EQ(j["format"], "sitfly-aero-table/1");
+  EXPECT_EQ(j["pose"], "sitfly-a");
+  const auto& alpha = j["alpha_deg"];
+  for (std::size_t i = 0; i < alpha.size(); ++i) {
+    const double a = deg_to_rad(alpha[i].get<double>());
+    EXPECT_EQ(j["coefficients"]["Cx"][i].get<double>(), m.value(Coefficient::Cx, a));
+    EXPECT_EQ(j["u"]["Cz"][i].get<double>(), m.standard_uncertainty(Coefficient::Cz, a));
+  }
+}
+
+TEST(Format, Names) {
+  EXPECT_EQ(format_from_name("jsbsim"), Format::kJsbsim);
+  EXPECT_FALSE(format_from_name("xml").has_value());
+}
+
+}  // namespace
+}  // namespace sitfly::exporting
