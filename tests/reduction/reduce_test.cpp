@@ -538,6 +538,34 @@ TEST(BadInput, RepeatedPointBlockIsRejected) {
             "is rejected");
 }
 
+TEST(BadInput, TimeNotIncreasingRejectsTheSample) {
+  TinyCampaign t("time");
+  t.raw_runs["runs/A_1.csv"] = with_line(t.runs["runs/A_1.csv"].text(), 10,
+                                         "0.45,1,data,0,0,980,101325,288.15,-49,0,-24.5,0,6.125,0");
+  const Result r = reduce(t);
+  ASSERT_EQ(r.points.size(), 2U);
+  const Diagnostic* d = find_rule(r, "time_not_increasing");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(to_string(*d),
+            "runs/A_1.csv:10 [A-1/1]: time_s 0.45 s does not increase (previous "
+            "sample 0.5 s) (time_not_increasing)");
+  EXPECT_EQ(r.points[0].n, 3U);
+}
+
+TEST(BadInput, PointWithEverySampleRejected) {
+  TinyCampaign t("novalid");
+  t.runs["runs/A_1.csv"].points[2].raw[0] = -450.0;
+  const Result r = reduce(t);
+  ASSERT_EQ(r.points.size(), 1U);
+  const Diagnostic* d = find_rule(r, "no_valid_samples");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(to_string(*d),
+            "runs/A_1.csv:12 [A-1/2]: all 4 samples of the point were rejected "
+            "(no_valid_samples)");
+  EXPECT_EQ(r.counts.samples_rejected, 4U);
+  EXPECT_EQ(r.counts.points_rejected, 1U);
+}
+
 TEST(BadInput, FatalProblemsThrowOneLine) {
   // Missing column, unknown reference, malformed TOML: nothing can be reduced.
   TinyCampaign t("fatal");
