@@ -188,8 +188,13 @@ aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
   return c;
 }
 
-AeroLoads IdentifiedAero::loads(const AirData& air) const {
+AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   AeroLoads out;
+  // Air data at the MRC, where the coefficients and derivatives are referred: the force
+  // then opposes the MRC's own motion through the air, so drag never does positive work
+  // on a rotating body (at Ro it could, by w x p_RoMrc).
+  const AirData air = make_air_data(air_Ro.v_air_B + air_Ro.w_WB_B.cross(p_RoMrc_B_), air_Ro.w_WB_B,
+                                    air_Ro.density_kgm3, air_Ro.speed_of_sound_mps, air_Ro.t_s);
   const double V = air.airspeed_mps;
   const aero::Coefficients c = coefficients(air.alpha_rad);
   out.in_alpha_range = c.in_range;

@@ -6,7 +6,8 @@
 // coefficients carry over unchanged (same bluff-body, separated-flow regime). The
 // tunnel's moment reference centre sits at p_RoMrc_B = mrc_in_body_m L/h on the jumper.
 //
-// At air data (V, alpha, beta, rates p, q, r; aero_loads.hpp), with qbar = rho V^2/2,
+// At the air data of the MRC (V, alpha, beta from v_air_Mrc = v_air_Ro + w x p_RoMrc_B;
+// rates p, q, r; aero_loads.hpp), with qbar = rho V^2/2,
 // rates made dimensionless by L/(2V) (p^ = p L/(2V), ...):
 //
 //   Cx, Cz          = model(alpha)                                  (drag, lift)

@@ -116,7 +116,9 @@ TEST(IdentifiedAero, DefaultDerivativesFollowTheDocumentedEstimates) {
 }
 
 TEST(IdentifiedAero, DampingAndSideslipTerms) {
-  const IdentifiedAero aero(test_model(), stature(1.7));
+  aero::Model m = test_model();
+  m.reference.mrc_in_body_m.setZero();  // MRC at Ro: the rates change no flow angle
+  const IdentifiedAero aero(m, stature(1.7));
   const Derivatives& d = aero.derivatives();
   const double V = 50.0, a = 0.1;
   const AeroLoads base = aero.loads(air_at(V, a, 0.0));
@@ -133,6 +135,25 @@ TEST(IdentifiedAero, DampingAndSideslipTerms) {
   const AeroLoads side = aero.loads(air);
   const Eigen::Vector3d y_w(-std::cos(a) * std::sin(b), std::cos(b), -std::sin(a) * std::sin(b));
   EXPECT_NEAR(side.F_B.dot(y_w), d.Cy_beta * b * air.dynamic_pressure_Pa * 2.89, 1e-9);
+}
+
+TEST(IdentifiedAero, AirDataAreTakenAtTheMomentReferenceCentre) {
+  // Rotating about Ro moves the MRC: the loads are those of the MRC's own air data.
+  const IdentifiedAero aero(test_model(), stature(1.7));
+  const Eigen::Vector3d w(0.3, -1.1, 0.4);
+  const AirData at_ro = air_at(45.0, 0.2, 0.03, w);
+  const Eigen::Vector3d v_mrc = at_ro.v_air_B + w.cross(aero.p_RoMrc_B());
+  const AirData at_mrc = make_air_data(v_mrc, w, 1.1, 340.0, 0.0);
+  aero::Model m0 = test_model();
+  m0.reference.mrc_in_body_m.setZero();
+  const IdentifiedAero same_but_at_ro(m0, stature(1.7));
+  const AeroLoads expected = same_but_at_ro.loads(at_mrc);  // loads about the MRC
+  const AeroLoads got = aero.loads(at_ro);
+  EXPECT_LT((got.F_B - expected.F_B).norm(), 1e-9 * expected.F_B.norm());
+  EXPECT_LT((got.M_Ro_B - (expected.M_Ro_B + aero.p_RoMrc_B().cross(expected.F_B))).norm(),
+            1e-9 * expected.F_B.norm());
+  // Drag opposes the MRC's motion: its power there is negative.
+  EXPECT_LT(got.F_B.dot(v_mrc), 0.0);
 }
 
 TEST(IdentifiedAero, OutsideTheRangeHoldsTheEndsAndFlagsIt) {
