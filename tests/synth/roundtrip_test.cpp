@@ -96,10 +96,7 @@ void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name)
             0);
   const int rc = run(fmt::format("'{}' reduce '{}' -o '{}'", exe, (dir / "campaign").string(),
                                  (dir / "reduced").string()));
-  if (rc != 0 && !fs::exists(dir / "reduced" / "coefficients.csv")) {
-    GTEST_SKIP() << "sitfly reduce did not run (exit status " << rc
-                 << "); the round trip waits for the reduction stage";
-  }
+  ASSERT_EQ(rc, 0) << "sitfly reduce failed on the synthetic campaign in " << dir;
   const CsvTable t = read_csv_file(dir / "reduced" / "coefficients.csv");
   const auto run_col = t.require_column("run");
   const auto alpha_col = t.require_column("alpha_deg");
