@@ -90,7 +90,7 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
   in.reduction_json = res.identification_dir / "reduction.json";
   in.models_dir = res.identification_dir;
   in.validation_dir = validation_dir;
-  in.provenance_base = o.output_root;
+  in.provenance_base = res.report_dir;  // as `sitfly report -o DIR`
   res.report_html = report::write_report(in, res.report_dir);
   say("report: " + res.report_html.string());
   return res;
