@@ -68,7 +68,7 @@ StateVector dopri(const Dynamics& d, double t, const StateVector& x, double h,
       d.derivative(t + kC5 * h, x + h * (kA51 * k1 + kA52 * k2 + kA53 * k3 + kA54 * k4));
   const StateVector k6 =
       d.derivative(t + h, x + h * (kA61 * k1 + kA62 * k2 + kA63 * k3 + kA64 * k4 + kA65 * k5));
-  const StateVector x_new = x + h * (kB1 * k1 + kB3 * k3 + kB4 * k4 + kB5 * k5 + kB6 * k6);
+  StateVector x_new = x + h * (kB1 * k1 + kB3 * k3 + kB4 * k4 + kB5 * k5 + kB6 * k6);
   if (error != nullptr || k7_out != nullptr) {
     const StateVector k7 = d.derivative(t + h, x_new, end_sample);
     if (error != nullptr) {
