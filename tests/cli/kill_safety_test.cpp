@@ -82,7 +82,7 @@ int check_outputs_whole(const fs::path& dir) {
     if (e.path().extension() == ".csv") {
       EXPECT_NO_THROW((void)parse_csv(text, e.path().string())) << e.path();
     } else if (e.path().extension() == ".json") {
-      EXPECT_NO_THROW((void)Json::parse(text)) << e.path();
+      EXPECT_TRUE(Json::accept(text)) << e.path() << " is not valid JSON";
     }
   }
   return visible;
