@@ -144,8 +144,8 @@ TEST(KillSafety, PipelineOutputsAreWholeOrAbsent) {
   const fs::path work = fs::temp_directory_path() / "sitfly_kill_pipeline";
   const fs::path out = work / "out";
   kill_at_random_points(
-      {sitfly_exe(), "pipeline", std::string(SITFLY_SOURCE_DIR) + "/tunnel_data/sitfly-2010",
-       "-o", out.string()},
+      {sitfly_exe(), "pipeline", std::string(SITFLY_SOURCE_DIR) + "/tunnel_data/sitfly-2010", "-o",
+       out.string()},
       out, 8);
   fs::remove_all(work);
 }
