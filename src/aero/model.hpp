@@ -141,6 +141,8 @@ double structure_value_and_gradient(const Structure& structure, Coefficient c,
 /// The "format" key of `<configuration>.json`.
 inline constexpr std::string_view kModelFormat = "sitfly-aero-model/1";
 
+/// The "reference" block of the model file and of the JSON export.
+Json to_json(const Reference& reference);
 Json to_json(const Model& model);
 Model model_from_json(const Json& j, const std::string& source);
 /// Write atomically. Throws sitfly::Error.

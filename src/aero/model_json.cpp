@@ -160,18 +160,22 @@ CoefficientModel coefficient_from_json(const Reader& r, const Json& j, const std
 
 }  // namespace
 
+Json to_json(const Reference& reference) {
+  Json ref;
+  ref["area_m2"] = reference.area_m2;
+  ref["length_m"] = reference.length_m;
+  ref["mrc_in_body_m"] = to_json_array(reference.mrc_in_body_m);
+  ref["full_scale_length_m"] = reference.full_scale_length_m;
+  return ref;
+}
+
 Json to_json(const Model& model) {
   Json j;
   j["format"] = kModelFormat;
   j["campaign"] = model.campaign;
   j["configuration"] = model.configuration;
   j["pose"] = model.pose;
-  Json ref;
-  ref["area_m2"] = model.reference.area_m2;
-  ref["length_m"] = model.reference.length_m;
-  ref["mrc_in_body_m"] = to_json_array(model.reference.mrc_in_body_m);
-  ref["full_scale_length_m"] = model.reference.full_scale_length_m;
-  j["reference"] = ref;
+  j["reference"] = to_json(model.reference);
   Json trim;
   trim["found"] = model.trim.found;
   trim["alpha_rad"] = model.trim.alpha_rad;

@@ -7,18 +7,10 @@
 
 #include <fmt/format.h>
 
+#include "common/text.hpp"
+
 namespace sitfly::campaign {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
-    s.remove_prefix(1);
-  }
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
 
 constexpr std::size_t kMaxFields = 256;
 constexpr std::size_t kInitialBuffer = std::size_t{1} << 20;
@@ -128,7 +120,7 @@ bool parse_simple_decimal(const char* p, const char* end, double& value) {
 }
 
 NumberStatus parse_number(std::string_view text, double& value) {
-  text = trim(text);
+  text = trim_blanks(text);
   if (!text.empty() && text.front() == '+') {
     text.remove_prefix(1);
   }
@@ -188,7 +180,7 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
                           RunSample& sample, std::string& rule, std::string& message) {
   if (filter == PhaseFilter::kZeroOnly) {
     // Zero pass: look at the phase first; only zero lines are split and parsed.
-    const std::string_view ph = trim(field_at(line, columns.phase));
+    const std::string_view ph = trim_blanks(field_at(line, columns.phase));
     if (ph == "data") {
       return LineStatus::kOtherPhase;
     }
@@ -209,7 +201,7 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
                     columns.field_count);
     return LineStatus::kRejected;
   }
-  const std::string_view phase = trim(fields[columns.phase]);
+  const std::string_view phase = trim_blanks(fields[columns.phase]);
   if (phase == "zero") {
     sample.phase = Phase::kZero;
   } else if (phase == "data") {
@@ -234,11 +226,11 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
     }
     if (st == NumberStatus::kNonNumeric) {
       rule = "non_numeric";
-      message = fmt::format("column '{}': '{}' is not a number", name, trim(fields[index]));
+      message = fmt::format("column '{}': '{}' is not a number", name, trim_blanks(fields[index]));
     } else {
       rule = "not_finite";
       message = fmt::format("column '{}': '{}' is not a finite number (NaN or infinite)", name,
-                            trim(fields[index]));
+                            trim_blanks(fields[index]));
     }
     return false;
   };
@@ -247,7 +239,7 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
     return LineStatus::kRejected;
   }
   {
-    std::string_view text = trim(fields[columns.point]);
+    std::string_view text = trim_blanks(fields[columns.point]);
     if (!text.empty() && text.front() == '+') {
       text.remove_prefix(1);
     }
@@ -255,7 +247,8 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
     const auto r = std::from_chars(text.data(), end, sample.point);
     if (text.empty() || r.ec != std::errc{} || r.ptr != end) {
       rule = "non_numeric";
-      message = fmt::format("column 'point': '{}' is not an integer", trim(fields[columns.point]));
+      message =
+          fmt::format("column 'point': '{}' is not an integer", trim_blanks(fields[columns.point]));
       return LineStatus::kRejected;
     }
   }
@@ -284,18 +277,18 @@ RunFileReader::RunFileReader(const std::filesystem::path& path, std::string disp
   std::setvbuf(file_.get(), nullptr, _IONBF, 0);  // read straight into buffer_, no stdio copy
   std::string_view line;
   while (read_line(line)) {
-    const std::string_view t = trim(line);
+    const std::string_view t = trim_blanks(line);
     if (t.empty()) {
       continue;
     }
     if (t.front() == '#') {
-      std::string_view body = trim(t.substr(1));
+      std::string_view body = trim_blanks(t.substr(1));
       const auto colon = body.find(':');
       if (colon == std::string_view::npos) {
         metadata_.emplace_back(std::string(body), std::string());
       } else {
-        metadata_.emplace_back(std::string(trim(body.substr(0, colon))),
-                               std::string(trim(body.substr(colon + 1))));
+        metadata_.emplace_back(std::string(trim_blanks(body.substr(0, colon))),
+                               std::string(trim_blanks(body.substr(colon + 1))));
       }
       continue;
     }
@@ -307,7 +300,7 @@ RunFileReader::RunFileReader(const std::filesystem::path& path, std::string disp
           fmt::format("{}:{}: header has more than {} columns", name_, line_number_, kMaxFields));
     }
     for (std::size_t i = 0; i < n; ++i) {
-      header_.emplace_back(trim(fields[i]));
+      header_.emplace_back(trim_blanks(fields[i]));
     }
     break;
   }
@@ -377,7 +370,7 @@ RunFileReader::Status RunFileReader::next(RunSample& sample, Diagnostic& diagnos
   }
   std::string_view line;
   while (read_line(line)) {
-    if (line.empty() || trim(line).empty()) {
+    if (line.empty() || trim_blanks(line).empty()) {
       continue;
     }
     const LineStatus st = parse_run_line(line, columns_, filter, sample, rule_, message_);

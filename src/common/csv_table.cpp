@@ -7,18 +7,10 @@
 
 #include "common/error.hpp"
 
+#include "common/text.hpp"
+
 namespace sitfly {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
-    s.remove_prefix(1);
-  }
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
 
 std::vector<std::string> split_fields(std::string_view line) {
   std::vector<std::string> out;
@@ -27,7 +19,7 @@ std::vector<std::string> split_fields(std::string_view line) {
     const std::size_t comma = line.find(',', start);
     const auto piece =
         line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
-    out.emplace_back(trim(piece));
+    out.emplace_back(trim_blanks(piece));
     if (comma == std::string_view::npos) {
       break;
     }
@@ -64,17 +56,17 @@ CsvTable parse_csv(std::string_view text, std::string source) {
     const auto raw = text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
     pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
     ++line_no;
-    const auto line = trim(raw);
+    const auto line = trim_blanks(raw);
     if (line.empty()) {
       continue;
     }
     if (table.header.empty()) {
       if (line.front() == '#') {
-        auto body = trim(line.substr(1));
+        auto body = trim_blanks(line.substr(1));
         const auto colon = body.find(':');
         if (colon != std::string_view::npos) {
-          table.metadata.emplace_back(std::string(trim(body.substr(0, colon))),
-                                      std::string(trim(body.substr(colon + 1))));
+          table.metadata.emplace_back(std::string(trim_blanks(body.substr(0, colon))),
+                                      std::string(trim_blanks(body.substr(colon + 1))));
         }
         continue;
       }

@@ -5,19 +5,9 @@
 
 #include <fmt/format.h>
 
-namespace sitfly {
-namespace {
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
-    s.remove_prefix(1);
-  }
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
-    s.remove_suffix(1);
-  }
-  return s;
-}
-}  // namespace
+#include "common/text.hpp"
 
+namespace sitfly {
 std::string format_double(double x) {
   if (std::isnan(x)) {
     return "nan";
@@ -42,7 +32,7 @@ std::string format_double(double x, int significant_digits) {
 }
 
 std::optional<double> parse_double(std::string_view text) {
-  text = trim(text);
+  text = trim_blanks(text);
   if (!text.empty() && text.front() == '+') {
     text.remove_prefix(1);
   }
@@ -59,7 +49,7 @@ std::optional<double> parse_double(std::string_view text) {
 }
 
 std::optional<long long> parse_integer(std::string_view text) {
-  text = trim(text);
+  text = trim_blanks(text);
   if (!text.empty() && text.front() == '+') {
     text.remove_prefix(1);
   }

@@ -96,12 +96,7 @@ std::string export_json(const aero::Model& model, const ExportOptions& options) 
   j["campaign"] = model.campaign;
   j["configuration"] = model.configuration;
   j["pose"] = model.pose;
-  Json ref;
-  ref["area_m2"] = model.reference.area_m2;
-  ref["length_m"] = model.reference.length_m;
-  ref["mrc_in_body_m"] = to_json_array(model.reference.mrc_in_body_m);
-  ref["full_scale_length_m"] = model.reference.full_scale_length_m;
-  j["reference"] = ref;
+  j["reference"] = aero::to_json(model.reference);
   j["alpha_deg"] = t.alpha_deg;
   Json v = Json::object();
   Json u = Json::object();
