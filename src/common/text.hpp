@@ -1,6 +1,7 @@
 // Small text helpers shared by every reader.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace sitfly {
@@ -15,5 +16,8 @@ inline std::string_view trim_blanks(std::string_view s) {
   }
   return s;
 }
+
+/// XML/HTML text and attribute value: the five special characters &, <, >, ", ' escaped.
+std::string xml_escape(std::string_view text);
 
 }  // namespace sitfly

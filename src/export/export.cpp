@@ -9,6 +9,8 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 
+#include "common/text.hpp"
+
 namespace sitfly::exporting {
 namespace {
 
@@ -36,33 +38,7 @@ bool is_moment(Coefficient c) {
   return c == Coefficient::Cl || c == Coefficient::Cm || c == Coefficient::Cn;
 }
 
-/// XML text: escape the five special characters; comments must not contain "--".
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
-
+/// XML comments must not contain "--".
 std::string comment_safe(std::string s) {
   for (std::size_t k = s.find("--"); k != std::string::npos; k = s.find("--")) {
     s.replace(k, 2, "- ");

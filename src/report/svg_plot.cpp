@@ -74,30 +74,6 @@ std::string tick_label(double value) {
   return format_double(value, 6);
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 Plot::Plot(Options options) : options_(std::move(options)) {}
 
 void Plot::line(const std::string& name, const std::vector<double>& x, const std::vector<double>& y,

@@ -22,6 +22,8 @@
 //   std::string svg = p.svg();
 #pragma once
 
+#include "common/text.hpp"  // xml_escape
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,9 +39,6 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
 /// Text of a tick value: at most 6 significant digits, no trailing zeros.
 std::string tick_label(double value);
-
-/// Escape &, <, >, " for XML/HTML text and attributes.
-std::string xml_escape(const std::string& text);
 
 class Plot {
  public:
