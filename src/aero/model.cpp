@@ -47,11 +47,34 @@ std::string Structure::label() const {
       return "crossflow";
     case StructureKind::kPolar:
       return "polar";
+    case StructureKind::kZero:
+      return "zero";
+    case StructureKind::kCrossFlowJoint:
+      return "crossflow-joint";
   }
   return "?";
 }
 
+bool Structure::applies_to(Coefficient c) const {
+  switch (kind) {
+    case StructureKind::kPolar:
+      return c == Coefficient::Cx;
+    case StructureKind::kCrossFlowJoint:
+      return c == Coefficient::Cx || c == Coefficient::Cz;
+    case StructureKind::kFourier:
+    case StructureKind::kPolynomial:
+      return order >= 0;
+    case StructureKind::kCrossFlow:
+    case StructureKind::kZero:
+      return true;
+  }
+  return false;
+}
+
 int Structure::parameter_count(Coefficient c) const {
+  if (!applies_to(c)) {
+    return 0;
+  }
   switch (kind) {
     case StructureKind::kFourier:
       return order >= 0 ? 1 + 2 * order : 0;
@@ -60,7 +83,11 @@ int Structure::parameter_count(Coefficient c) const {
     case StructureKind::kCrossFlow:
       return (c == Coefficient::Cx || c == Coefficient::Cz) ? 4 : 3;
     case StructureKind::kPolar:
-      return c == Coefficient::Cx ? 3 : 0;
+      return 3;
+    case StructureKind::kZero:
+      return 0;
+    case StructureKind::kCrossFlowJoint:
+      return 4;
   }
   return 0;
 }
@@ -71,6 +98,12 @@ std::optional<Structure> parse_structure(std::string_view label) {
   }
   if (label == "polar") {
     return Structure{StructureKind::kPolar, 0};
+  }
+  if (label == "zero") {
+    return Structure{StructureKind::kZero, 0};
+  }
+  if (label == "crossflow-joint") {
+    return Structure{StructureKind::kCrossFlowJoint, 0};
   }
   const auto parse_order = [](std::string_view digits) -> std::optional<int> {
     int v = 0;
@@ -116,6 +149,13 @@ std::vector<std::string> structure_parameter_names(const Structure& structure, C
         out = {"m0", "m1", "m2"};
       }
       break;
+    case StructureKind::kCrossFlowJoint:
+      if (c == Coefficient::Cx || c == Coefficient::Cz) {
+        out = {"CA0", "CA1", "CN1", "CN2"};
+      }
+      break;
+    case StructureKind::kZero:
+      break;
     case StructureKind::kPolar:
       if (c == Coefficient::Cx) {
         out = {"Cx0", "k", "Cz0"};
@@ -129,7 +169,7 @@ double structure_value_and_gradient(const Structure& structure, Coefficient c,
                                     const Eigen::VectorXd& p, double alpha_rad, double cz,
                                     Eigen::VectorXd* gradient, double* dvalue_dcz) {
   const int n = structure.parameter_count(c);
-  if (n == 0 || p.size() != n) {
+  if (!structure.applies_to(c) || p.size() != n) {
     throw std::invalid_argument(fmt::format("structure {} does not fit {} with {} parameters",
                                             structure.label(), name(c), p.size()));
   }
@@ -175,8 +215,19 @@ double Model::value(Coefficient c, double alpha_rad) const {
   }
   const CoefficientModel& m = it->second;
   const double a = clamp_to(m, alpha_rad);
-  const double cz = m.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
-  return evaluate_structure<double>(m.structure, c, m.parameters.data(), a, cz);
+  if (m.members.empty()) {
+    const double cz =
+        m.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
+    return evaluate_structure<double>(m.structure, c, m.parameters.data(), a, cz);
+  }
+  double sum = 0.0;
+  for (const auto& mem : m.members) {
+    const double cz =
+        mem.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
+    sum += mem.weight *
+           evaluate_structure<double>(mem.structure, c, m.parameters.data() + mem.offset, a, cz);
+  }
+  return sum;
 }
 
 Coefficients Model::evaluate(double alpha_rad) const {
@@ -196,28 +247,72 @@ Coefficients Model::evaluate(double alpha_rad) const {
   return out;
 }
 
-double Model::standard_uncertainty(Coefficient c, double alpha_rad) const {
+namespace {
+
+/// Value and variance of one structure whose parameters start at p0 with covariance
+/// block cov (first-order propagation; the polar adds Cz's band by the chain rule, the
+/// two fits treated as independent).
+std::pair<double, double> member_value_and_variance(const Model& model, Coefficient c,
+                                                    const Structure& s, const Eigen::VectorXd& p,
+                                                    const Eigen::MatrixXd& cov, double a) {
+  const bool polar = s.kind == StructureKind::kPolar;
+  const double cz = polar ? model.value(Coefficient::Cz, a) : 0.0;
+  Eigen::VectorXd g;
+  double dcz = 0.0;
+  const double f = structure_value_and_gradient(s, c, p, a, cz, &g, &dcz);
+  double var = 0.0;
+  if (cov.rows() == g.size() && cov.cols() == g.size() && g.size() > 0) {
+    var = g.dot(cov * g);
+  }
+  if (polar) {
+    const double u_cz = model.standard_uncertainty(Coefficient::Cz, a);
+    var += dcz * dcz * u_cz * u_cz;
+  }
+  return {f, std::max(var, 0.0)};
+}
+
+}  // namespace
+
+Band Model::band(Coefficient c, double alpha_rad) const {
+  Band b;
   const auto it = coefficients.find(c);
   if (it == coefficients.end()) {
-    return 0.0;
+    return b;
   }
   const CoefficientModel& m = it->second;
   const double a = clamp_to(m, alpha_rad);
-  const bool polar = m.structure.kind == StructureKind::kPolar;
-  const double cz = polar ? value(Coefficient::Cz, a) : 0.0;
-  Eigen::VectorXd g;
-  double dcz = 0.0;
-  structure_value_and_gradient(m.structure, c, m.parameters, a, cz, &g, &dcz);
-  double var = 0.0;
-  if (m.covariance.rows() == g.size() && m.covariance.cols() == g.size()) {
-    var = g.dot(m.covariance * g);
+  const auto joint_factor = [](const Structure& s) {
+    return s.kind == StructureKind::kCrossFlowJoint ? 0.5 : 1.0;
+  };
+  if (m.members.empty()) {
+    const auto [f, var] = member_value_and_variance(*this, c, m.structure, m.parameters,
+                                                    m.covariance, a);
+    b.value = f;
+    b.u = b.u_within = std::sqrt(var);
+    b.effective_parameters = joint_factor(m.structure) * static_cast<double>(m.parameters.size());
+    return b;
   }
-  if (polar) {
-    // Cz's band enters through the chain rule; the two fits are treated as independent.
-    const double u_cz = standard_uncertainty(Coefficient::Cz, a);
-    var += dcz * dcz * u_cz * u_cz;
+  // Buckland et al. 1997 eq. (3); Burnham & Anderson 2002 eq. 4.9.
+  std::vector<std::pair<double, double>> fv;
+  for (const auto& mem : m.members) {
+    fv.push_back(member_value_and_variance(
+        *this, c, mem.structure, m.parameters.segment(mem.offset, mem.count),
+        m.covariance.block(mem.offset, mem.offset, mem.count, mem.count), a));
+    b.value += mem.weight * fv.back().first;
+    b.effective_parameters += mem.weight * joint_factor(mem.structure) * mem.count;
   }
-  return std::sqrt(std::max(var, 0.0));
+  for (std::size_t i = 0; i < fv.size(); ++i) {
+    const double w = m.members[i].weight;
+    const double d = fv[i].first - b.value;
+    b.u += w * std::sqrt(fv[i].second + d * d);
+    b.u_within += w * std::sqrt(fv[i].second);
+    b.spread += w * std::abs(d);
+  }
+  return b;
+}
+
+double Model::standard_uncertainty(Coefficient c, double alpha_rad) const {
+  return band(c, alpha_rad).u;
 }
 
 std::pair<double, double> Model::alpha_range_rad() const {

@@ -16,12 +16,33 @@
 // their covariance. evaluate() is the single definition of every basis: the identifier
 // fits through it and the simulator flies through it, so the two cannot disagree.
 //
+// Model averaging (Buckland, Burnham & Augustin, Biometrics 53 (1997) 603; Burnham &
+// Anderson, Model Selection and Multimodel Inference, 2002, sec. 4.3.2). A coefficient
+// may be the weighted mean of several fitted structures ("members", weights w_i from
+// BIC or AICc, sum 1):
+//
+//   f(alpha) = sum_i w_i f_i(alpha; p_i)
+//   u(alpha) = sum_i w_i sqrt( var_i(alpha) + (f_i(alpha) - f(alpha))^2 )
+//
+// with var_i = g_i^T Cov_i g_i the band of member i (first-order propagation). u is the
+// unconditional standard error: the members' own bands plus the between-structure
+// spread (structure uncertainty). `structure` still names the selected structure; the
+// members' parameter vectors are concatenated in `parameters` (member i at
+// [offset, offset + count)) and `covariance` is block-diagonal. value(),
+// standard_uncertainty() and band() use the members when there are any, so what is
+// flown is what the band describes.
+//
+// Joint cross-flow fit ("crossflow-joint"): Cx and Cz share ONE parameter vector
+// (CA0, CA1, CN1, CN2) fitted to both; each coefficient carries the same parameters and
+// covariance. draw_parameters() draws that block once for both coefficients.
+//
 // The file form is `<configuration>.json`, written by write_model_json() and read by
 // read_model_json(); docs/formats.md documents every key.
 #pragma once
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -49,25 +70,52 @@ enum class StructureKind {
   kPolynomial,  ///< sum_k p_k alpha^k, k = 0..order (alpha in radians)
   kCrossFlow,   ///< body-axis normal/axial cross-flow form rotated to wind axes
   kPolar,       ///< Cx only: Cx0 + k (Cz(alpha) - Cz0)^2, Cz from the same model
+  kZero,        ///< the null structure: C = 0, no parameter (bottom of every hierarchy)
+  kCrossFlowJoint,  ///< Cx and Cz only: the cross-flow form fitted to both together
 };
 
 struct Structure {
   StructureKind kind = StructureKind::kPolynomial;
   int order = 0;  ///< harmonic order (Fourier) or degree (polynomial); 0 otherwise
 
-  /// e.g. "fourier-3", "polynomial-2", "crossflow", "polar"; parse_structure() inverts it.
+  /// e.g. "fourier-3", "polynomial-2", "crossflow", "polar", "zero", "crossflow-joint";
+  /// parse_structure() inverts it.
   std::string label() const;
-  /// Number of parameters of this structure for coefficient `c`.
+  /// Whether the structure is defined for coefficient `c` (polar: Cx only;
+  /// crossflow-joint: Cx and Cz only; the others: every coefficient).
+  bool applies_to(Coefficient c) const;
+  /// Number of parameters of this structure for coefficient `c` (0 for zero, and for a
+  /// structure that does not apply to c).
   int parameter_count(Coefficient c) const;
 };
 std::optional<Structure> parse_structure(std::string_view label);
 
+/// One member of a model-averaged coefficient (see the top of this file).
+struct AverageMember {
+  Structure structure;
+  double weight = 0.0;      ///< w_i, the weights of one coefficient sum to 1
+  Eigen::Index offset = 0;  ///< first parameter of this member in CoefficientModel::parameters
+  Eigen::Index count = 0;   ///< its number of parameters
+};
+
+/// Value and 1-sigma band of one coefficient at one alpha, with the parts of the band.
+struct Band {
+  double value = 0.0;
+  double u = 0.0;         ///< the band (unconditional when averaged)
+  double u_within = 0.0;  ///< sum_i w_i sqrt(var_i): the members' own bands
+  double spread = 0.0;    ///< sum_i w_i |f_i - f|: between-structure spread (0 if single)
+  double effective_parameters = 0.0;  ///< sum_i w_i p_i (joint members count p / 2)
+};
+
 /// One identified coefficient.
 struct CoefficientModel {
-  Structure structure;
+  Structure structure;  ///< the selected structure
   std::vector<std::string> parameter_names;
   Eigen::VectorXd parameters;
   Eigen::MatrixXd covariance;  ///< of `parameters`, as used for the 1-sigma bands
+  /// Empty: the coefficient is `structure` with `parameters`. Otherwise the weighted
+  /// mean of these members (model averaging), whose parameters are concatenated.
+  std::vector<AverageMember> members;
   double alpha_min_rad = 0.0;  ///< identified (valid) range
   double alpha_max_rad = 0.0;
   Json fit;  ///< fit statistics, selection log, diagnostics (opaque here)
@@ -116,9 +164,21 @@ struct Model {
   /// 1-sigma band of the fitted mean of one coefficient at alpha (radians), from the
   /// parameter covariance by first-order propagation.
   double standard_uncertainty(Coefficient c, double alpha_rad) const;
+  /// Value, band and its parts (members' own bands, between-structure spread).
+  Band band(Coefficient c, double alpha_rad) const;
   /// Intersection of the identified ranges of all coefficients, radians.
   std::pair<double, double> alpha_range_rad() const;
 };
+
+/// A draw of `model` from its identification uncertainty, for Monte Carlo: for each
+/// coefficient one member is picked with probability w_i (joint Cx+Cz members are
+/// picked together for both), its parameters are drawn as p + V sqrt(D) z from its
+/// covariance block (eigen-decomposition, round-off negative eigenvalues clipped), and
+/// the drawn coefficient is that member alone. A crossflow-joint block is drawn once and
+/// used by both Cx and Cz. `standard_normal` supplies N(0, 1) deviates; a uniform for the
+/// member pick is made from one of them as Phi(z). The draws average to the averaged
+/// model and spread as its unconditional band.
+Model draw_parameters(const Model& model, const std::function<double()>& standard_normal);
 
 /// Value of `structure` for coefficient `c` with parameters `p` at alpha (radians).
 /// `cz` is the lift coefficient at the same alpha, used only by the polar form.

@@ -89,6 +89,18 @@ Json coefficient_to_json(const CoefficientModel& m) {
   j["parameter_names"] = m.parameter_names;
   j["parameters"] = to_json_array(m.parameters);
   j["covariance"] = matrix_rows(m.covariance);
+  if (!m.members.empty()) {
+    Json members = Json::array();
+    for (const auto& mem : m.members) {
+      Json e;
+      e["structure"] = mem.structure.label();
+      e["weight"] = mem.weight;
+      e["offset"] = mem.offset;
+      e["count"] = mem.count;
+      members.push_back(std::move(e));
+    }
+    j["average"] = members;
+  }
   j["alpha_min_rad"] = m.alpha_min_rad;
   j["alpha_max_rad"] = m.alpha_max_rad;
   j["alpha_range_deg"] = Json::array({rad_to_deg(m.alpha_min_rad), rad_to_deg(m.alpha_max_rad)});
@@ -105,12 +117,56 @@ CoefficientModel coefficient_from_json(const Reader& r, const Json& j, const std
     r.fail(path + ".structure", fmt::format("unknown structure '{}'", label));
   }
   m.structure = *s;
-  const int n = s->parameter_count(c);
-  if (n == 0) {
+  if (!s->applies_to(c)) {
     r.fail(path + ".structure",
            fmt::format("structure '{}' is not defined for {}", label, name(c)));
   }
+  // Single structure: its names. Averaged: each member's names prefixed "<structure>:".
+  int n = s->parameter_count(c);
   m.parameter_names = structure_parameter_names(*s, c);
+  if (const auto avg = j.find("average"); avg != j.end()) {
+    if (!avg->is_array() || avg->empty()) {
+      r.fail(path + ".average", "expected a non-empty array of members");
+    }
+    m.parameter_names.clear();
+    double total = 0.0;
+    bool has_selected = false;
+    for (std::size_t i = 0; i < avg->size(); ++i) {
+      const std::string mp = fmt::format("{}.average[{}]", path, i);
+      const Json& e = (*avg)[i];
+      const std::string ml = r.text(e, mp, "structure");
+      const auto ms = parse_structure(ml);
+      if (!ms || !ms->applies_to(c) || ms->kind == StructureKind::kZero) {
+        r.fail(mp + ".structure", fmt::format("'{}' is not a structure of {}", ml, name(c)));
+      }
+      AverageMember mem;
+      mem.structure = *ms;
+      mem.weight = r.number(e, mp, "weight");
+      if (!(mem.weight > 0.0 && mem.weight <= 1.0)) {
+        r.fail(mp + ".weight", "must be in (0, 1]");
+      }
+      total += mem.weight;
+      mem.offset = static_cast<Eigen::Index>(r.number(e, mp, "offset"));
+      mem.count = static_cast<Eigen::Index>(r.number(e, mp, "count"));
+      if (mem.offset != static_cast<Eigen::Index>(m.parameter_names.size()) ||
+          mem.count != ms->parameter_count(c)) {
+        r.fail(mp, fmt::format("expected offset {} and count {} for '{}'",
+                               m.parameter_names.size(), ms->parameter_count(c), ml));
+      }
+      for (const auto& nm : structure_parameter_names(*ms, c)) {
+        m.parameter_names.push_back(ml + ":" + nm);
+      }
+      has_selected = has_selected || ms->label() == label;
+      m.members.push_back(mem);
+    }
+    if (std::abs(total - 1.0) > 1e-9) {
+      r.fail(path + ".average", "member weights must sum to 1");
+    }
+    if (!has_selected) {
+      r.fail(path + ".average", fmt::format("the selected structure '{}' is not a member", label));
+    }
+    n = static_cast<int>(m.parameter_names.size());
+  }
   const Json& names = r.member(j, path, "parameter_names");
   if (!names.is_array() || names.size() != static_cast<std::size_t>(n)) {
     r.fail(path + ".parameter_names", fmt::format("expected {} names", n));
@@ -245,10 +301,23 @@ Model model_from_json(const Json& j, const std::string& source) {
     }
     m.coefficients[*c] = coefficient_from_json(r, value, "coefficients." + key, *c);
   }
-  if (m.has(Coefficient::Cx) &&
-      m.coefficients.at(Coefficient::Cx).structure.kind == StructureKind::kPolar &&
-      !m.has(Coefficient::Cz)) {
+  const auto uses = [&](Coefficient c, StructureKind kind) {
+    if (!m.has(c)) {
+      return false;
+    }
+    const auto& cm = m.coefficients.at(c);
+    bool found = cm.structure.kind == kind;
+    for (const auto& mem : cm.members) {
+      found = found || mem.structure.kind == kind;
+    }
+    return found;
+  };
+  if (uses(Coefficient::Cx, StructureKind::kPolar) && !m.has(Coefficient::Cz)) {
     r.fail("coefficients.Cx.structure", "the polar form needs Cz in the same model");
+  }
+  if (uses(Coefficient::Cx, StructureKind::kCrossFlowJoint) !=
+      uses(Coefficient::Cz, StructureKind::kCrossFlowJoint)) {
+    r.fail("coefficients", "crossflow-joint must be a structure of both Cx and Cz");
   }
   if (const auto it = j.find("provenance"); it != j.end()) {
     m.provenance = *it;

@@ -22,6 +22,12 @@
 //                    Cx = CA cos a + CN sin a,     Cz = CN cos a - CA sin a.
 //                  Cy, Cl, Cm, Cn: [m0, m1, m2]                   (3 parameters)
 //                    C = m0 + m1 sin 2a + m2 sin a |sin a|   (cross-flow-like moment)
+//   zero           []                                             (0 parameters)
+//                    C = 0 (the null structure, bottom of every hierarchy)
+//   crossflow-joint  Cx, Cz only: [CA0, CA1, CN1, CN2], the crossflow basis above with
+//                  ONE parameter vector fitted to Cx and Cz together (stacked residuals);
+//                  CN1 is then identifiable (the per-coefficient degeneracy
+//                  cos a = cos^3 a + sin^2 a cos a is broken by the second coefficient).
 //   polar          Cx only: [Cx0, k, Cz0]                         (3 parameters)
 //                    Cx = Cx0 + k (Cz(alpha) - Cz0)^2             (parabolic drag polar,
 //                  Anderson, Aircraft Performance and Design, eq. 2.47), with Cz(alpha)
@@ -55,6 +61,9 @@ T evaluate_structure(const Structure& structure, Coefficient c, const T* p, cons
       }
       return sum;
     }
+    case StructureKind::kZero:
+      return T(0.0);
+    case StructureKind::kCrossFlowJoint:
     case StructureKind::kCrossFlow: {
       const T s = sin(alpha_rad);
       const T co = cos(alpha_rad);
@@ -62,6 +71,9 @@ T evaluate_structure(const Structure& structure, Coefficient c, const T* p, cons
         const T ca = p[0] + p[1] * co * abs(co);
         const T cn = p[2] * T(2.0) * s * co + p[3] * s * abs(s);
         return c == Coefficient::Cx ? T(ca * co + cn * s) : T(cn * co - ca * s);
+      }
+      if (structure.kind == StructureKind::kCrossFlowJoint) {
+        throw std::invalid_argument("the joint cross-flow structure is defined for Cx and Cz only");
       }
       return p[0] + p[1] * T(2.0) * s * co + p[2] * s * abs(s);
     }
