@@ -1,5 +1,8 @@
 #include "reduction/writer.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -9,6 +12,7 @@
 #include "common/number_format.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
+#include "reduction/statistics.hpp"
 
 namespace sitfly::reduction {
 namespace {
@@ -38,6 +42,35 @@ Json channels_object(const campaign::Campaign& c, const Vector6d& v) {
   return o;
 }
 
+/// nu_A of coefficient k (statistics.hpp). ReducedPoint does not carry nu_A yet (it is
+/// in reduction/reduce.hpp, another engineer's file): until it does, nu_A is taken as
+/// n_eff - 1 = n / tau - 1 from the stored tau (Bayley & Hammersley's effective number
+/// of independent observations), which is n - 1 when tau = 1. Once a `nu_A` member
+/// exists, it is used.
+template <typename Point>
+double type_a_degrees_of_freedom(const Point& p, int k) {
+  if constexpr (requires { p.nu_A[k]; }) {
+    return p.nu_A[k];
+  } else {
+    return std::max(1.0, static_cast<double>(p.n) / p.tau[k] - 1.0);
+  }
+}
+
+/// Welch-Satterthwaite nu_eff of u (GUM G.4.1) and U95 = t_0.975(nu_eff) u (GUM G.4.1).
+struct Expanded {
+  double nu_eff = kInfiniteDegreesOfFreedom;
+  double U95 = 0.0;
+};
+
+Expanded expanded_uncertainty(const ReducedPoint& p, int k) {
+  Expanded e;
+  if (p.has_type_a) {
+    e.nu_eff = welch_satterthwaite(p.u[k], p.uA[k], type_a_degrees_of_freedom(p, k));
+  }
+  e.U95 = student_t_coverage_factor(e.nu_eff) * p.u[k];
+  return e;
+}
+
 }  // namespace
 
 std::string coefficients_csv_header() {
@@ -50,6 +83,11 @@ std::string coefficients_csv_header() {
     }
   }
   h += ",flags";
+  for (const char* prefix : {"nu_", "U95_"}) {
+    for (const char* name : kCoefficientNames) {
+      h += fmt::format(",{}{}", prefix, name);
+    }
+  }
   return h;
 }
 
@@ -77,7 +115,18 @@ std::string coefficients_csv(const Result& result) {
     for (int k = 0; k < 6; ++k) {
       out += ',' + format_double(p.uB[k]);
     }
-    out += ',' + join_flags(p.flags) + '\n';
+    out += ',' + join_flags(p.flags);
+    std::array<Expanded, 6> e;
+    for (int k = 0; k < 6; ++k) {
+      e[static_cast<std::size_t>(k)] = expanded_uncertainty(p, k);
+    }
+    for (const auto& x : e) {  // empty: infinite (Type B only)
+      out += ',' + (std::isinf(x.nu_eff) ? std::string() : format_double(x.nu_eff));
+    }
+    for (const auto& x : e) {
+      out += ',' + format_double(x.U95);
+    }
+    out += '\n';
   }
   return out;
 }

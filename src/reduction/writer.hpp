@@ -4,7 +4,10 @@
 //   OUT_DIR/coefficients.csv  one row per reduced point: the contract columns
 //       configuration,run,point,alpha_set_deg,alpha_deg,beta_deg,q_Pa,q_corr_Pa,V_mps,Re,n,
 //       Cx,Cy,Cz,Cl,Cm,Cn,u_Cx,u_Cy,u_Cz,u_Cl,u_Cm,u_Cn,eps_sb,eps_wb,dalpha_deg,dCx_lift
-//     then uA_Cx..uA_Cn (empty for single-sample points), uB_Cx..uB_Cn, flags.
+//     then uA_Cx..uA_Cn (empty for single-sample points), uB_Cx..uB_Cn, flags,
+//     nu_Cx..nu_Cn (Welch-Satterthwaite effective degrees of freedom of u, GUM G.4.1;
+//     empty when infinite, i.e. Type B only) and U95_Cx..U95_Cn (expanded uncertainty
+//     t_0.975(nu) u at 95 % coverage, GUM G.4.1); see reduction/statistics.hpp.
 //   OUT_DIR/reduction.json    "campaign" block, provenance (tool, version, SHA-256 of
 //     every input file, settings in force), counts, per-run reports with zero drift per
 //     channel, rejections by rule, and every diagnostic.

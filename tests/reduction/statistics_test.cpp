@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -46,16 +47,43 @@ std::vector<double> ar1(double phi, std::size_t n, std::uint64_t seed) {
 }
 
 TEST(TypeA, HandExample) {
-  // x = 1, 1, -1, -1: gamma0 = 1, gamma1 = 0.25, gamma2 = -0.5, gamma3 = -0.25.
-  // Gamma_0 = 1.25 > 0, Gamma_1 = -0.75 stops: tau = 2*1.25 - 1 = 1.5;
-  // s^2 = 4/3, u = sqrt(4/3 * 1.5 / 4) = sqrt(0.5).
+  // x = 1, 1, -1, -1: g0 = 1, g1 = 0.25, g2 = -0.5, g3 = -0.25.
+  // Gamma_0 = 1.25 > 0, Gamma_1 = -0.75 stops: K = 1, S = 2*1.25 - 1 = 1.5;
+  // d = n - (2K + 1) + K (K + 1)/n = 4 - 3 + 0.5 = 1.5, V = S/d = 1 > s^2/n = 1/3;
+  // tau = 1 / (1/3) = 3, u = 1, nu = n / (2K + 1) = 4/3.
   const std::vector<double> x = {1, 1, -1, -1};
   const auto s = autocorrelated_mean(x);
   EXPECT_EQ(s.n, 4U);
   EXPECT_DOUBLE_EQ(s.mean, 0.0);
-  EXPECT_DOUBLE_EQ(s.autocorrelation_time, 1.5);
-  EXPECT_DOUBLE_EQ(s.effective_samples, 4.0 / 1.5);
-  EXPECT_DOUBLE_EQ(s.standard_uncertainty, std::sqrt(0.5));
+  EXPECT_EQ(s.window_lags, 1U);
+  EXPECT_DOUBLE_EQ(s.autocorrelation_time, 3.0);
+  EXPECT_DOUBLE_EQ(s.effective_samples, 4.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.standard_uncertainty, 1.0);
+  EXPECT_DOUBLE_EQ(s.degrees_of_freedom, 4.0 / 3.0);
+}
+
+TEST(TypeA, HandExampleThreeLags) {
+  // x = five 1s then five -1s: g0 = 1, g1 = 0.7, g2 = 0.4, g3 = 0.1, g4 = -0.2, g5 = -0.5.
+  // Gamma = 1.7, 0.5, -0.7: K = 3, S = 2 (1.7 + 0.5) - 1 = 3.4;
+  // d = 10 - 7 + 12/10 = 4.2, V = 3.4 / 4.2 = 17/21; s^2/n = (10/9)/10 = 1/9;
+  // tau = 9 * 17/21 = 51/7, nu = 10/7.
+  const std::vector<double> x = {1, 1, 1, 1, 1, -1, -1, -1, -1, -1};
+  const auto s = autocorrelated_mean(x);
+  EXPECT_EQ(s.window_lags, 3U);
+  EXPECT_DOUBLE_EQ(s.standard_uncertainty, std::sqrt(17.0 / 21.0));
+  EXPECT_DOUBLE_EQ(s.autocorrelation_time, 51.0 / 7.0);
+  EXPECT_DOUBLE_EQ(s.degrees_of_freedom, 10.0 / 7.0);
+}
+
+TEST(TypeA, NegativelyCorrelatedSeriesKeepsTheGumValue) {
+  // x = 1, -1, 1, -1: g0 = 1, g1 = -0.75, g2 = 0.5, g3 = -0.25: Gamma = 0.25, 0.25, so
+  // K = 3 and S = 2 * 0.5 - 1 = 0 < s^2/n = (4/3)/4: V is held there and nu = n - 1.
+  const std::vector<double> x = {1, -1, 1, -1};
+  const auto s = autocorrelated_mean(x);
+  EXPECT_EQ(s.window_lags, 3U);
+  EXPECT_DOUBLE_EQ(s.autocorrelation_time, 1.0);
+  EXPECT_DOUBLE_EQ(s.standard_uncertainty, std::sqrt(1.0 / 3.0));
+  EXPECT_DOUBLE_EQ(s.degrees_of_freedom, 3.0);
 }
 
 TEST(TypeA, SingleSampleAndConstantSeries) {
@@ -105,6 +133,117 @@ TEST(TypeA, UncertaintyCoversTheScatterOfMeans) {
   // Theory: sqrt(tau / n) = sqrt(9 / 2000) / sqrt(1 - 0.64) = 0.1118.
   EXPECT_NEAR(predicted, 0.1118, 0.012);
   EXPECT_NEAR(scatter / predicted, 1.0, 0.12);  // 400 records: ~3.5 % sampling error
+}
+
+// AR(1) x_t = phi x_(t-1) + e_t: the exact variance of the mean of n samples,
+// gamma_0 / n * (1 + 2 sum_k (1 - k/n) phi^k), gamma_0 = 1 / (1 - phi^2).
+double ar1_variance_of_mean(double phi, std::size_t n) {
+  double tau = 1.0;
+  double rho = 1.0;
+  for (std::size_t k = 1; k < n; ++k) {
+    rho *= phi;
+    tau += 2.0 * (1.0 - static_cast<double>(k) / static_cast<double>(n)) * rho;
+  }
+  return tau / (1.0 - phi * phi) / static_cast<double>(n);
+}
+
+struct CoverageRun {
+  double coverage_t95 = 0.0;  ///< share of |mean| <= t_0.975(nu_A) u_A
+  double coverage_2u = 0.0;   ///< share of |mean| <= 2 u_A
+  double u_over_true = 0.0;   ///< rms u_A / true standard deviation of the mean
+  double effective_samples = 0.0;
+};
+
+CoverageRun ar1_coverage(double phi, std::size_t n, int records, std::uint64_t seed) {
+  CoverageRun c;
+  double u2 = 0.0;
+  for (int r = 0; r < records; ++r) {
+    const auto x = ar1(phi, n, seed + static_cast<std::uint64_t>(r));
+    const auto s = autocorrelated_mean(x);
+    const double k = student_t_coverage_factor(s.degrees_of_freedom);
+    c.coverage_t95 += std::abs(s.mean) <= k * s.standard_uncertainty ? 1.0 : 0.0;
+    c.coverage_2u += std::abs(s.mean) <= 2.0 * s.standard_uncertainty ? 1.0 : 0.0;
+    u2 += s.standard_uncertainty * s.standard_uncertainty;
+  }
+  const double true_var = ar1_variance_of_mean(phi, n);
+  c.coverage_t95 /= records;
+  c.coverage_2u /= records;
+  c.u_over_true = std::sqrt(u2 / records / true_var);
+  const double tau_n = static_cast<double>(n) * true_var * (1.0 - phi * phi);
+  c.effective_samples = static_cast<double>(n) / tau_n;
+  std::printf(
+      "AR(1) phi %g, n %zu, %.1f effective samples, %d records: t95 coverage %.4f, "
+      "2u coverage %.4f, rms u / true sd %.3f\n",
+      phi, n, c.effective_samples, records, c.coverage_t95, c.coverage_2u, c.u_over_true);
+  return c;
+}
+
+// Binomial band: 4000 records at a true rate of 0.95 have sd sqrt(0.95 0.05 / 4000) =
+// 0.0034; +-3 sd is [0.940, 0.960].
+constexpr int kRecords = 4000;
+constexpr double kBand = 3.0 * 0.0034;
+
+TEST(TypeAMonteCarlo, EighteenEffectiveSamplesCoverAt95Percent) {
+  // phi = 0.78 (tau = 8.1), n = 144: n / tau_n = 18.3 effective samples.
+  const auto c = ar1_coverage(0.78, 144, kRecords, 5000);
+  EXPECT_NEAR(c.effective_samples, 18.3, 0.1);
+  EXPECT_NEAR(c.coverage_t95, 0.95, kBand) << "2u coverage " << c.coverage_2u;
+  EXPECT_GE(c.u_over_true, 0.95);  // not biased low ...
+  EXPECT_LE(c.u_over_true, 3.0);   // ... nor inflated
+}
+
+TEST(TypeAMonteCarlo, HundredEffectiveSamplesCoverAt95Percent) {
+  // phi = 0.78, n = 800: 99 effective samples.
+  const auto c = ar1_coverage(0.78, 800, kRecords, 9000);
+  EXPECT_NEAR(c.effective_samples, 99.4, 0.1);
+  EXPECT_NEAR(c.coverage_t95, 0.95, kBand) << "2u coverage " << c.coverage_2u;
+  EXPECT_GE(c.u_over_true, 0.95);
+  EXPECT_LE(c.u_over_true, 3.0);
+}
+
+TEST(TypeAMonteCarlo, SixEffectiveSamplesStillCoverAtLeast90Percent) {
+  // phi = 0.78, n = 48: 6.5 effective samples. The lag window holds only ~7 lags and
+  // nu ~ 3, so the t interval is honest but a little short of 95 % (measured 93 %);
+  // the plain 2u band covers only ~87 % even with the bias-corrected u (and ~82 % with
+  // the uncorrected s sqrt(tau/n)).
+  const auto c = ar1_coverage(0.78, 48, kRecords, 13000);
+  EXPECT_NEAR(c.effective_samples, 6.5, 0.1);
+  EXPECT_GE(c.coverage_t95, 0.90) << "2u coverage " << c.coverage_2u;
+  EXPECT_LE(c.coverage_t95, 0.95 + kBand);
+  EXPECT_LT(c.coverage_2u, 0.90);  // why the 2u rule needs a t factor here
+  EXPECT_GE(c.u_over_true, 0.9);
+  EXPECT_LE(c.u_over_true, 3.0);
+}
+
+TEST(WelchSatterthwaite, HandValues) {
+  // GUM G.2b, one Type A term: nu_eff = nu_A (u / u_A)^4 = 3 * 2^4 = 48.
+  EXPECT_DOUBLE_EQ(welch_satterthwaite(2.0, 1.0, 3.0), 48.0);
+  EXPECT_DOUBLE_EQ(welch_satterthwaite(1.0, 1.0, 7.5), 7.5);
+  EXPECT_TRUE(std::isinf(welch_satterthwaite(1.0, 0.0, 3.0)));
+  EXPECT_TRUE(std::isinf(welch_satterthwaite(1.0, 0.5, kInfiniteDegreesOfFreedom)));
+}
+
+TEST(StudentT, ClosedFormsAndTable) {
+  // nu = 1 (Cauchy): k = tan(pi p / 2); nu = 2: k = p sqrt(2 / (1 - p^2)).
+  for (const double p : {0.5, 0.6827, 0.9, 0.95, 0.99}) {
+    EXPECT_NEAR(student_t_coverage_factor(1.0, p), std::tan(M_PI * p / 2.0), 1e-10) << p;
+    EXPECT_NEAR(student_t_coverage_factor(2.0, p), p * std::sqrt(2.0 / (1.0 - p * p)), 1e-11) << p;
+  }
+  // GUM table G.2 (t_95 for nu = 5, 10, 30) and the normal quantile.
+  EXPECT_NEAR(student_t_coverage_factor(5.0), 2.5705818366, 1e-9);
+  EXPECT_NEAR(student_t_coverage_factor(10.0), 2.2281388520, 1e-9);
+  EXPECT_NEAR(student_t_coverage_factor(30.0), 2.0422724563, 1e-9);
+  EXPECT_NEAR(student_t_coverage_factor(kInfiniteDegreesOfFreedom), 1.9599639845, 1e-9);
+  // nu = 1e9: z + (z^3 + z) / (4 nu) = 1.9599639845 + 2.4e-9.
+  EXPECT_NEAR(student_t_coverage_factor(1e9), 1.9599639869, 1e-10);
+  // Both sides of the switch to the 1/nu expansion at nu = 1e4 agree: t_95(1e4) =
+  // z + (z^3 + z) / (4 nu) + ... = 1.9602012.
+  EXPECT_NEAR(student_t_coverage_factor(9999.0), student_t_coverage_factor(1e4), 1e-7);
+  EXPECT_NEAR(student_t_coverage_factor(1e4), 1.96020124, 1e-8);
+  // Non-integer nu lies between its neighbours.
+  const double k = student_t_coverage_factor(2.5);
+  EXPECT_LT(k, student_t_coverage_factor(2.0));
+  EXPECT_GT(k, student_t_coverage_factor(3.0));
 }
 
 }  // namespace
