@@ -216,14 +216,12 @@ double Model::value(Coefficient c, double alpha_rad) const {
   const CoefficientModel& m = it->second;
   const double a = clamp_to(m, alpha_rad);
   if (m.members.empty()) {
-    const double cz =
-        m.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
+    const double cz = m.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
     return evaluate_structure<double>(m.structure, c, m.parameters.data(), a, cz);
   }
   double sum = 0.0;
   for (const auto& mem : m.members) {
-    const double cz =
-        mem.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
+    const double cz = mem.structure.kind == StructureKind::kPolar ? value(Coefficient::Cz, a) : 0.0;
     sum += mem.weight *
            evaluate_structure<double>(mem.structure, c, m.parameters.data() + mem.offset, a, cz);
   }
@@ -285,8 +283,8 @@ Band Model::band(Coefficient c, double alpha_rad) const {
     return s.kind == StructureKind::kCrossFlowJoint ? 0.5 : 1.0;
   };
   if (m.members.empty()) {
-    const auto [f, var] = member_value_and_variance(*this, c, m.structure, m.parameters,
-                                                    m.covariance, a);
+    const auto [f, var] =
+        member_value_and_variance(*this, c, m.structure, m.parameters, m.covariance, a);
     b.value = f;
     b.u = b.u_within = std::sqrt(var);
     b.effective_parameters = joint_factor(m.structure) * static_cast<double>(m.parameters.size());

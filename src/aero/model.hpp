@@ -66,11 +66,11 @@ std::optional<Coefficient> coefficient_from_name(std::string_view name);
 /// The family of a coefficient's model. The exact basis of each is documented at
 /// evaluate_structure() and in docs/formats.md.
 enum class StructureKind {
-  kFourier,     ///< a0 + sum_k (a_k cos k alpha + b_k sin k alpha), k = 1..order
-  kPolynomial,  ///< sum_k p_k alpha^k, k = 0..order (alpha in radians)
-  kCrossFlow,   ///< body-axis normal/axial cross-flow form rotated to wind axes
-  kPolar,       ///< Cx only: Cx0 + k (Cz(alpha) - Cz0)^2, Cz from the same model
-  kZero,        ///< the null structure: C = 0, no parameter (bottom of every hierarchy)
+  kFourier,         ///< a0 + sum_k (a_k cos k alpha + b_k sin k alpha), k = 1..order
+  kPolynomial,      ///< sum_k p_k alpha^k, k = 0..order (alpha in radians)
+  kCrossFlow,       ///< body-axis normal/axial cross-flow form rotated to wind axes
+  kPolar,           ///< Cx only: Cx0 + k (Cz(alpha) - Cz0)^2, Cz from the same model
+  kZero,            ///< the null structure: C = 0, no parameter (bottom of every hierarchy)
   kCrossFlowJoint,  ///< Cx and Cz only: the cross-flow form fitted to both together
 };
 

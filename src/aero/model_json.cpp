@@ -150,8 +150,8 @@ CoefficientModel coefficient_from_json(const Reader& r, const Json& j, const std
       mem.count = static_cast<Eigen::Index>(r.number(e, mp, "count"));
       if (mem.offset != static_cast<Eigen::Index>(m.parameter_names.size()) ||
           mem.count != ms->parameter_count(c)) {
-        r.fail(mp, fmt::format("expected offset {} and count {} for '{}'",
-                               m.parameter_names.size(), ms->parameter_count(c), ml));
+        r.fail(mp, fmt::format("expected offset {} and count {} for '{}'", m.parameter_names.size(),
+                               ms->parameter_count(c), ml));
       }
       for (const auto& nm : structure_parameter_names(*ms, c)) {
         m.parameter_names.push_back(ml + ":" + nm);

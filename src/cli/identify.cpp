@@ -50,6 +50,9 @@ int run_identify(const Args& args) {
   std::string candidates = "fourier,polynomial,crossflow,polar";
   std::string criterion = "bic";
   std::string loss = "none";
+  std::string averaging = "bic";
+  bool no_zero = false;
+  bool no_joint = false;
   std::vector<std::string> fixed;
   identification::IdentifyFilesOptions o;
   opts.add_options()("coefficients", po::value(&csv)->required(), "coefficients.csv")(
@@ -65,11 +68,18 @@ int run_identify(const Args& args) {
       "criterion", po::value(&criterion)->default_value(criterion), "bic | aicc | cv | pse")(
       "parsimony", po::value(&o.identify.selection.parsimony)->default_value(1.0),
       "multiplier of the parsimony margin (0: plain minimum)")(
+      "averaging", po::value(&averaging)->default_value(averaging),
+      "model-averaging weights: bic | aicc | none (none: fly the selected structure alone)")(
+      "min-weight", po::value(&o.identify.min_weight)->default_value(1e-3),
+      "members of the average below this weight are left out")("no-zero", po::bool_switch(&no_zero),
+                                                               "do not offer the zero structure")(
+      "no-joint-crossflow", po::bool_switch(&no_joint),
+      "do not try the joint cross-flow fit of Cx and Cz")(
       "loss", po::value(&loss)->default_value(loss), "none | huber | cauchy")(
       "loss-scale", po::value(&o.identify.selection.fit.loss_scale)->default_value(2.0),
       "robust-loss scale in units of each point's u")(
       "structure", po::value(&fixed)->composing(),
-      "fix a structure, e.g. Cm=fourier-2 (repeatable)")(
+      "fix a structure, e.g. Cm=fourier-2, Cy=zero, Cx=crossflow-joint (repeatable)")(
       "grid-step", po::value(&o.grid_step_deg)->default_value(1.0),
       "step of DIR/<configuration>.csv, deg")("reference-area",
                                               po::value(&o.reference_area_m2)->default_value(0.25),
@@ -89,6 +99,20 @@ int run_identify(const Args& args) {
     throw Error(fmt::format("--criterion: unknown '{}' (bic, aicc, cv, pse)", criterion));
   }
   o.identify.selection.criterion = *crit;
+  if (averaging == "bic") {
+    o.identify.averaging = identification::Averaging::kBIC;
+  } else if (averaging == "aicc") {
+    o.identify.averaging = identification::Averaging::kAICc;
+  } else if (averaging == "none") {
+    o.identify.averaging = identification::Averaging::kNone;
+  } else {
+    throw Error(fmt::format("--averaging: unknown '{}' (bic, aicc, none)", averaging));
+  }
+  if (!(o.identify.min_weight >= 0.0 && o.identify.min_weight < 1.0)) {
+    throw Error("--min-weight must be in [0, 1)");
+  }
+  o.identify.selection.include_zero = !no_zero;
+  o.identify.joint_crossflow = !no_joint;
   if (loss == "none") {
     o.identify.selection.fit.loss = identification::Loss::kNone;
   } else if (loss == "huber") {

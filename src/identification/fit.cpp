@@ -29,7 +29,7 @@ struct PointResidual {
   bool operator()(T const* const* parameters, T* residual) const {
     residual[0] =
         (T(y) - aero::evaluate_structure<T>(*structure, c, parameters[0], T(alpha_rad), T(cz))) *
-        T(inv_u);
+        T(inv_u);  // c is this point's coefficient (stacked fits mix Cx and Cz)
     return true;
   }
 };
@@ -57,7 +57,7 @@ Eigen::MatrixXd weighted_jacobian(const Structure& s, Coefficient c, const Eigen
   Eigen::VectorXd g;
   for (Eigen::Index i = 0; i < d.y.size(); ++i) {
     const double cz = d.cz.size() == d.y.size() ? d.cz[i] : 0.0;
-    aero::structure_value_and_gradient(s, c, p, d.alpha_rad[i], cz, &g, nullptr);
+    aero::structure_value_and_gradient(s, d.at(i, c), p, d.alpha_rad[i], cz, &g, nullptr);
     jac.row(i) = g.transpose() / d.u[i];
   }
   return jac;
@@ -104,7 +104,7 @@ double gradient_tolerance(const Structure& s, Coefficient c, const Eigen::Vector
   Eigen::VectorXd f(d.y.size());
   for (Eigen::Index i = 0; i < f.size(); ++i) {
     const double cz = d.cz.size() == d.y.size() ? d.cz[i] : 0.0;
-    f[i] = aero::evaluate_structure<double>(s, c, p.data(), d.alpha_rad[i], cz);
+    f[i] = aero::evaluate_structure<double>(s, d.at(i, c), p.data(), d.alpha_rad[i], cz);
   }
   const double n = static_cast<double>(d.y.size());
   const double rms = std::sqrt((d.y - f).cwiseQuotient(d.u).squaredNorm() / n);
@@ -113,6 +113,21 @@ double gradient_tolerance(const Structure& s, Coefficient c, const Eigen::Vector
 }
 
 }  // namespace
+
+FitData stack(Coefficient ca, const FitData& a, Coefficient cb, const FitData& b) {
+  FitData s;
+  const Eigen::Index na = a.y.size();
+  const Eigen::Index nb = b.y.size();
+  s.alpha_rad.resize(na + nb);
+  s.y.resize(na + nb);
+  s.u.resize(na + nb);
+  s.alpha_rad << a.alpha_rad, b.alpha_rad;
+  s.y << a.y, b.y;
+  s.u << a.u, b.u;
+  s.coefficient.assign(static_cast<std::size_t>(na), ca);
+  s.coefficient.insert(s.coefficient.end(), static_cast<std::size_t>(nb), cb);
+  return s;
+}
 
 std::vector<int> held_parameters(const Structure& structure, Coefficient c,
                                  const Eigen::VectorXd& alpha_rad) {
@@ -170,7 +185,8 @@ Eigen::VectorXd predict(const Structure& structure, Coefficient c,
   Eigen::VectorXd f(data.alpha_rad.size());
   for (Eigen::Index i = 0; i < f.size(); ++i) {
     const double cz = data.cz.size() == data.alpha_rad.size() ? data.cz[i] : 0.0;
-    f[i] = aero::evaluate_structure<double>(structure, c, parameters.data(), data.alpha_rad[i], cz);
+    f[i] = aero::evaluate_structure<double>(structure, data.at(i, c), parameters.data(),
+                                            data.alpha_rad[i], cz);
   }
   return f;
 }
@@ -180,8 +196,23 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
   FitResult r;
   const int n = structure.parameter_count(c);
   r.n = static_cast<int>(data.y.size());
-  if (n == 0) {
+  if (!structure.applies_to(c)) {
     r.message = fmt::format("structure {} does not apply to {}", structure.label(), aero::name(c));
+    return r;
+  }
+  if (structure.kind == StructureKind::kZero) {
+    // The null structure: nothing to fit.
+    r.dof = r.n;
+    r.parameters.resize(0);
+    r.covariance.resize(0, 0);
+    r.covariance_stated_u.resize(0, 0);
+    r.residuals = data.y;
+    r.weighted_residuals = data.y.cwiseQuotient(data.u);
+    r.chi2 = r.weighted_residuals.squaredNorm();
+    r.reduced_chi2 = r.n > 0 ? r.chi2 / r.n : 0.0;
+    r.termination = "none (no parameter)";
+    r.ok = r.n > 0;
+    r.message = r.ok ? "zero structure (no parameter)" : "no points";
     return r;
   }
   r.held = held_parameters(structure, c, data.alpha_rad);
@@ -229,7 +260,7 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
   std::vector<PointResidual*> functors;
   for (Eigen::Index i = 0; i < data.y.size(); ++i) {
     auto* cost = new ceres::DynamicAutoDiffCostFunction<PointResidual, 8>(
-        new PointResidual{&structure, c, data.alpha_rad[i], data.y[i], 1.0 / data.u[i],
+        new PointResidual{&structure, data.at(i, c), data.alpha_rad[i], data.y[i], 1.0 / data.u[i],
                           data.cz.size() == data.y.size() ? data.cz[i] : 0.0});
     cost->AddParameterBlock(n);
     cost->SetNumResiduals(1);

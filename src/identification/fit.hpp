@@ -16,6 +16,9 @@
 // scaled by s^2 = chi2/dof (Birge ratio), and `covariance_scaled` says so. A weighted
 // Jacobian with sigma_min/sigma_max < 1e-7 (rank deficient) refuses the fit: no
 // pseudo-inverse is ever returned as a result.
+//
+// The zero structure (no parameter) is "fitted" without Ceres: f = 0, residuals = y,
+// dof = N, an empty covariance.
 #pragma once
 
 #include <string>
@@ -31,13 +34,25 @@ enum class Loss { kNone, kHuber, kCauchy };
 std::string_view loss_name(Loss loss);
 
 /// The data of one fit. alpha_rad, y, u have the same length; `cz` (the fitted lift
-/// coefficient at each alpha) is used only by the polar form.
+/// coefficient at each alpha) is used only by the polar form. `coefficient` is empty
+/// for a single-coefficient fit (every point is of the fitted coefficient c); for a
+/// stacked fit (the joint cross-flow fit of Cx and Cz) it names each point's
+/// coefficient, and the residuals of both are minimised together with one parameter
+/// vector.
 struct FitData {
   Eigen::VectorXd alpha_rad;
   Eigen::VectorXd y;
   Eigen::VectorXd u;
   Eigen::VectorXd cz;
+  std::vector<aero::Coefficient> coefficient;
+  /// Coefficient of point i (`fallback` for a single-coefficient fit).
+  aero::Coefficient at(Eigen::Index i, aero::Coefficient fallback) const {
+    return coefficient.empty() ? fallback : coefficient[static_cast<std::size_t>(i)];
+  }
 };
+
+/// Stack the data of two coefficients for a joint fit (points of `a` first).
+FitData stack(aero::Coefficient ca, const FitData& a, aero::Coefficient cb, const FitData& b);
 
 struct FitOptions {
   Loss loss = Loss::kNone;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -74,6 +76,9 @@ Json selection_log(const SelectionResult& sel) {
     e["status"] = status_name(cand.status);
     e["chosen"] = static_cast<int>(i) == sel.chosen;
     e["reason"] = cand.reason;
+    if (cand.structure.kind == aero::StructureKind::kCrossFlowJoint) {
+      e["scores_of"] = "Cx+Cz";
+    }
     if (cand.status == Candidate::Status::kAccepted) {
       e["chi2"] = num(cand.fit.chi2);
       e["reduced_chi2"] = num(cand.fit.reduced_chi2);
@@ -162,6 +167,248 @@ std::string point_id(const Point& p) {
   return p.point.empty() ? p.run : fmt::format("{}/{}", p.run, p.point);
 }
 
+/// The usable points of one coefficient, sorted by alpha.
+struct CoefficientData {
+  FitData data;
+  std::vector<int> run_of;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// nullopt when the coefficient has no column. Bad points become diagnostics; no usable
+/// point at all throws.
+std::optional<CoefficientData> usable_points(const std::string& configuration, Coefficient c,
+                                             const std::vector<const Point*>& mine,
+                                             const std::vector<std::string>& runs,
+                                             std::vector<Diagnostic>* diagnostics) {
+  const std::size_t ci = index_of(c);
+  std::vector<const Point*> use;
+  bool present = false;
+  for (const Point* p : mine) {
+    if (!p->has[ci]) {
+      continue;
+    }
+    present = true;
+    if (!std::isfinite(p->value[ci]) || !std::isfinite(p->alpha_rad)) {
+      diagnostics->push_back({"", p->line, point_id(*p), "non_finite_value",
+                              fmt::format("{}: value is not a finite number; point "
+                                          "left out of the {} fit",
+                                          aero::name(c), aero::name(c))});
+      continue;
+    }
+    if (!(p->u[ci] > 0.0) || !std::isfinite(p->u[ci])) {
+      diagnostics->push_back(
+          {"", p->line, point_id(*p), "unusable_uncertainty",
+           fmt::format("u_{} = {} is not a positive finite number (weight 1/u^2 unusable); "
+                       "point left out of the {} fit",
+                       aero::name(c), p->u[ci], aero::name(c))});
+      continue;
+    }
+    use.push_back(p);
+  }
+  if (!present) {
+    return std::nullopt;
+  }
+  if (use.empty()) {
+    throw Error(fmt::format(
+        "configuration {}, {}: no point with a usable weight (every u_{} is zero, negative or "
+        "not finite)",
+        configuration, aero::name(c), aero::name(c)));
+  }
+  std::stable_sort(use.begin(), use.end(),
+                   [](const Point* a, const Point* b) { return a->alpha_rad < b->alpha_rad; });
+  const auto n = static_cast<Eigen::Index>(use.size());
+  CoefficientData out;
+  out.data.alpha_rad.resize(n);
+  out.data.y.resize(n);
+  out.data.u.resize(n);
+  out.run_of.resize(use.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Point& p = *use[static_cast<std::size_t>(i)];
+    out.data.alpha_rad[i] = p.alpha_rad;
+    out.data.y[i] = p.value[ci];
+    out.data.u[i] = p.u[ci];
+    out.run_of[static_cast<std::size_t>(i)] =
+        static_cast<int>(std::lower_bound(runs.begin(), runs.end(), p.run) - runs.begin());
+  }
+  out.lo = out.data.alpha_rad.minCoeff();
+  out.hi = out.data.alpha_rad.maxCoeff();
+  return out;
+}
+
+double averaging_score(const Candidate& cand, Averaging a) {
+  return a == Averaging::kAICc ? cand.scores.aicc : cand.scores.bic;
+}
+
+bool averageable(const Candidate& cand) {
+  return cand.status == Candidate::Status::kAccepted &&
+         cand.structure.kind != aero::StructureKind::kZero &&
+         cand.structure.kind != aero::StructureKind::kCrossFlowJoint;
+}
+
+/// Members of one coefficient's average (or the selected structure alone).
+std::vector<WeightedFit> per_coefficient_members(const SelectionResult& sel, Averaging a,
+                                                 double min_weight) {
+  const auto chosen = static_cast<std::size_t>(sel.chosen);
+  const Candidate& best = sel.candidates[chosen];
+  if (a == Averaging::kNone || !averageable(best)) {
+    return {{best.structure, &best.fit, 1.0, true}};
+  }
+  std::vector<std::size_t> idx;
+  std::vector<double> scores;
+  for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
+    if (averageable(sel.candidates[i])) {
+      idx.push_back(i);
+      scores.push_back(averaging_score(sel.candidates[i], a));
+    }
+  }
+  const auto w = criterion_weights(scores);
+  std::vector<WeightedFit> out;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const Candidate& cand = sel.candidates[idx[k]];
+    out.push_back({cand.structure, &cand.fit, w[k], idx[k] == chosen});
+  }
+  return prune(out, min_weight);
+}
+
+/// The joint cross-flow candidate against the separate selections of Cx and Cz
+/// (identify.hpp): logs it in both selections, decides, and rebuilds both models.
+void identify_pair(const std::string& configuration,
+                   const std::map<Coefficient, CoefficientData>& data,
+                   const IdentifyOptions& options, bool forced, ConfigurationResult* result) {
+  const CoefficientData& dx = data.at(Coefficient::Cx);
+  const CoefficientData& dz = data.at(Coefficient::Cz);
+  ResidualTests rx;
+  ResidualTests rz;
+  const Candidate joint = joint_crossflow_candidate(dx.data, dx.run_of, dz.data, dz.run_of,
+                                                    options.selection, &rx, &rz);
+  const bool accepted = joint.status == Candidate::Status::kAccepted;
+  if (forced && !accepted) {
+    throw Error(fmt::format("configuration {}, Cx+Cz: crossflow-joint could not be fitted: {}",
+                            configuration, joint.reason));
+  }
+  SelectionResult& sx = result->selection.at(Coefficient::Cx);
+  SelectionResult& sz = result->selection.at(Coefficient::Cz);
+  sx.candidates.push_back(joint);
+  sx.candidates.back().residuals = rx;
+  sz.candidates.push_back(joint);
+  sz.candidates.back().residuals = rz;
+  const int jx = static_cast<int>(sx.candidates.size()) - 1;
+  const int jz = static_cast<int>(sz.candidates.size()) - 1;
+  const Criterion crit = options.selection.criterion;
+  bool joint_selected = forced;
+  bool separate_zero = false;
+  if (!forced && accepted) {
+    const Candidate& cx = sx.candidates[static_cast<std::size_t>(sx.chosen)];
+    const Candidate& cz = sz.candidates[static_cast<std::size_t>(sz.chosen)];
+    separate_zero = !averageable(cx) || !averageable(cz);
+    const double s_sep = score(cx.scores, crit) + score(cz.scores, crit);
+    const int p_sep = cx.parameter_count + cz.parameter_count;
+    const double s_joint = score(joint.scores, crit);
+    const double best = std::min(s_sep, s_joint);
+    const double tol =
+        options.selection.parsimony * parsimony_margin(joint.scores, crit) + 1e-9 * std::abs(best);
+    const bool sep_in = s_sep <= best + tol;
+    const bool joint_in = s_joint <= best + tol;
+    if (joint_in && sep_in) {
+      joint_selected =
+          joint.parameter_count < p_sep || (joint.parameter_count == p_sep && s_joint < s_sep);
+    } else {
+      joint_selected = joint_in;
+    }
+  }
+  if (joint_selected) {
+    sx.chosen = jx;
+    sz.chosen = jz;
+    for (auto* sel : {&sx, &sz}) {
+      sel->message =
+          fmt::format("crossflow-joint chosen by {} on the sum of Cx and Cz", criterion_name(crit));
+    }
+  }
+  if (!accepted) {
+    return;
+  }
+  // Weights (identify.hpp): W_J against every separate combination.
+  const Averaging a = options.averaging;
+  const bool average = !forced && a != Averaging::kNone && !separate_zero;
+  for (const auto c : {Coefficient::Cx, Coefficient::Cz}) {
+    SelectionResult& sel = result->selection.at(c);
+    const Candidate& jc = sel.candidates.back();
+    std::vector<WeightedFit> members;
+    if (!average) {
+      const Candidate& best = sel.candidates[static_cast<std::size_t>(sel.chosen)];
+      members = {{best.structure, &best.fit, 1.0, true}};
+    } else {
+      std::vector<double> lx;
+      std::vector<double> lz;
+      for (const auto& cand : sx.candidates) {
+        if (averageable(cand)) {
+          lx.push_back(-0.5 * averaging_score(cand, a));
+        }
+      }
+      for (const auto& cand : sz.candidates) {
+        if (averageable(cand)) {
+          lz.push_back(-0.5 * averaging_score(cand, a));
+        }
+      }
+      const double l_sep = log_sum_exp(lx) + log_sum_exp(lz);
+      const double l_joint = -0.5 * averaging_score(joint, a);
+      const double wj = std::exp(l_joint - log_sum_exp({l_joint, l_sep}));
+      const bool keep_joint = joint_selected || wj >= options.min_weight;
+      const double mass = keep_joint ? 1.0 - wj : 1.0;
+      const double l_c = c == Coefficient::Cx ? log_sum_exp(lx) : log_sum_exp(lz);
+      std::vector<WeightedFit> sep;
+      for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
+        const Candidate& cand = sel.candidates[i];
+        if (averageable(cand)) {
+          const double w = std::exp(-0.5 * averaging_score(cand, a) - l_c);
+          sep.push_back(
+              {cand.structure, &cand.fit, w, !joint_selected && static_cast<int>(i) == sel.chosen});
+        }
+      }
+      // Prune on the final weight, then scale the kept separate members to `mass` so the
+      // joint weight is exactly W_J in both Cx and Cz (draw_parameters() relies on it).
+      sep = prune(sep, mass > 0.0 ? options.min_weight / mass : 2.0);
+      for (auto& m : sep) {
+        m.weight *= mass;
+        if (m.weight > 0.0) {
+          members.push_back(m);
+        }
+      }
+      if (keep_joint) {
+        members.push_back({jc.structure, &jc.fit, wj, joint_selected});
+      }
+    }
+    aero::CoefficientModel cm = combine(c, members);
+    cm.alpha_min_rad = data.at(c).lo;
+    cm.alpha_max_rad = data.at(c).hi;
+    result->model.coefficients[c] = std::move(cm);
+  }
+}
+
+Json average_json(const aero::CoefficientModel& cm, const IdentifyOptions& options, bool fixed) {
+  Json j;
+  const bool zero = cm.structure.kind == aero::StructureKind::kZero;
+  j["weights"] =
+      fixed || zero ? std::string("none") : std::string(averaging_name(options.averaging));
+  j["min_weight"] = options.min_weight;
+  Json members = Json::array();
+  if (cm.members.empty()) {
+    members.push_back(Json{{"structure", cm.structure.label()}, {"weight", 1.0}});
+  }
+  for (const auto& m : cm.members) {
+    members.push_back(Json{{"structure", m.structure.label()}, {"weight", m.weight}});
+  }
+  j["members"] = members;
+  j["note"] = zero ? "selected zero: the coefficient is 0 with u = 0 (no averaging)"
+                   : (cm.members.empty()
+                          ? "the selected structure alone (one member)"
+                          : "flown curve and band are the weighted mean over the members and the "
+                            "unconditional band sum w_i sqrt(var_i + (f_i - f)^2) (Buckland et al. "
+                            "1997); the structure key names the selected member");
+  return j;
+}
+
 }  // namespace
 
 Json options_to_json(const IdentifyOptions& options) {
@@ -180,6 +427,10 @@ Json options_to_json(const IdentifyOptions& options) {
   j["loss"] = loss_name(s.fit.loss);
   j["loss_scale_u"] = s.fit.loss_scale;
   j["min_reciprocal_condition"] = s.fit.min_reciprocal_condition;
+  j["include_zero"] = s.include_zero;
+  j["joint_crossflow"] = options.joint_crossflow;
+  j["averaging"] = averaging_name(options.averaging);
+  j["min_weight"] = options.min_weight;
   Json fixed = Json::object();
   for (const auto& [c, st] : options.fixed) {
     fixed[std::string(aero::name(c))] = st.label();
@@ -214,6 +465,8 @@ ConfigurationResult identify_configuration(const std::string& configuration,
   }
   const std::vector<std::string> runs(run_names.begin(), run_names.end());
 
+  // 1. The usable points of every coefficient, and its per-coefficient selection.
+  std::map<Coefficient, CoefficientData> data;
   const std::vector<Coefficient> order = {Coefficient::Cz, Coefficient::Cx, Coefficient::Cy,
                                           Coefficient::Cl, Coefficient::Cm, Coefficient::Cn};
   for (const auto c : order) {
@@ -221,105 +474,107 @@ ConfigurationResult identify_configuration(const std::string& configuration,
         options.coefficients.end()) {
       continue;
     }
-    const std::size_t ci = index_of(c);
-    const std::string where = fmt::format("configuration {}, {}", configuration, aero::name(c));
-    std::vector<const Point*> use;
-    bool present = false;
-    for (const Point* p : mine) {
-      if (!p->has[ci]) {
-        continue;
-      }
-      present = true;
-      if (!std::isfinite(p->value[ci]) || !std::isfinite(p->alpha_rad)) {
-        result.diagnostics.push_back({"", p->line, point_id(*p), "non_finite_value",
-                                      fmt::format("{}: value is not a finite number; point "
-                                                  "left out of the {} fit",
-                                                  aero::name(c), aero::name(c))});
-        continue;
-      }
-      if (!(p->u[ci] > 0.0) || !std::isfinite(p->u[ci])) {
-        result.diagnostics.push_back(
-            {"", p->line, point_id(*p), "unusable_uncertainty",
-             fmt::format("u_{} = {} is not a positive finite number (weight 1/u^2 unusable); "
-                         "point left out of the {} fit",
-                         aero::name(c), p->u[ci], aero::name(c))});
-        continue;
-      }
-      use.push_back(p);
-    }
-    if (!present) {
+    auto d = usable_points(configuration, c, mine, runs, &result.diagnostics);
+    if (!d) {
       continue;  // no column for this coefficient: not identified
     }
-    if (use.empty()) {
-      throw Error(fmt::format(
-          "{}: no point with a usable weight (every u_{} is zero, negative or not finite)", where,
-          aero::name(c)));
-    }
-    std::stable_sort(use.begin(), use.end(),
-                     [](const Point* a, const Point* b) { return a->alpha_rad < b->alpha_rad; });
-    const auto n = static_cast<Eigen::Index>(use.size());
-    FitData data;
-    data.alpha_rad.resize(n);
-    data.y.resize(n);
-    data.u.resize(n);
-    std::vector<int> run_of(use.size());
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Point& p = *use[static_cast<std::size_t>(i)];
-      data.alpha_rad[i] = p.alpha_rad;
-      data.y[i] = p.value[ci];
-      data.u[i] = p.u[ci];
-      run_of[static_cast<std::size_t>(i)] =
-          static_cast<int>(std::lower_bound(runs.begin(), runs.end(), p.run) - runs.begin());
-    }
+    const std::string where = fmt::format("configuration {}, {}", configuration, aero::name(c));
+    const auto n = d->data.y.size();
     if (c == Coefficient::Cx && model.has(Coefficient::Cz)) {
-      data.cz.resize(n);
+      d->data.cz.resize(n);
       for (Eigen::Index i = 0; i < n; ++i) {
-        data.cz[i] = model.value(Coefficient::Cz, data.alpha_rad[i]);
+        d->data.cz[i] = model.value(Coefficient::Cz, d->data.alpha_rad[i]);
       }
     }
-    const double lo = data.alpha_rad.minCoeff();
-    const double hi = data.alpha_rad.maxCoeff();
     std::vector<Structure> structures;
     const auto fixed = options.fixed.find(c);
-    if (fixed != options.fixed.end()) {
-      structures.push_back(fixed->second);
-      if (fixed->second.parameter_count(c) == 0) {
+    const bool is_fixed = fixed != options.fixed.end();
+    if (is_fixed) {
+      if (!fixed->second.applies_to(c)) {
         throw Error(fmt::format("{}: structure {} is not defined for {}", where,
                                 fixed->second.label(), aero::name(c)));
       }
-      if (fixed->second.kind == aero::StructureKind::kPolar && data.cz.size() != n) {
+      if (fixed->second.kind == aero::StructureKind::kPolar && d->data.cz.size() != n) {
         throw Error(fmt::format("{}: the polar form needs Cz identified first", where));
       }
+      structures.push_back(fixed->second);
     }
-    SelectionResult sel = select_structure(c, data, run_of, options.selection, structures);
-    if (sel.n_distinct_alpha < 3) {
-      throw Error(fmt::format(
-          "{}: the {} usable points lie at {} distinct alpha value(s) ({:.3f} to {:.3f} deg); "
-          "an alpha sweep needs at least 3",
-          where, n, sel.n_distinct_alpha, rad_to_deg(lo), rad_to_deg(hi)));
+    const bool fixed_joint = is_fixed && fixed->second.kind == aero::StructureKind::kCrossFlowJoint;
+    SelectionResult sel;
+    if (fixed_joint) {
+      // Fitted with the pair below; the per-coefficient list stays empty.
+      sel.n_points = static_cast<int>(n);
+      sel.n_runs = static_cast<int>(std::set<int>(d->run_of.begin(), d->run_of.end()).size());
+    } else {
+      sel = select_structure(c, d->data, d->run_of, options.selection, structures);
+      if (sel.n_distinct_alpha < 3) {
+        throw Error(fmt::format(
+            "{}: the {} usable points lie at {} distinct alpha value(s) ({:.3f} to {:.3f} "
+            "deg); an alpha sweep needs at least 3",
+            where, n, sel.n_distinct_alpha, rad_to_deg(d->lo), rad_to_deg(d->hi)));
+      }
+      if (!sel.ok) {
+        throw Error(fmt::format("{}: {}", where, sel.message));
+      }
     }
-    if (!sel.ok) {
-      throw Error(fmt::format("{}: {}", where, sel.message));
+    data[c] = std::move(*d);
+    result.selection[c] = std::move(sel);
+    if (!fixed_joint) {
+      model.coefficients[c] =
+          combine(c, per_coefficient_members(result.selection[c],
+                                             is_fixed ? Averaging::kNone : options.averaging,
+                                             options.min_weight));
+      model.coefficients[c].alpha_min_rad = data[c].lo;
+      model.coefficients[c].alpha_max_rad = data[c].hi;
     }
+  }
+
+  // 2. The Cx+Cz pair: joint cross-flow fit against the two separate selections.
+  const auto fixed_kind = [&](Coefficient c) -> std::optional<aero::StructureKind> {
+    const auto it = options.fixed.find(c);
+    return it == options.fixed.end() ? std::nullopt : std::optional(it->second.kind);
+  };
+  const bool joint_forced = fixed_kind(Coefficient::Cx) == aero::StructureKind::kCrossFlowJoint ||
+                            fixed_kind(Coefficient::Cz) == aero::StructureKind::kCrossFlowJoint;
+  const bool crossflow_offered =
+      std::find(options.selection.families.begin(), options.selection.families.end(),
+                aero::StructureKind::kCrossFlow) != options.selection.families.end();
+  const bool have_pair = data.count(Coefficient::Cx) != 0 && data.count(Coefficient::Cz) != 0;
+  if (joint_forced && !have_pair) {
+    throw Error(
+        fmt::format("configuration {}: crossflow-joint needs both Cx and Cz", configuration));
+  }
+  if (joint_forced && (fixed_kind(Coefficient::Cx).value_or(aero::StructureKind::kCrossFlowJoint) !=
+                           aero::StructureKind::kCrossFlowJoint ||
+                       fixed_kind(Coefficient::Cz).value_or(aero::StructureKind::kCrossFlowJoint) !=
+                           aero::StructureKind::kCrossFlowJoint)) {
+    throw Error(fmt::format(
+        "configuration {}: crossflow-joint fixed for one of Cx, Cz needs the other to be "
+        "crossflow-joint too",
+        configuration));
+  }
+  const bool try_joint =
+      have_pair && (joint_forced || (options.joint_crossflow && crossflow_offered &&
+                                     !fixed_kind(Coefficient::Cx) && !fixed_kind(Coefficient::Cz)));
+  if (try_joint) {
+    identify_pair(configuration, data, options, joint_forced, &result);
+  }
+
+  // 3. Fit blocks, diagnostics.
+  for (auto& [c, cm] : model.coefficients) {
+    const SelectionResult& sel = result.selection.at(c);
     const Candidate& chosen = sel.candidates[static_cast<std::size_t>(sel.chosen)];
-    aero::CoefficientModel cm;
-    cm.structure = chosen.structure;
-    cm.parameter_names = aero::structure_parameter_names(chosen.structure, c);
-    cm.parameters = chosen.fit.parameters;
-    cm.covariance = chosen.fit.covariance;
-    cm.alpha_min_rad = lo;
-    cm.alpha_max_rad = hi;
-    cm.fit = fit_json(c, chosen, sel, options.selection, fixed != options.fixed.end());
+    const bool is_fixed = options.fixed.count(c) != 0;
+    cm.fit = fit_json(c, chosen, sel, options.selection, is_fixed);
+    cm.fit["model_average"] = average_json(cm, options, is_fixed);
     if (chosen.residuals.inadequate) {
       result.diagnostics.push_back(
           {"", 0, configuration, "structure_inadequate",
-           fmt::format("{}: residuals of {} show a pattern in alpha (runs z = {:.2f}, "
-                       "Durbin-Watson {:.2f}); the structure may be inadequate",
-                       where, chosen.structure.label(), chosen.residuals.runs_z,
-                       chosen.residuals.durbin_watson)});
+           fmt::format("configuration {}, {}: residuals of {} show a pattern in alpha (runs z = "
+                       "{:.2f}, Durbin-Watson {:.2f}); the structure may be inadequate",
+                       configuration, aero::name(c), chosen.structure.label(),
+                       chosen.residuals.runs_z, chosen.residuals.durbin_watson)});
     }
-    model.coefficients[c] = std::move(cm);
-    result.selection[c] = std::move(sel);
   }
   if (model.coefficients.empty()) {
     throw Error(fmt::format("configuration {}: no coefficient to identify", configuration));

@@ -9,7 +9,24 @@
 // as in NASA's SIDPAC, with Ceres Solver doing every fit.
 //
 // Order: Cz is identified first, so the polar candidate of Cx can use the fitted
-// Cz(alpha) of the same model; then Cx, Cy, Cl, Cm, Cn.
+// Cz(alpha) of the same model; then Cx, then the joint cross-flow fit of the pair, then
+// Cy, Cl, Cm, Cn.
+//
+// Per coefficient: the candidates of selection.hpp (zero at the bottom) are fitted and
+// scored; `criterion` with its parsimony margin selects the stated structure. When the
+// selected structure is zero the coefficient is zero (f = 0, u = 0). Otherwise, with
+// `averaging` (default BIC weights), the flown curve and its band are the average over
+// the accepted non-null candidates (averaging.hpp), structure uncertainty included.
+//
+// The Cx+Cz pair: the joint cross-flow candidate (selection.hpp) competes with the two
+// per-coefficient selections on the SUM of their criteria: the pair is "separate"
+// (score S_x + S_z, p_x + p_z parameters) or "joint" (S_J, 4 parameters), the one with
+// fewer parameters within the parsimony margin of the best. Averaging weights of the
+// pair: with L_x = ln sum_i exp(-S_x,i/2), L_z likewise and L_J = -S_J/2, the joint
+// weight is W_J = exp(L_J) / (exp(L_J) + exp(L_x + L_z)) (every separate combination
+// (i, j) has weight exp(-(S_x,i + S_z,j)/2), which factorises), and the separate
+// members of Cx get (1 - W_J) exp(-S_x,i/2 - L_x). The polar candidate of Cx is fitted
+// against the per-coefficient Cz and flown with the final Cz.
 //
 // Per-point problems (a missing or non-numeric value, an uncertainty that is not a
 // positive finite number) become Diagnostics and the point is left out of that
@@ -26,6 +43,7 @@
 #include "aero/model.hpp"
 #include "common/error.hpp"
 #include "common/json.hpp"
+#include "identification/averaging.hpp"
 #include "identification/selection.hpp"
 
 namespace sitfly::identification {
@@ -55,6 +73,12 @@ struct CampaignInfo {
 
 struct IdentifyOptions {
   SelectionOptions selection;
+  /// Weights of the model average (kNone: the selected structure alone is flown).
+  Averaging averaging = Averaging::kBIC;
+  /// Members below this weight are left out of the average (averaging.hpp).
+  double min_weight = 1e-3;
+  /// Try the joint cross-flow fit of Cx and Cz (needs the crossflow family).
+  bool joint_crossflow = true;
   /// Fixed structures (no selection) per coefficient; the others are selected.
   std::map<aero::Coefficient, aero::Structure> fixed;
   /// Coefficients to identify (only those with data are identified).

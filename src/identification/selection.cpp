@@ -1,6 +1,7 @@
 #include "identification/selection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -27,6 +28,7 @@ FitData subset(const FitData& d, const std::vector<Eigen::Index>& idx) {
   if (has_cz) {
     s.cz.resize(n);
   }
+  const bool stacked = !d.coefficient.empty();
   for (Eigen::Index k = 0; k < n; ++k) {
     const Eigen::Index i = idx[static_cast<std::size_t>(k)];
     s.alpha_rad[k] = d.alpha_rad[i];
@@ -34,6 +36,9 @@ FitData subset(const FitData& d, const std::vector<Eigen::Index>& idx) {
     s.u[k] = d.u[i];
     if (has_cz) {
       s.cz[k] = d.cz[i];
+    }
+    if (stacked) {
+      s.coefficient.push_back(d.coefficient[static_cast<std::size_t>(i)]);
     }
   }
   return s;
@@ -49,6 +54,47 @@ int count_distinct(const Eigen::VectorXd& alpha) {
     }
   }
   return n;
+}
+
+/// Fold of each point: leave-one-run-out with enough runs, else k-fold over alpha
+/// ranks. Returns the number of folds; `scheme` describes it.
+int make_folds(const FitData& data, const std::vector<int>& run_of_point,
+               const SelectionOptions& options, int n_runs, std::vector<int>* fold,
+               std::string* scheme) {
+  const auto n = static_cast<int>(data.y.size());
+  fold->assign(static_cast<std::size_t>(n), 0);
+  if (n_runs >= options.min_runs_for_loro) {
+    const std::set<int> runs(run_of_point.begin(), run_of_point.end());
+    std::vector<int> ids(runs.begin(), runs.end());
+    for (int i = 0; i < n; ++i) {
+      (*fold)[static_cast<std::size_t>(i)] = static_cast<int>(
+          std::lower_bound(ids.begin(), ids.end(), run_of_point[static_cast<std::size_t>(i)]) -
+          ids.begin());
+    }
+    *scheme = fmt::format("leave-one-run-out ({} runs)", n_runs);
+    return n_runs;
+  }
+  const int n_folds = std::max(2, std::min(options.cv_folds, n));
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return data.alpha_rad[a] < data.alpha_rad[b]; });
+  for (int r = 0; r < n; ++r) {
+    (*fold)[static_cast<std::size_t>(order[static_cast<std::size_t>(r)])] = r % n_folds;
+  }
+  *scheme = fmt::format("{}-fold over alpha ranks ({} runs)", n_folds, n_runs);
+  return n_folds;
+}
+
+/// Weighted spread of y about its weighted mean, sum w (y - ybar_w)^2 / N (PSE bound).
+double sigma2_max_of(const FitData& data) {
+  const auto n = static_cast<double>(data.y.size());
+  if (n == 0) {
+    return 0.0;
+  }
+  const Eigen::VectorXd w = data.u.cwiseInverse().cwiseAbs2();
+  const double ybar = w.dot(data.y) / w.sum();
+  return w.dot((data.y.array() - ybar).matrix().cwiseAbs2()) / n;
 }
 
 }  // namespace
@@ -142,6 +188,9 @@ ResidualTests residual_tests(const Eigen::VectorXd& alpha_rad, const Eigen::Vect
 std::vector<Structure> candidate_structures(Coefficient c, const SelectionOptions& options,
                                             bool has_cz) {
   std::vector<Structure> out;
+  if (options.include_zero) {
+    out.push_back({StructureKind::kZero, 0});
+  }
   for (const auto kind : options.families) {
     switch (kind) {
       case StructureKind::kFourier:
@@ -165,6 +214,9 @@ std::vector<Structure> candidate_structures(Coefficient c, const SelectionOption
           out.push_back({StructureKind::kPolar, 0});
         }
         break;
+      case StructureKind::kZero:            // offered through include_zero
+      case StructureKind::kCrossFlowJoint:  // a candidate of the Cx+Cz pair (identify.hpp)
+        break;
     }
   }
   return out;
@@ -186,28 +238,8 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
           : structures;
 
   // Folds: leave-one-run-out, or k-fold over alpha ranks.
-  std::vector<int> fold(static_cast<std::size_t>(n), 0);
-  int n_folds = 0;
-  if (res.n_runs >= options.min_runs_for_loro) {
-    std::vector<int> ids(runs.begin(), runs.end());
-    for (int i = 0; i < n; ++i) {
-      fold[static_cast<std::size_t>(i)] = static_cast<int>(
-          std::lower_bound(ids.begin(), ids.end(), run_of_point[static_cast<std::size_t>(i)]) -
-          ids.begin());
-    }
-    n_folds = res.n_runs;
-    res.cv_scheme = fmt::format("leave-one-run-out ({} runs)", n_folds);
-  } else {
-    n_folds = std::max(2, std::min(options.cv_folds, n));
-    std::vector<int> order(static_cast<std::size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return data.alpha_rad[a] < data.alpha_rad[b]; });
-    for (int r = 0; r < n; ++r) {
-      fold[static_cast<std::size_t>(order[static_cast<std::size_t>(r)])] = r % n_folds;
-    }
-    res.cv_scheme = fmt::format("{}-fold over alpha ranks ({} runs)", n_folds, res.n_runs);
-  }
+  std::vector<int> fold;
+  const int n_folds = make_folds(data, run_of_point, options, res.n_runs, &fold, &res.cv_scheme);
   std::vector<std::vector<Eigen::Index>> train(static_cast<std::size_t>(n_folds));
   std::vector<std::vector<Eigen::Index>> test(static_cast<std::size_t>(n_folds));
   for (int i = 0; i < n; ++i) {
@@ -225,8 +257,7 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
 
   // Weighted spread of the data about its weighted mean (PSE bound, WSSR floor).
   const Eigen::VectorXd w = data.u.cwiseInverse().cwiseAbs2();
-  const double ybar = n > 0 ? w.dot(data.y) / w.sum() : 0.0;
-  const double sigma2_max = n > 0 ? w.dot((data.y.array() - ybar).matrix().cwiseAbs2()) / n : 0.0;
+  const double sigma2_max = sigma2_max_of(data);
   const double wss_y = n > 0 ? w.dot(data.y.cwiseAbs2()) : 0.0;
   const double wssr_floor = std::max(1e-20 * wss_y, 1e-300);
 
@@ -237,7 +268,7 @@ SelectionResult select_structure(Coefficient c, const FitData& data,
     cand.structure = s;
     cand.parameter_count = effective_parameter_count(s, c, data.alpha_rad);
     const int p = cand.parameter_count;
-    if (p == 0) {
+    if (!s.applies_to(c)) {
       cand.reason = fmt::format("{} is not defined for {}", s.label(), aero::name(c));
       res.candidates.push_back(std::move(cand));
       continue;
@@ -359,6 +390,119 @@ int choose(const SelectionResult& result, Criterion criterion, double parsimony)
     }
   }
   return chosen;
+}
+
+}  // namespace sitfly::identification
+
+namespace sitfly::identification {
+
+Candidate joint_crossflow_candidate(const FitData& x, const std::vector<int>& run_x,
+                                    const FitData& z, const std::vector<int>& run_z,
+                                    const SelectionOptions& options, ResidualTests* residuals_x,
+                                    ResidualTests* residuals_z) {
+  const Structure s{StructureKind::kCrossFlowJoint, 0};
+  const Coefficient cx = Coefficient::Cx;
+  Candidate cand;
+  cand.structure = s;
+  cand.parameter_count = s.parameter_count(cx);
+  const int p = cand.parameter_count;
+  const auto nx = static_cast<int>(x.y.size());
+  const auto nz = static_cast<int>(z.y.size());
+  const int n = nx + nz;
+  const int distinct = std::min(count_distinct(x.alpha_rad), count_distinct(z.alpha_rad));
+  if (nx < 3 || nz < 3 || p + 3 > n || distinct < 3) {
+    cand.reason = fmt::format(
+        "not tried: the joint fit needs at least 3 points at 3 distinct alpha values in each "
+        "of Cx and Cz (have {} and {}, {} distinct)",
+        nx, nz, distinct);
+    return cand;
+  }
+  const FitData data = stack(cx, x, Coefficient::Cz, z);
+  cand.fit = fit_structure(s, cx, data, options.fit);
+  if (!cand.fit.ok) {
+    cand.status = Candidate::Status::kRefused;
+    cand.reason = cand.fit.message;
+    return cand;
+  }
+  cand.status = Candidate::Status::kAccepted;
+  const Eigen::VectorXd& e = cand.fit.weighted_residuals;
+  const Eigen::VectorXd ex = e.head(nx);
+  const Eigen::VectorXd ez = e.tail(nz);
+  *residuals_x = residual_tests(x.alpha_rad, ex);
+  *residuals_z = residual_tests(z.alpha_rad, ez);
+  cand.residuals = residuals_x->runs_z < residuals_z->runs_z ? *residuals_x : *residuals_z;
+  const auto floor_of = [](const FitData& d) {
+    const Eigen::VectorXd w = d.u.cwiseInverse().cwiseAbs2();
+    return std::max(1e-20 * w.dot(d.y.cwiseAbs2()), 1e-300);
+  };
+  const double wx = std::max(ex.squaredNorm(), floor_of(x));
+  const double wz = std::max(ez.squaredNorm(), floor_of(z));
+  const double ll = nx * std::log(wx / nx) + nz * std::log(wz / nz);
+  const double k = p + 2.0;
+  cand.scores.aicc = ll + 2.0 * k + 2.0 * k * (k + 1.0) / (n - k - 1.0);
+  cand.scores.bic = ll + p * std::log(0.5 * n) + std::log(static_cast<double>(nx)) +
+                    std::log(static_cast<double>(nz));
+  cand.scores.pse =
+      wx / nx + sigma2_max_of(x) * 0.5 * p / nx + wz / nz + sigma2_max_of(z) * 0.5 * p / nz;
+  // Cross-validation of the pair: the folds of each coefficient, refits of the stack.
+  const std::set<int> runs_x(run_x.begin(), run_x.end());
+  const std::set<int> runs_z(run_z.begin(), run_z.end());
+  std::vector<int> fx;
+  std::vector<int> fz;
+  std::string scheme;
+  const int kx = make_folds(x, run_x, options, static_cast<int>(runs_x.size()), &fx, &scheme);
+  const int kz = make_folds(z, run_z, options, static_cast<int>(runs_z.size()), &fz, &scheme);
+  std::vector<int> fold = fx;
+  fold.insert(fold.end(), fz.begin(), fz.end());
+  FitOptions cv_options = options.fit;
+  cv_options.compute_covariance = false;
+  std::array<double, 2> press{};
+  std::array<double, 2> press2{};
+  cand.scores.cv_ok = true;
+  for (int f = 0; f < std::max(kx, kz) && cand.scores.cv_ok; ++f) {
+    std::vector<Eigen::Index> train;
+    std::vector<Eigen::Index> test;
+    for (int i = 0; i < n; ++i) {
+      (fold[static_cast<std::size_t>(i)] == f ? test : train).push_back(i);
+    }
+    if (test.empty()) {
+      continue;
+    }
+    const FitData tr = subset(data, train);
+    const FitData te = subset(data, test);
+    const FitResult ff = fit_structure(s, cx, tr, cv_options, &cand.fit.parameters);
+    if (!ff.ok) {
+      cand.scores.cv_ok = false;
+      cand.reason = fmt::format("cross-validation fold {} refused: {}", f + 1, ff.message);
+      break;
+    }
+    const Eigen::VectorXd r = (te.y - predict(s, cx, ff.parameters, te)).cwiseQuotient(te.u);
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      const std::size_t which = te.coefficient[static_cast<std::size_t>(i)] == cx ? 0 : 1;
+      press[which] += r[i] * r[i];
+      press2[which] += r[i] * r[i] * r[i] * r[i];
+    }
+  }
+  if (cand.scores.cv_ok) {
+    double var_sum = 0.0;
+    for (std::size_t w = 0; w < 2; ++w) {
+      const double m = w == 0 ? nx : nz;
+      const double cv = press[w] / m;
+      cand.scores.cv += cv;
+      var_sum += std::max(0.0, press2[w] / m - cv * cv) * m / (m - 1) / m;
+    }
+    cand.scores.cv_se = std::sqrt(var_sum);
+  }
+  if (cand.reason.empty()) {
+    cand.reason = fmt::format(
+        "accepted; one parameter vector for Cx and Cz ({} + {} points); scores are of the "
+        "pair, compare with the sum of the per-coefficient scores{}",
+        nx, nz,
+        cand.fit.covariance_scaled
+            ? fmt::format("; covariance scaled by chi2/dof = {:.4g}", cand.fit.scale)
+            : std::string("; covariance from the stated u"));
+  }
+  return cand;
 }
 
 }  // namespace sitfly::identification

@@ -3,8 +3,12 @@
 // configured criterion picks the winner.
 //
 // Candidates (hierarchical: every order includes all lower terms of its family):
-//   fourier-0 .. fourier-K, polynomial-1 .. polynomial-K (polynomial-0 equals
-//   fourier-0 and is not repeated), crossflow, polar (Cx only, needs Cz).
+//   zero (f = 0, no parameter: the bottom of every hierarchy, its criteria computed with
+//   p = 0), fourier-0 .. fourier-K, polynomial-1 .. polynomial-K (polynomial-0 equals
+//   fourier-0 and is not repeated), crossflow, polar (Cx only, needs Cz). The joint
+//   cross-flow fit of Cx and Cz together is a candidate of the PAIR, scored by
+//   joint_crossflow_candidate() so that it compares with the sum of the two
+//   coefficients' per-coefficient scores (identify.hpp decides between them).
 // An order is tried only when the data can carry it: p + 3 <= N points and
 // p <= (distinct alpha values) - 2; the others are logged as "not tried".
 //
@@ -81,6 +85,8 @@ struct SelectionOptions {
   Criterion criterion = Criterion::kBIC;
   /// Multiplier of parsimony_margin() (0: plain minimum of the criterion).
   double parsimony = 1.0;
+  /// Offer the zero structure (f = 0) at the bottom of every hierarchy.
+  bool include_zero = true;
   int cv_folds = 5;           ///< k of the k-fold scheme
   int min_runs_for_loro = 3;  ///< leave-one-run-out needs at least this many runs
   FitOptions fit;
@@ -117,6 +123,22 @@ SelectionResult select_structure(aero::Coefficient c, const FitData& data,
                                  const std::vector<int>& run_of_point,
                                  const SelectionOptions& options,
                                  const std::vector<aero::Structure>& structures = {});
+
+/// The joint cross-flow candidate of the Cx+Cz pair: one parameter vector
+/// (CA0, CA1, CN1, CN2) fitted to the stacked weighted residuals of Cx and Cz. Its scores
+/// are built per coefficient so that they compare with score_x + score_z of two
+/// per-coefficient candidates (each with its own residual scale, K = p + 1):
+///   aicc = sum_c n_c ln(WSSR_c/n_c) + 2K + 2K(K+1)/(N-K-1),  K = 4 + 2, N = n_x + n_z
+///   bic  = sum_c n_c ln(WSSR_c/n_c) + 4 ln(N/2) + ln n_x + ln n_z
+///          (= (4 + 2) ln n when n_x = n_z = n, like two per-coefficient BICs)
+///   pse  = sum_c (WSSR_c/n_c + sigma2_max,c (4/2)/n_c)
+///   cv   = PRESS_x/n_x + PRESS_z/n_z (folds as select_structure(), refits of the pair),
+///          cv_se = sqrt(cv_se,x^2 + cv_se,z^2)
+/// `residuals_x`/`residuals_z` get the residual tests of each coefficient's part.
+Candidate joint_crossflow_candidate(const FitData& x, const std::vector<int>& run_x,
+                                    const FitData& z, const std::vector<int>& run_z,
+                                    const SelectionOptions& options, ResidualTests* residuals_x,
+                                    ResidualTests* residuals_z);
 
 /// Index of the candidate `criterion` picks among the accepted ones of `result`
 /// (fewest parameters within parsimony_margin() of the lowest score), or -1 when none

@@ -77,8 +77,8 @@ TEST(Average, ValueAndUnconditionalBandByHand) {
   const double v1 = 1e-6;
   const double v2 = 4e-6 + a * a * 9e-6;
   // Buckland et al. 1997: sum w sqrt(var + (f_i - f)^2).
-  const double u = 0.4 * std::sqrt(v1 + (f1 - f) * (f1 - f)) +
-                   0.6 * std::sqrt(v2 + (f2 - f) * (f2 - f));
+  const double u =
+      0.4 * std::sqrt(v1 + (f1 - f) * (f1 - f)) + 0.6 * std::sqrt(v2 + (f2 - f) * (f2 - f));
   EXPECT_NEAR(m.value(Coefficient::Cm, a), f, 1e-15);
   EXPECT_NEAR(m.standard_uncertainty(Coefficient::Cm, a), u, 1e-15);
   const Band b = m.band(Coefficient::Cm, a);
@@ -130,8 +130,8 @@ Model joint_model() {
     m.coefficients[c] = cm;
   }
   m.coefficients[Coefficient::Cm] = averaged_cm();
-  m.coefficients[Coefficient::Cn] = single({StructureKind::kZero, 0}, Coefficient::Cn,
-                                           Eigen::VectorXd(0), Eigen::MatrixXd(0, 0));
+  m.coefficients[Coefficient::Cn] =
+      single({StructureKind::kZero, 0}, Coefficient::Cn, Eigen::VectorXd(0), Eigen::MatrixXd(0, 0));
   return m;
 }
 
@@ -205,7 +205,8 @@ TEST(ModelJsonAverage, RoundTripAndValidation) {
         try {
           model_from_json(j, "m.json");
         } catch (const Error& e) {
-          EXPECT_STREQ(e.what(), "m.json: key 'coefficients.Cm.average': member weights must sum to 1");
+          EXPECT_STREQ(e.what(),
+                       "m.json: key 'coefficients.Cm.average': member weights must sum to 1");
           throw;
         }
       },
@@ -217,8 +218,9 @@ TEST(ModelJsonAverage, RoundTripAndValidation) {
     model_from_json(k, "m.json");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(),
-                 "m.json: key 'coefficients': crossflow-joint must be a structure of both Cx and Cz");
+    EXPECT_STREQ(
+        e.what(),
+        "m.json: key 'coefficients': crossflow-joint must be a structure of both Cx and Cz");
   }
   // The zero structure carries no parameter.
   Json z = to_json(m);

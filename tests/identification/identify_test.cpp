@@ -1,7 +1,9 @@
 // Identification of whole configurations on synthetic data of known truth
 // (src/identification/identify.hpp, trim.hpp).
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -56,57 +58,151 @@ CampaignInfo campaign() {
   return info;
 }
 
-TEST(Identify, TruthRecoveryWithinOwnBands) {
+/// The averaging of the truth-recovery runs: BIC weights (the default), or
+/// SITFLY_TRUTH_AVERAGING=none|aicc|bic for the measurements in docs/identification.md.
+Averaging truth_averaging() {
+  const char* e = std::getenv("SITFLY_TRUTH_AVERAGING");
+  const std::string v = e == nullptr ? "" : e;
+  return v == "none" ? Averaging::kNone
+                     : (v == "aicc" ? Averaging::kAICc : IdentifyOptions{}.averaging);
+}
+
+/// The structures truth_of() is made of: the "oracle" fit knows them and flies the
+/// selected structure alone with its own (exact) band.
+IdentifyOptions oracle_options() {
+  IdentifyOptions o;
+  o.averaging = Averaging::kNone;
+  o.fixed = {{Coefficient::Cx, {StructureKind::kCrossFlowJoint, 0}},
+             {Coefficient::Cz, {StructureKind::kCrossFlowJoint, 0}},
+             {Coefficient::Cm, {StructureKind::kCrossFlow, 0}},
+             {Coefficient::Cy, {StructureKind::kFourier, 1}},
+             {Coefficient::Cl, {StructureKind::kFourier, 1}},
+             {Coefficient::Cn, {StructureKind::kCrossFlow, 0}}};
+  return o;
+}
+
+/// Failures of the truth-recovery rule for one noise seed, keyed "configuration
+/// coefficient" (empty: pass). `oracle`: fit the true structures instead of selecting.
+std::map<std::string, std::string> truth_recovery_failures(std::uint64_t seed, bool verbose,
+                                                           bool oracle = false) {
   // Three configurations like the bundled campaign: 2 x 15, 3 x 20 and 1 x 16 points.
   const std::vector<std::tuple<std::string, int, int>> confs = {
       {"A", 2, 15}, {"B", 3, 20}, {"C", 1, 16}};
-  // KNOWN LIMITATION, measured: over seeds 1..20 this test passes for 7 seeds with the
-  // default selection (BIC + parsimony margin) and 12 with plain BIC. The failures are
-  // selection bias, not bad bands: weak curvature (Cn = 0.02 sin 2a over -30..40 deg)
-  // is fitted by a line whose tight band then misses the truth, or Cx takes the polar
-  // form instead of the cross-flow truth; once (seed 42, B Cn) the exact structure
-  // itself wandered 2.5 sigma. Seed 3 is one of the passing seeds.
-  testing::Normal noise(3);
+  std::map<std::string, std::string> failures;
+  testing::Normal noise(seed);
   for (std::size_t k = 0; k < confs.size(); ++k) {
     const auto& [id, runs, per_run] = confs[k];
     const auto truth = truth_of(static_cast<int>(k));
     const auto pts =
         testing::make_points(id, truth, kU, testing::sweep_rad(-30.0, 40.0, per_run), runs, noise);
     IdentifyOptions o;
+    o.averaging = truth_averaging();
+    if (oracle) {
+      o = oracle_options();
+    }
     const auto r = identify_configuration(id, pts, campaign(), o);
     EXPECT_EQ(r.model.pose, "sitfly-" + std::string(1, static_cast<char>('a' + k)));
     const auto table = aero::tabulate(r.model, 1.0);
     for (const auto c : aero::kAllCoefficients) {
-      ASSERT_TRUE(r.model.has(c));
+      if (!r.model.has(c)) {
+        failures[fmt::format("{} {}", id, aero::name(c))] = "not identified";
+        continue;
+      }
       const auto& cm = r.model.coefficients.at(c);
       int inside = 0;
       double sum_band2 = 0.0;
+      double sum_within2 = 0.0;
+      double sum_spread2 = 0.0;
+      double p_eff = 0.0;
+      const auto m = static_cast<double>(table.alpha_deg.size());
       for (std::size_t i = 0; i < table.alpha_deg.size(); ++i) {
         const double a = deg_to_rad(table.alpha_deg[i]);
-        const double band = table.u.at(c)[i];
-        sum_band2 += band * band;
-        if (std::abs(table.value.at(c)[i] - truth(c, a)) <= 3.0 * band) {
+        const aero::Band b = r.model.band(c, a);
+        EXPECT_EQ(b.u, table.u.at(c)[i]);  // the table's band is the model's band
+        sum_band2 += b.u * b.u;
+        sum_within2 += b.u_within * b.u_within;
+        sum_spread2 += b.spread * b.spread;
+        p_eff += b.effective_parameters / m;
+        if (std::abs(table.value.at(c)[i] - truth(c, a)) <= 3.0 * b.u) {
           ++inside;
         }
       }
-      const double frac = static_cast<double>(inside) / table.alpha_deg.size();
-      const double rms_band = std::sqrt(sum_band2 / table.alpha_deg.size());
+      const double frac = inside / m;
+      const double rms_band = std::sqrt(sum_band2 / m);
+      const double rms_within = std::sqrt(sum_within2 / m);
+      const double rms_spread = std::sqrt(sum_spread2 / m);
       const double u_point = kU[static_cast<std::size_t>(c)];
-      const double p = static_cast<double>(cm.parameters.size());
       const double n = runs * per_run;
-      std::cout << fmt::format(
-          "{} {}: {} within 3 sigma at {:.0f}% of {} grid points, "
-          "rms band {:.3g} u sqrt(p/N), scale {:.3g}\n",
-          id, aero::name(c), cm.structure.label(), 100 * frac, table.alpha_deg.size(),
-          rms_band / (u_point * std::sqrt(p / n)), cm.fit["covariance_scale"].get<double>());
-      EXPECT_GE(frac, 0.90) << id << " " << aero::name(c) << " " << cm.structure.label();
-      // Not inflated: the average band of the mean is about u sqrt(p/N) (mean leverage
-      // p/N, Klein & Morelli sec. 5.2) and the covariance was hardly scaled up (the
-      // stated u are right here).
-      EXPECT_LT(rms_band, 1.5 * u_point * std::sqrt(p / n)) << id << " " << aero::name(c);
-      EXPECT_LT(cm.fit["covariance_scale"].get<double>(), 2.0) << id << " " << aero::name(c);
+      const double leverage_band = u_point * std::sqrt(p_eff / n);
+      const double scale = cm.fit["covariance_scale"].get<double>();
+      const std::string line = fmt::format(
+          "seed {} {} {}: {} ({} members) within 3 sigma at {:.0f}% of {} grid points, rms band "
+          "{:.3g} = within {:.3g} + spread {:.3g} u sqrt(p/N) (p_eff {:.2f}), scale {:.3g}",
+          seed, id, aero::name(c), cm.structure.label(),
+          std::max<std::size_t>(1, cm.members.size()), 100 * frac, table.alpha_deg.size(),
+          rms_band / leverage_band, rms_within / leverage_band, rms_spread / leverage_band, p_eff,
+          scale);
+      if (verbose) {
+        std::cout << line << "\n";
+      }
+      // Not inflated: the members' own bands average about u sqrt(p/N) (mean leverage p/N,
+      // Klein & Morelli sec. 5.2, with p the weighted parameter count), the covariance was
+      // hardly scaled up (the stated u are right here), and the averaged band exceeds the
+      // members' own bands by no more than the between-structure spread computed from the
+      // members (sqrt(a + b) <= sqrt(a) + sqrt(b)).
+      const bool inflated = rms_within >= 1.5 * leverage_band || scale >= 2.0 ||
+                            rms_band > rms_within + rms_spread + 1e-15;
+      if (frac < 0.90 || inflated) {
+        std::string members;
+        for (const auto& e : cm.fit["model_average"]["members"]) {
+          members += fmt::format(" {}:{:.3f}", e["structure"].get<std::string>(),
+                                 e["weight"].get<double>());
+        }
+        failures[fmt::format("{} {}", id, aero::name(c))] = line + ";" + members;
+      }
     }
   }
+  return failures;
+}
+
+TEST(Identify, TruthRecoveryWithinOwnBands) {
+  // The issue's rule on every seed of 1..10 (SITFLY_TRUTH_SEEDS=N: 1..N), for each
+  // coefficient of each configuration: within 3 of its own 1-sigma bands of the truth at
+  // >= 90 % of the grid, bands not inflated (truth_recovery_failures()).
+  //
+  // The rule is a statistical event, not a certainty: even the oracle (the TRUE
+  // structures fitted, their exact bands, no selection) misses it when the noise pushes
+  // the fitted curve 3 sigma off over a tenth of the range (measured over seeds 1..50:
+  // docs/identification.md). So a coefficient may fail only where the oracle fails on
+  // the same data, and the identified models may fail no more often than the oracle.
+  int n_seeds = 10;
+  if (const char* e = std::getenv("SITFLY_TRUTH_SEEDS")) {
+    n_seeds = std::atoi(e);
+  }
+  int pass = 0;
+  int oracle_pass = 0;
+  int failures = 0;
+  int oracle_failures = 0;
+  for (int seed = 1; seed <= n_seeds; ++seed) {
+    const auto f = truth_recovery_failures(static_cast<std::uint64_t>(seed), seed == 3);
+    const auto o = truth_recovery_failures(static_cast<std::uint64_t>(seed), false, true);
+    pass += f.empty() ? 1 : 0;
+    oracle_pass += o.empty() ? 1 : 0;
+    failures += static_cast<int>(f.size());
+    oracle_failures += static_cast<int>(o.size());
+    for (const auto& [key, line] : o) {
+      std::cout << "oracle fails (noise alone): " << line << "\n";
+    }
+    for (const auto& [key, line] : f) {
+      std::cout << "identified fails: " << line << "\n";
+      EXPECT_EQ(o.count(key), 1U) << "fails where the true structure passes: " << line;
+    }
+  }
+  std::cout << fmt::format(
+      "truth recovery over seeds 1..{}: identified passes {} seeds ({} coefficient failures), "
+      "oracle {} seeds ({} coefficient failures)\n",
+      n_seeds, pass, failures, oracle_pass, oracle_failures);
+  EXPECT_LE(failures, oracle_failures);
 }
 
 TEST(Identify, IntervalCoverageOver200Draws) {
@@ -244,7 +340,122 @@ TEST(Identify, PolarUsesIdentifiedCz) {
   EXPECT_FALSE(r.model.has(Coefficient::Cy));
   const auto& cx = r.model.coefficients.at(Coefficient::Cx);
   EXPECT_EQ(cx.structure.label(), "polar") << cx.fit["selection"].dump();
-  EXPECT_NEAR(cx.parameters[1], 0.8, 5 * std::sqrt(cx.covariance(1, 1)));
+  // k of the polar member (the first of its three parameters is Cx0).
+  Eigen::Index k = 1;
+  for (const auto& m : cx.members) {
+    if (m.structure.kind == StructureKind::kPolar) {
+      k = m.offset + 1;
+    }
+  }
+  EXPECT_NEAR(cx.parameters[k], 0.8, 5 * std::sqrt(cx.covariance(k, k)));
+}
+
+TEST(Identify, JointCrossFlowSeparatesCN1) {
+  // truth_of(0): CA = 0.30 + 0.45 cos a |cos a|, CN = 0.25 sin 2a + 0.9 sin a |sin a|.
+  // Per coefficient CN1 is not identifiable over |alpha| < 90 deg; the joint fit of Cx
+  // and Cz recovers all four parameters.
+  testing::Normal noise(21);
+  const auto pts =
+      testing::make_points("A", truth_of(0), kU, testing::sweep_rad(-30, 40, 20), 3, noise);
+  IdentifyOptions opt;
+  opt.coefficients = {Coefficient::Cx, Coefficient::Cz};
+  opt.fixed[Coefficient::Cx] = {StructureKind::kCrossFlowJoint, 0};
+  const auto r = identify_configuration("A", pts, campaign(), opt);
+  const auto& cx = r.model.coefficients.at(Coefficient::Cx);
+  const auto& cz = r.model.coefficients.at(Coefficient::Cz);
+  EXPECT_EQ(cx.structure.label(), "crossflow-joint");
+  EXPECT_EQ(cz.structure.label(), "crossflow-joint");
+  EXPECT_EQ(cx.parameters, cz.parameters);  // one parameter vector
+  EXPECT_EQ(cx.covariance, cz.covariance);  // one covariance, shared
+  const std::vector<double> truth = {0.30, 0.45, 0.25, 0.9};
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    const double se = std::sqrt(cx.covariance(i, i));
+    EXPECT_GT(se, 0.0);
+    EXPECT_NEAR(cx.parameters[i], truth[static_cast<std::size_t>(i)], 4 * se) << i;
+  }
+  EXPECT_TRUE(cx.fit["held_at_zero"].empty());
+  // Both curves, evaluated through the model, match the truth within their bands.
+  for (double a_deg = -30; a_deg <= 40; a_deg += 5) {
+    const double a = deg_to_rad(a_deg);
+    for (const auto c : {Coefficient::Cx, Coefficient::Cz}) {
+      EXPECT_NEAR(r.model.value(c, a), truth_of(0)(c, a), 4 * r.model.standard_uncertainty(c, a));
+    }
+  }
+}
+
+TEST(Identify, JointCompetesOnTheSumOfCriteria) {
+  // Selected freely: the joint candidate is in both logs with the pair's scores, and the
+  // cross-flow truth gives it most of the weight.
+  testing::Normal noise(22);
+  const auto pts =
+      testing::make_points("B", truth_of(1), kU, testing::sweep_rad(-30, 40, 20), 3, noise);
+  IdentifyOptions opt;
+  opt.coefficients = {Coefficient::Cx, Coefficient::Cz};
+  const auto r = identify_configuration("B", pts, campaign(), opt);
+  for (const auto c : {Coefficient::Cx, Coefficient::Cz}) {
+    const auto& sel = r.selection.at(c);
+    const Candidate& joint = sel.candidates.back();
+    ASSERT_EQ(joint.structure.label(), "crossflow-joint");
+    ASSERT_EQ(joint.status, Candidate::Status::kAccepted);
+    const auto& log = r.model.coefficients.at(c).fit["selection"];
+    EXPECT_EQ(log.back()["scores_of"], "Cx+Cz");
+  }
+  // The pair's joint BIC against the best separate pair.
+  const auto& sx = r.selection.at(Coefficient::Cx);
+  const auto& sz = r.selection.at(Coefficient::Cz);
+  EXPECT_EQ(sx.candidates.back().scores.bic, sz.candidates.back().scores.bic);
+  const auto& cx = r.model.coefficients.at(Coefficient::Cx);
+  double wj = cx.structure.kind == StructureKind::kCrossFlowJoint && cx.members.empty() ? 1 : 0;
+  for (const auto& m : cx.members) {
+    if (m.structure.kind == StructureKind::kCrossFlowJoint) {
+      wj = m.weight;
+    }
+  }
+  std::cout << "joint weight " << wj << ", Cx " << cx.structure.label() << "\n";
+  EXPECT_EQ(cx.structure.label(), "crossflow-joint");  // 4 parameters beat 2 x 3 on the sum
+  EXPECT_GT(wj, 0.0);
+  // The same joint weight in Cz (draw_parameters() picks the pair together).
+  double wjz = 0;
+  for (const auto& m : r.model.coefficients.at(Coefficient::Cz).members) {
+    if (m.structure.kind == StructureKind::kCrossFlowJoint) {
+      wjz = m.weight;
+    }
+  }
+  if (!cx.members.empty()) {
+    EXPECT_EQ(wj, wjz);
+  }
+}
+
+TEST(Identify, SymmetricJumperLateralIsZero) {
+  // Lateral coefficients pure noise about 0: identified as zero, flown as exactly 0 with
+  // u = 0, written as structure "zero" with no parameter.
+  testing::Normal noise(23);
+  const auto truth = [](Coefficient c, double a) {
+    if (c == Coefficient::Cy || c == Coefficient::Cl || c == Coefficient::Cn) {
+      return 0.0;
+    }
+    return truth_of(0)(c, a);
+  };
+  const auto pts = testing::make_points("A", truth, kU, testing::sweep_rad(-30, 40, 15), 2, noise);
+  const auto r = identify_configuration("A", pts, campaign(), IdentifyOptions{});
+  int zeros = 0;
+  for (const auto c : {Coefficient::Cy, Coefficient::Cl, Coefficient::Cn}) {
+    const auto& cm = r.model.coefficients.at(c);
+    if (cm.structure.kind != StructureKind::kZero) {
+      continue;
+    }
+    ++zeros;
+    EXPECT_TRUE(cm.members.empty());
+    EXPECT_EQ(cm.parameters.size(), 0);
+    EXPECT_EQ(r.model.value(c, 0.2), 0.0);
+    EXPECT_EQ(r.model.standard_uncertainty(c, 0.2), 0.0);
+    EXPECT_EQ(cm.fit["model_average"]["weights"], "none");
+  }
+  EXPECT_EQ(zeros, 3);
+  const Json j = aero::to_json(r.model);
+  EXPECT_EQ(j["coefficients"]["Cy"]["structure"], "zero");
+  const auto back = aero::model_from_json(j, "A.json");
+  EXPECT_EQ(back.value(Coefficient::Cn, 0.3), 0.0);
 }
 
 aero::Model cm_model(double m0, double m1) {

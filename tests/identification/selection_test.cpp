@@ -1,5 +1,6 @@
 // Structure selection on synthetic sweeps of known structure
 // (src/identification/selection.hpp).
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -152,6 +153,64 @@ TEST(Selection, CriteriaComparison) {
   for (const auto c : all) {
     EXPECT_GE(hits[def], hits[c]) << criterion_name(c) << " beats the default";
   }
+}
+
+TEST(Selection, ZeroOnPureNoiseLateralData) {
+  // A symmetric jumper: Cy, Cl, Cn are pure noise about 0. The zero structure (p = 0)
+  // must be chosen most of the time. With the BIC margin of 2 the constant alone would
+  // displace zero only when N ybar^2/u^2 > ln N + 2 (a chi2_1 beyond 5.4-6.1 for
+  // N = 15-60, about 2 %); the other 14 candidates give noise more chances (measured
+  // 135 of 150, docs/identification.md). Same bar as DoesNotOverfitPureNoise.
+  testing::Normal noise(12);
+  std::vector<int> run_of;
+  const KnownTruth zero{{StructureKind::kFourier, 0}, {0.0}};
+  int zeros = 0;
+  int draws = 0;
+  for (int draw = 0; draw < 50; ++draw) {
+    for (const auto& [runs, per_run] : {std::pair{1, 15}, std::pair{2, 15}, std::pair{3, 20}}) {
+      const FitData d = sweep(zero, runs, per_run, 0.002, noise, &run_of);
+      const auto sel = select_structure(Coefficient::Cm, d, run_of, SelectionOptions{});
+      ASSERT_TRUE(sel.ok);
+      ++draws;
+      zeros += sel.candidates[static_cast<std::size_t>(sel.chosen)].structure.kind ==
+               StructureKind::kZero;
+    }
+  }
+  std::cout << fmt::format("pure-noise lateral data: zero chosen in {} of {} draws\n", zeros,
+                           draws);
+  EXPECT_GE(zeros, static_cast<int>(0.85 * draws));
+}
+
+TEST(Selection, RealLateralTermIsNotZeroed) {
+  // Cy = 0.01 - 0.02 sin a (fourier-1) with u = 0.005: a real side force.
+  testing::Normal noise(13);
+  std::vector<int> run_of;
+  const KnownTruth cy{{StructureKind::kFourier, 1}, {0.01, 0.0, -0.02}};
+  for (int draw = 0; draw < 20; ++draw) {
+    for (const auto& [runs, per_run] : {std::pair{1, 15}, std::pair{2, 15}, std::pair{3, 20}}) {
+      const FitData d = sweep(cy, runs, per_run, 0.005, noise, &run_of);
+      const auto sel = select_structure(Coefficient::Cy, d, run_of, SelectionOptions{});
+      ASSERT_TRUE(sel.ok);
+      EXPECT_NE(sel.candidates[static_cast<std::size_t>(sel.chosen)].structure.kind,
+                StructureKind::kZero)
+          << "N = " << runs * per_run;
+    }
+  }
+}
+
+TEST(Selection, ZeroIsScoredWithNoParameter) {
+  testing::Normal noise(14);
+  std::vector<int> run_of;
+  const FitData d = sweep({{StructureKind::kFourier, 0}, {0.0}}, 1, 20, 0.01, noise, &run_of);
+  const auto sel = select_structure(Coefficient::Cm, d, run_of, SelectionOptions{});
+  const Candidate& z = sel.candidates.front();
+  ASSERT_EQ(z.structure.label(), "zero");
+  ASSERT_EQ(z.status, Candidate::Status::kAccepted);
+  EXPECT_EQ(z.parameter_count, 0);
+  const double wssr = d.y.cwiseQuotient(d.u).squaredNorm();
+  EXPECT_NEAR(z.fit.chi2, wssr, 1e-12 * wssr);
+  EXPECT_NEAR(z.scores.bic, 20 * std::log(wssr / 20) + std::log(20.0), 1e-9);
+  EXPECT_NEAR(z.scores.aicc, 20 * std::log(wssr / 20) + 2.0 + 4.0 / 18.0, 1e-9);
 }
 
 TEST(Selection, LeaveOneRunOutWithThreeRuns) {
