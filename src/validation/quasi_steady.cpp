@@ -7,21 +7,12 @@
 #include <fmt/format.h>
 
 #include "common/units.hpp"
+#include "validation/bisection.hpp"
 
 namespace sitfly::validation {
 namespace {
 
 using aero::Coefficient;
-
-/// Bisection for the sign change of f in [lo, hi] (f(lo) > 0 >= f(hi)).
-template <typename F>
-double bisect(const F& f, double lo, double hi) {
-  for (int i = 0; i < 100 && hi - lo > 1e-13; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) > 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 /// Point-mass state in the vertical plane of the glide: x horizontal, h up.
 struct PointMass {
@@ -77,7 +68,7 @@ QuasiSteadyResult predict_quasi_steady(const aero::Model& model, const FlightCas
     const double a1 = std::min(a0 + step, hi);
     const double f1 = cm_g(a1);
     if (f0 > 0.0 && f1 <= 0.0) {
-      trims.push_back(bisect(cm_g, a0, a1));
+      trims.push_back(bisect_sign_change(cm_g, a0, a1));
     }
     a0 = a1;
     f0 = f1;

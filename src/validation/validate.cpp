@@ -8,6 +8,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "simulation/identified_aero.hpp"
+#include "validation/bisection.hpp"
 
 namespace sitfly::validation {
 namespace {
@@ -50,16 +51,12 @@ double cm_root_near(const aero::Model& model, double alpha0) {
   const double step = deg_to_rad(0.05);
   for (int k = 0; k <= 100; ++k) {
     for (const double sense : {1.0, -1.0}) {
-      double lo = alpha0 + sense * k * step;
-      double hi = lo + step;
+      const double lo = alpha0 + sense * k * step;
+      const double hi = lo + step;
       if ((cm(lo) > 0.0) == (cm(hi) > 0.0)) {
         continue;
       }
-      for (int i = 0; i < 100 && hi - lo > 1e-13; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        ((cm(mid) > 0.0) == (cm(lo) > 0.0) ? lo : hi) = mid;
-      }
-      return 0.5 * (lo + hi);
+      return bisect_sign_change(cm, lo, hi);
     }
   }
   return kNaN;
