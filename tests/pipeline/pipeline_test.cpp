@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "../validation/scoped_temp_dir.hpp"
 #include "common/csv_table.hpp"
 #include "pipeline/pipeline.hpp"
 
@@ -25,8 +26,9 @@ std::set<std::string> files_under(const fs::path& dir) {
 
 TEST(Pipeline, RegeneratesTheCommittedOutputsByteForByte) {
   const fs::path source(SITFLY_SOURCE_DIR);
-  const fs::path root = fs::temp_directory_path() / "sitfly-pipeline-test";
-  fs::remove_all(root);
+  // A directory of this run only: two runs of the suite at once cannot collide.
+  const test_support::ScopedTempDir temp("pipeline-test");
+  const fs::path& root = temp.path();
   PipelineOptions o;
   o.output_root = root;
   o.threads = 2;

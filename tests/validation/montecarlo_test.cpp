@@ -7,6 +7,7 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "scoped_temp_dir.hpp"
 #include "validation/montecarlo.hpp"
 
 namespace sitfly::validation {
@@ -119,8 +120,8 @@ TEST(MonteCarlo, ShardsMergeToTheUnshardedResult) {
   const aero::Model m = two_parameter_model();
   const Json provenance = {{"model", "T.json"}};
   const auto whole = run_draws(m, fake_flight, options(23, 2));
-  const auto dir = fs::temp_directory_path() / "sitfly-mc-shards";
-  fs::remove_all(dir);
+  const test_support::ScopedTempDir temp("mc-shards");
+  const fs::path& dir = temp.path();
   std::vector<fs::path> files;
   long covered = 0;
   for (int i = 1; i <= 4; ++i) {
