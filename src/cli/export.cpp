@@ -1,41 +1,157 @@
-// `sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH` (src/export/export.hpp).
+// `sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH` (src/export/export.hpp) and
+// `sitfly export MODEL_JSON --format jsbsim-aircraft -o DIR [body options]`
+// (src/export/jsbsim_aircraft.hpp, docs/jsbsim.md). The body options are those of
+// `sitfly simulate` (same names, same defaults); the aircraft flies the derivatives, the
+// lateral-at-zero-beta decisions and the initial trim pitch the simulator would use, taken
+// from the simulation library (IdentifiedAero, static_trim_alpha_rad).
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 #include <fmt/format.h>
 
+#include "body/body.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "export/export.hpp"
+#include "export/jsbsim_aircraft.hpp"
+#include "simulation/identified_aero.hpp"
+#include "simulation/simulate.hpp"
 
 namespace sitfly::cli {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool looks_like_file(const std::string& arg) {
+  return arg.find('/') != std::string::npos || std::filesystem::path(arg).extension() == ".toml";
+}
+
+}  // namespace
 
 int run_export(const Args& args) {
   po::options_description opts("export options");
-  std::string model;
+  std::string model_path;
   std::string format;
   std::string out;
   exporting::ExportOptions o;
-  opts.add_options()("model", po::value(&model)->required(), "<configuration>.json")(
-      "format", po::value(&format)->required(), "csv | json | jsbsim")(
-      "output,o", po::value(&out)->required(), "output file")(
-      "step", po::value(&o.step_deg)->default_value(1.0), "table step, deg");
+  exporting::JsbsimAircraftOptions ac;
+  std::string pose_arg, pose_dir_arg, table_name = "paper", lateral_arg = "auto";
+  double mass_kg = 70.0, height_m = kNaN, rig_kg = 8.0, pitch_deg = kNaN;
+  // clang-format off
+  opts.add_options()
+    ("model", po::value(&model_path)->required(), "<configuration>.json")
+    ("format", po::value(&format)->required(), "csv | json | jsbsim | jsbsim-aircraft")
+    ("output,o", po::value(&out)->required(), "output file (jsbsim-aircraft: directory)")
+    ("step", po::value(&o.step_deg)->default_value(1.0), "table step, deg")
+    // jsbsim-aircraft only: the body and the drop, as `sitfly simulate` takes them.
+    ("name", po::value(&ac.name), "jsbsim-aircraft: aircraft name (default <campaign>-<configuration>)")
+    ("pose", po::value(&pose_arg), "jsbsim-aircraft: body pose name or .toml file (default: the model's pose)")
+    ("pose-dir", po::value(&pose_dir_arg), "jsbsim-aircraft: pose directory (default: data/poses)")
+    ("mass", po::value(&mass_kg)->default_value(70.0), "jsbsim-aircraft: exit mass, body + rig, kg")
+    ("height", po::value(&height_m), "jsbsim-aircraft: stature L, m (default: the model's full_scale_length_m)")
+    ("rig-mass", po::value(&rig_kg)->default_value(8.0), "jsbsim-aircraft: parachute container mass, kg")
+    ("table", po::value(&table_name)->default_value("paper"), "jsbsim-aircraft: segment table: paper | de-leva")
+    ("altitude", po::value(&ac.drop_altitude_m)->default_value(2000.0), "jsbsim-aircraft: drop altitude, m")
+    ("ground-altitude", po::value(&ac.ground_altitude_m)->default_value(0.0), "jsbsim-aircraft: ground elevation, m")
+    ("pitch", po::value(&pitch_deg), "jsbsim-aircraft: initial pitch (ZYX theta), deg (default: vertical-fall trim)")
+    ("heading", po::value(&ac.heading_deg)->default_value(0.0), "jsbsim-aircraft: initial heading, deg")
+    ("lateral-zero-beta", po::value(&lateral_arg)->default_value("auto"),
+     "jsbsim-aircraft: identified Cy, Cl, Cn tables: auto (kept where > 3 u at trim) | identified | zero")
+    ("dt", po::value(&ac.dt_s)->default_value(ac.dt_s), "jsbsim-aircraft: JSBSim script step, s");
+  // clang-format on
   po::positional_options_description pos;
   pos.add("model", 1);
   po::variables_map vm;
-  if (!parse_options(args, "sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH", opts, pos,
-                     vm)) {
+  if (!parse_options(args,
+                     "sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH\n"
+                     "       sitfly export MODEL_JSON --format jsbsim-aircraft -o DIR [--mass "
+                     "70 --height 1.7 --rig-mass 8 --pose NAME ...]",
+                     opts, pos, vm)) {
     return 0;
   }
   const auto f = exporting::format_from_name(format);
   if (!f) {
-    throw Error(fmt::format("--format: unknown '{}' (csv, json, jsbsim)", format));
+    throw Error(fmt::format("--format: unknown '{}' (csv, json, jsbsim, jsbsim-aircraft)", format));
   }
   if (!(o.step_deg > 0.0)) {
     throw Error("--step must be a positive number of degrees");
   }
-  exporting::export_file(model, *f, out, o);
-  std::cout << fmt::format("wrote {}\n", out);
+  if (*f != exporting::Format::kJsbsimAircraft) {
+    exporting::export_file(model_path, *f, out, o);
+    std::cout << fmt::format("wrote {}\n", out);
+    return 0;
+  }
+  if (!(ac.dt_s > 0.0)) {
+    throw Error("--dt must be a positive number of seconds");
+  }
+
+  // The body, as `sitfly simulate` builds it.
+  const aero::Model model = aero::read_model_json(model_path);
+  if (std::isnan(height_m)) {
+    height_m = model.reference.full_scale_length_m;
+  }
+  const auto table = body::table_source_from_name(table_name);
+  if (!table) {
+    throw Error(fmt::format("--table: '{}' is not paper or de-leva", table_name));
+  }
+  body::Jumper::Options jopt;
+  jopt.table = *table;
+  jopt.rig_mass_kg = rig_kg;
+  const body::Jumper jumper = body::make_jumper(mass_kg, height_m, jopt);
+  const std::filesystem::path pose_dir =
+      pose_dir_arg.empty() ? body::default_pose_directory() : std::filesystem::path(pose_dir_arg);
+  const std::string pose_name = pose_arg.empty() ? model.pose : pose_arg;
+  if (pose_name.empty()) {
+    throw Error(fmt::format("{}: the model names no pose; give --pose", model_path));
+  }
+  const body::Pose pose = looks_like_file(pose_name) ? body::read_pose(pose_name)
+                                                     : body::find_pose(pose_name, pose_dir);
+  ac.pose_source = looks_like_file(pose_name) ? pose_name : "data/poses/" + pose_name + ".toml";
+
+  // What the simulator would fly: derivatives, lateral decisions, the initial trim pitch.
+  simulation::IdentifiedAero::Options aopt;
+  aopt.stature_m = height_m;
+  using Lateral = simulation::IdentifiedAero::Options::LateralAtZeroBeta;
+  if (lateral_arg == "auto") {
+    aopt.lateral_at_zero_beta = Lateral::kAuto;
+  } else if (lateral_arg == "identified") {
+    aopt.lateral_at_zero_beta = Lateral::kIdentified;
+  } else if (lateral_arg == "zero") {
+    aopt.lateral_at_zero_beta = Lateral::kZero;
+  } else {
+    throw Error(
+        fmt::format("--lateral-zero-beta: '{}' is not auto, identified or zero", lateral_arg));
+  }
+  const simulation::IdentifiedAero flown(model, aopt);
+  const simulation::Derivatives& d = flown.derivatives();
+  ac.aero.derivatives = {d.Cy_beta, d.Cl_beta, d.Cn_beta, d.Clp, d.Clr, d.Cmq, d.Cnp, d.Cnr};
+  // A lateral coefficient set to zero by the decision reads exactly 0 from coefficients();
+  // one kept reads its (tabulated) value.
+  const aero::Coefficients at_trim = flown.coefficients(flown.derivative_alpha_rad());
+  ac.aero.table_Cy = at_trim.Cy != 0.0;
+  ac.aero.table_Cl = at_trim.Cl != 0.0;
+  ac.aero.table_Cn = at_trim.Cn != 0.0;
+  body::MassState ms;
+  ms.properties = body::mass_properties(jumper, pose);
+  if (std::isnan(pitch_deg)) {
+    const double trim = simulation::static_trim_alpha_rad(flown, ms);
+    ac.theta_rad = (std::isnan(trim) ? 0.0 : trim) - 0.5 * kPi;  // simulate.hpp's default
+  } else {
+    ac.theta_rad = deg_to_rad(pitch_deg);
+  }
+  ac.tables = o;
+
+  const exporting::JsbsimAircraft aircraft = exporting::jsbsim_aircraft(model, jumper, pose, ac);
+  for (const auto& p : exporting::write_jsbsim_aircraft(aircraft, out)) {
+    std::cout << fmt::format("wrote {}\n", p.string());
+  }
+  std::cout << fmt::format(
+      "run: JSBSim --root={} --script=scripts/{}_drop.xml   (initial pitch {} deg)\n", out,
+      aircraft.name, format_double(rad_to_deg(ac.theta_rad), 6));
   return 0;
 }
 

@@ -1,2 +1,2 @@
-#Export : CSV / JSON / JSBSim coefficient tables of an identified model.
-sitfly_add_stage(export SOURCES export.cpp DEPS sitfly_aero)
+#Export : CSV / JSON / JSBSim coefficient tables and the JSBSim aircraft of an identified model.
+sitfly_add_stage(export SOURCES export.cpp jsbsim_aircraft.cpp DEPS sitfly_aero sitfly_body)

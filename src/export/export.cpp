@@ -58,6 +58,9 @@ std::optional<Format> format_from_name(std::string_view name) {
   if (name == "jsbsim") {
     return Format::kJsbsim;
   }
+  if (name == "jsbsim-aircraft") {
+    return Format::kJsbsimAircraft;
+  }
   return std::nullopt;
 }
 
@@ -88,8 +91,118 @@ std::string export_json(const aero::Model& model, const ExportOptions& options) 
   return dump_json(j);
 }
 
-std::string export_jsbsim(const aero::Model& model, const ExportOptions& options) {
+std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOptions& options,
+                                        const JsbsimAeroOptions& extra, const std::string& indent) {
   const aero::ModelTable t = aero::tabulate(model, options.step_deg);
+  const JsbsimDerivatives& d = extra.derivatives;
+  // One term of an axis: qbar S [L] [factors...] (table | value).
+  struct Term {
+    std::string name;
+    std::vector<std::string> factors;  // properties after qbar and S (and L for moments)
+    double value = 0.0;                // constant derivative (when no table)
+    const aero::Coefficient* table = nullptr;
+    std::string description;
+  };
+  struct Axis {
+    std::string_view name;
+    bool moment = false;
+    std::vector<Term> terms;
+  };
+  std::vector<Axis> axes;
+  const auto include_table = [&](Coefficient c) {
+    return (c != Coefficient::Cy || extra.table_Cy) && (c != Coefficient::Cl || extra.table_Cl) &&
+           (c != Coefficient::Cn || extra.table_Cn);
+  };
+  for (const auto c : aero::kAllCoefficients) {
+    Axis a{jsbsim_axis(c), is_moment(c), {}};
+    for (const auto& tc : t.coefficients) {
+      if (tc == c && include_table(c)) {
+        const std::string nm(aero::name(c));
+        a.terms.push_back({"aero/coefficient/" + nm,
+                           {},
+                           0.0,
+                           &tc,
+                           fmt::format("{} ({}) of configuration {}", nm,
+                                       xml_escape(model.coefficients.at(c).structure.label()),
+                                       xml_escape(model.configuration))});
+      }
+    }
+    // Sideslip and rate derivatives (simulation/identified_aero.hpp): beta in rad, rates
+    // made dimensionless by L/(2V) = aero/ci2vel (chord = L).
+    const auto derivative = [&](const char* nm, double v, std::vector<std::string> f,
+                                const char* what) {
+      if (v != 0.0) {
+        a.terms.push_back({std::string("aero/coefficient/") + nm, std::move(f), v, nullptr,
+                           fmt::format("{} = {} per rad, {}", nm, format_double(v), what)});
+      }
+    };
+    const std::string beta = "aero/beta-rad";
+    const std::string ci2vel = "aero/ci2vel";
+    switch (c) {
+      case Coefficient::Cy:
+        derivative("Cy_beta", d.Cy_beta, {beta}, "side force due to sideslip");
+        break;
+      case Coefficient::Cl:
+        derivative("Cl_beta", d.Cl_beta, {beta}, "roll due to sideslip");
+        derivative("Clp", d.Clp, {ci2vel, "velocities/p-aero-rad_sec"}, "roll damping");
+        derivative("Clr", d.Clr, {ci2vel, "velocities/r-aero-rad_sec"}, "roll due to yaw rate");
+        break;
+      case Coefficient::Cm:
+        derivative("Cmq", d.Cmq, {ci2vel, "velocities/q-aero-rad_sec"}, "pitch damping");
+        break;
+      case Coefficient::Cn:
+        derivative("Cn_beta", d.Cn_beta, {beta}, "yaw due to sideslip");
+        derivative("Cnp", d.Cnp, {ci2vel, "velocities/p-aero-rad_sec"}, "yaw due to roll rate");
+        derivative("Cnr", d.Cnr, {ci2vel, "velocities/r-aero-rad_sec"}, "yaw damping");
+        break;
+      default:
+        break;
+    }
+    if (!a.terms.empty()) {
+      axes.push_back(std::move(a));
+    }
+  }
+
+  const std::string& i0 = indent;
+  std::string x = i0 + "<aerodynamics>\n";
+  for (const auto& a : axes) {
+    x += fmt::format("{}  <axis name=\"{}\">\n", i0, a.name);
+    for (const auto& term : a.terms) {
+      x += fmt::format("{}    <function name=\"{}\">\n", i0, term.name);
+      x += fmt::format("{}      <description>{}</description>\n", i0, term.description);
+      x += i0 + "      <product>\n";
+      x += i0 + "        <property>aero/qbar-psf</property>\n";
+      x += i0 + "        <property>metrics/Sw-sqft</property>\n";
+      if (a.moment) {
+        x += i0 + "        <property>metrics/cbarw-ft</property>\n";
+      }
+      for (const auto& f : term.factors) {
+        x += fmt::format("{}        <property>{}</property>\n", i0, f);
+      }
+      if (term.table == nullptr) {
+        x += fmt::format("{}        <value>{}</value>\n", i0, format_double(term.value));
+      } else {
+        const auto& values = t.value.at(*term.table);
+        x += i0 + "        <table>\n";
+        x += i0 + "          <independentVar lookup=\"row\">aero/alpha-rad</independentVar>\n";
+        x += i0 + "          <tableData>\n";
+        for (std::size_t i = 0; i < t.alpha_deg.size(); ++i) {
+          x += fmt::format("{}            {} {}\n", i0, format_double(deg_to_rad(t.alpha_deg[i])),
+                           format_double(values[i]));
+        }
+        x += i0 + "          </tableData>\n";
+        x += i0 + "        </table>\n";
+      }
+      x += i0 + "      </product>\n";
+      x += i0 + "    </function>\n";
+    }
+    x += i0 + "  </axis>\n";
+  }
+  x += i0 + "</aerodynamics>\n";
+  return x;
+}
+
+std::string export_jsbsim(const aero::Model& model, const ExportOptions& options) {
   const double scale = model.reference.full_scale_length_m / model.reference.length_m;
   const double s_full_m2 = model.reference.area_m2 * scale * scale;
   const double l_full_m = model.reference.full_scale_length_m;
@@ -113,7 +226,8 @@ std::string export_jsbsim(const aero::Model& model, const ExportOptions& options
       "    <chord unit=\"M\"> {} </chord>\n"
       "    <wingspan unit=\"M\"> {} </wingspan>\n"
       "    <location name=\"AERORP\" unit=\"M\"> MRC = {} {} {} from the mid-hip point, body\n"
-      "      axes (convert to your structural frame) </location>\n",
+      "      axes (convert to your structural frame) </location>\n"
+      "  (The jsbsim-aircraft format of sitfly export writes the whole aircraft.)\n",
       model.provenance.is_object() && model.provenance.contains("version")
           ? model.provenance["version"].get<std::string>()
           : std::string("model"),
@@ -121,34 +235,8 @@ std::string export_jsbsim(const aero::Model& model, const ExportOptions& options
       rad_to_deg(lo), rad_to_deg(hi), format_double(l_full_m), format_double(scale),
       format_double(s_full_m2), format_double(l_full_m), format_double(l_full_m),
       format_double(mrc_full_m.x()), format_double(mrc_full_m.y()), format_double(mrc_full_m.z())));
-  x += "-->\n<aerodynamics>\n";
-  for (const auto c : t.coefficients) {
-    const std::string nm(aero::name(c));
-    x += fmt::format("  <axis name=\"{}\">\n", jsbsim_axis(c));
-    x += fmt::format("    <function name=\"aero/coefficient/{}\">\n", nm);
-    x += fmt::format("      <description>{} ({}) of configuration {}</description>\n", nm,
-                     xml_escape(model.coefficients.at(c).structure.label()),
-                     xml_escape(model.configuration));
-    x += "      <product>\n";
-    x += "        <property>aero/qbar-psf</property>\n";
-    x += "        <property>metrics/Sw-sqft</property>\n";
-    if (is_moment(c)) {
-      x += "        <property>metrics/cbarw-ft</property>\n";
-    }
-    x += "        <table>\n";
-    x += "          <independentVar lookup=\"row\">aero/alpha-rad</independentVar>\n";
-    x += "          <tableData>\n";
-    for (std::size_t i = 0; i < t.alpha_deg.size(); ++i) {
-      x += fmt::format("            {} {}\n", format_double(deg_to_rad(t.alpha_deg[i])),
-                       format_double(t.value.at(c)[i]));
-    }
-    x += "          </tableData>\n";
-    x += "        </table>\n";
-    x += "      </product>\n";
-    x += "    </function>\n";
-    x += "  </axis>\n";
-  }
-  x += "</aerodynamics>\n";
+  x += "-->\n";
+  x += jsbsim_aerodynamics_element(model, options, JsbsimAeroOptions{}, "");
   return x;
 }
 
@@ -166,6 +254,11 @@ void export_file(const std::filesystem::path& model_json, Format format,
     case Format::kJsbsim:
       text = export_jsbsim(model, options);
       break;
+    case Format::kJsbsimAircraft:
+      throw Error(
+          fmt::format("{}: the jsbsim-aircraft format writes a directory "
+                      "(export_jsbsim_aircraft in export/jsbsim_aircraft.hpp)",
+                      model_json.string()));
   }
   write_file_atomic(out, text);
 }

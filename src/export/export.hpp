@@ -23,6 +23,8 @@
 //           <chord> to the full-scale reference length). The file's comment gives the
 //           <metrics> values at full scale: S_full = S (L/h)^2, chord = L, and the
 //           AERORP = MRC (mrc_in_body_m scaled by L/h).
+//   jsbsim-aircraft  a whole JSBSim aircraft directory (export/jsbsim_aircraft.hpp); its
+//           <aerodynamics> is jsbsim_aerodynamics_element() below, the same code.
 #pragma once
 
 #include <filesystem>
@@ -34,18 +36,44 @@
 
 namespace sitfly::exporting {
 
-enum class Format { kCsv, kJson, kJsbsim };
-std::optional<Format> format_from_name(std::string_view name);  ///< "csv", "json", "jsbsim"
+enum class Format { kCsv, kJson, kJsbsim, kJsbsimAircraft };
+/// "csv", "json", "jsbsim", "jsbsim-aircraft"; nullopt otherwise.
+std::optional<Format> format_from_name(std::string_view name);
 
 struct ExportOptions {
   double step_deg = 1.0;  ///< table step, degrees (> 0)
 };
 
+/// Sideslip and rate derivatives written beside the identified tables, per radian, rates
+/// made dimensionless by L/(2V) (JSBSim's aero/ci2vel with chord = L), as the simulator
+/// flies them (simulation/identified_aero.hpp). A zero derivative is not written.
+struct JsbsimDerivatives {
+  double Cy_beta = 0, Cl_beta = 0, Cn_beta = 0;
+  double Clp = 0, Clr = 0, Cmq = 0, Cnp = 0, Cnr = 0;
+};
+
+/// What the JSBSim <aerodynamics> element flies besides the identified tables.
+struct JsbsimAeroOptions {
+  JsbsimDerivatives derivatives;  ///< default: none (the tables alone, beta = 0 model)
+  /// Write the identified Cy, Cl, Cn(alpha) tables (false: that coefficient is flown as 0,
+  /// the simulator's --lateral-zero-beta decision for a symmetric jumper).
+  bool table_Cy = true, table_Cl = true, table_Cn = true;
+};
+
+/// The <aerodynamics> element, every line prefixed by `indent`: one <axis> per
+/// coefficient (DRAG, SIDE, LIFT, ROLL, PITCH, YAW, in that order) holding the
+/// function aero/coefficient/<C> = qbar S [L] table(alpha) and the derivative functions
+/// aero/coefficient/<name> = qbar S [L] beta | (ci2vel rate) value.
+std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOptions& options,
+                                        const JsbsimAeroOptions& extra, const std::string& indent);
+
 std::string export_csv(const aero::Model& model, const ExportOptions& options);
 std::string export_json(const aero::Model& model, const ExportOptions& options);
 std::string export_jsbsim(const aero::Model& model, const ExportOptions& options);
 
-/// Read `model_json`, write `out` atomically in `format`. Throws sitfly::Error.
+/// Read `model_json`, write `out` atomically in `format` (csv, json, jsbsim). Throws
+/// sitfly::Error (also for kJsbsimAircraft, which writes a directory: see
+/// export/jsbsim_aircraft.hpp).
 void export_file(const std::filesystem::path& model_json, Format format,
                  const std::filesystem::path& out, const ExportOptions& options);
 
