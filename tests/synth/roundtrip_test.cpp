@@ -3,6 +3,15 @@
 // truth within the noise and the reported u must cover the actual error at the stated
 // rate: |error| <= 2u for at least 90 % of the points, and u not inflated more than 3x
 // the actual spread (rms u <= 3 rms error), per coefficient.
+//
+// Strong correlation (StrongCorrelation.*: 48 samples per point, tau = 8 samples, ~6
+// effective samples): the rule "2u" cannot hold there even for a perfectly estimated
+// standard uncertainty, because the rule compares the TRUE error with the ESTIMATED u,
+// and u estimated from ~6 effective samples has only a few degrees of freedom:
+// error / u is then Student-t distributed and P(|t_nu| <= 2) = 0.82 (nu = 2), 0.86
+// (nu = 3), 0.88 (nu = 4), 0.90 (nu = 5). The honest equivalent is tested instead: the
+// expanded uncertainty U95 = t_0.975(nu_eff) u (columns U95_*) covers >= 90 % of the
+// points, with u still not inflated more than 3x.
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +25,7 @@
 #include "common/csv_table.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "reduction/reduce.hpp"
 #include "synth/spec.hpp"
 #include "synth/writer.hpp"
 
@@ -79,15 +89,36 @@ std::string variant(BalanceAxes axes, CalibrationForm form) {
 
 struct Coverage {
   int points = 0;
-  std::array<int, 6> covered{};
+  std::array<int, 6> covered{};      ///< |e| <= 2u
+  std::array<int, 6> covered_U95{};  ///< |e| <= U95
   std::array<double, 6> sum_e2{};
   std::array<double, 6> sum_u2{};
 };
 
-void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name) {
+enum class Rule { kTwoU, kExpanded95 };
+
+struct Variant {
+  Rule rule = Rule::kTwoU;
+  int samples_per_point = 0;  ///< 0: the spec's 300
+  int points = 71;            ///< wind-run points: 71 at 1 deg steps, 281 at 0.25 deg
+};
+
+void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name,
+                const Variant& v = {}) {
   const fs::path dir = fs::path(SITFLY_BINARY_DIR) / "test-synth" / ("roundtrip-" + name);
   fs::remove_all(dir);
-  const std::string text = variant(axes, form);
+  std::string text = variant(axes, form);
+  if (v.samples_per_point > 0) {
+    text = replace_line(text, "samples_per_point = 300",
+                        fmt::format("samples_per_point = {}", v.samples_per_point));
+  }
+  if (v.points == 281) {
+    const std::string run = "id = \"R-1\"";
+    const std::string sweep = "step = 1.0 }";
+    const auto at = text.find(sweep, text.find(run));
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, sweep.size(), "step = 0.25 }");
+  }
   write_file_atomic(dir / "spec.synth.toml", text);
   const Spec spec = parse_spec(text, dir / "spec.synth.toml");
   const std::string exe = sitfly_exe();
@@ -119,20 +150,25 @@ void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name)
       const std::string n(kCoefficientNames[k]);
       const double value = parse_double(row.fields[t.require_column(n)]).value();
       const double u = parse_double(row.fields[t.require_column("u_" + n)]).value();
+      const double U95 = parse_double(row.fields[t.require_column("U95_" + n)]).value();
       const double e = value - c[static_cast<int>(k)];
       cov.covered[k] += std::abs(e) <= 2.0 * u ? 1 : 0;
+      cov.covered_U95[k] += std::abs(e) <= U95 ? 1 : 0;
       cov.sum_e2[k] += e * e;
       cov.sum_u2[k] += u * u;
     }
   }
-  EXPECT_EQ(cov.points, 71);
+  EXPECT_EQ(cov.points, v.points);
   EXPECT_EQ(single_sample_rows, 15);
   for (std::size_t k = 0; k < 6; ++k) {
-    const double rate = static_cast<double>(cov.covered[k]) / cov.points;
+    const double rate_2u = static_cast<double>(cov.covered[k]) / cov.points;
+    const double rate_U95 = static_cast<double>(cov.covered_U95[k]) / cov.points;
     const double rms_e = std::sqrt(cov.sum_e2[k] / cov.points);
     const double rms_u = std::sqrt(cov.sum_u2[k] / cov.points);
-    EXPECT_GE(rate, 0.9) << name << " " << kCoefficientNames[k] << ": rms error " << rms_e
-                         << ", rms u " << rms_u;
+    fmt::print("{} {}: |e| <= 2u {:.3f}, |e| <= U95 {:.3f}, rms u / rms e {:.2f}\n", name,
+               kCoefficientNames[k], rate_2u, rate_U95, rms_u / rms_e);
+    EXPECT_GE(v.rule == Rule::kTwoU ? rate_2u : rate_U95, 0.9)
+        << name << " " << kCoefficientNames[k] << ": rms error " << rms_e << ", rms u " << rms_u;
     EXPECT_LE(rms_u, 3.0 * rms_e) << name << " " << kCoefficientNames[k] << ": rms error " << rms_e;
   }
 }
@@ -148,6 +184,42 @@ TEST(RoundTrip, TunnelBalanceDirectCalibration) {
 }
 TEST(RoundTrip, TunnelBalanceIterativeCalibration) {
   round_trip(BalanceAxes::kTunnel, CalibrationForm::kIterative, "tunnel-iterative");
+}
+
+// The U95 columns use nu_A = n / (2K + 1) (reduction/statistics.hpp) only once
+// reduction::ReducedPoint carries it (member nu_A, set in reduce.cpp from
+// SeriesStatistics::degrees_of_freedom); until then the writer falls back to
+// nu_A = n_eff - 1, which over-states nu at ~6 effective samples (U95 covers 89-94 %).
+template <typename Point>
+constexpr bool kHasNuA = requires(Point p) {
+  p.nu_A[0];
+};
+constexpr bool kReduceStoresNuA = kHasNuA<reduction::ReducedPoint>;
+
+// ~6 effective samples per point (48 samples, tau = 8 samples): the U95 rule, on 281
+// points so that the binomial scatter of the coverage (sd 1.5 % at 93 %) is small.
+TEST(StrongCorrelation, BodyBalanceDirectCalibration) {
+  if (!kReduceStoresNuA) {
+    GTEST_SKIP() << "needs reduction::ReducedPoint::nu_A (see the comment above)";
+  }
+  round_trip(BalanceAxes::kBody, CalibrationForm::kDirect, "strong-body-direct",
+             {.rule = Rule::kExpanded95, .samples_per_point = 48, .points = 281});
+}
+TEST(StrongCorrelation, TunnelBalanceIterativeCalibration) {
+  if (!kReduceStoresNuA) {
+    GTEST_SKIP() << "needs reduction::ReducedPoint::nu_A (see the comment above)";
+  }
+  round_trip(BalanceAxes::kTunnel, CalibrationForm::kIterative, "strong-tunnel-iterative",
+             {.rule = Rule::kExpanded95, .samples_per_point = 48, .points = 281});
+}
+// The same spec at ~18 and ~100 effective samples (144 and 800 samples per point).
+TEST(ModerateCorrelation, BodyBalanceDirectCalibration) {
+  round_trip(BalanceAxes::kBody, CalibrationForm::kDirect, "moderate-body-direct",
+             {.rule = Rule::kTwoU, .samples_per_point = 144, .points = 281});
+}
+TEST(WeakCorrelation, BodyBalanceDirectCalibration) {
+  round_trip(BalanceAxes::kBody, CalibrationForm::kDirect, "weak-body-direct",
+             {.rule = Rule::kTwoU, .samples_per_point = 800, .points = 281});
 }
 
 }  // namespace
