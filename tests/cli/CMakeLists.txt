@@ -1,3 +1,10 @@
-# Tests of the sitfly binary as a whole: kill safety of its outputs.
+# Tests of the sitfly binary as a whole (they run SITFLY_EXE, set by ctest).
+# test_cli: kill safety of its outputs and the truncated run file.
 sitfly_add_test(cli SOURCES kill_safety_test.cpp truncated_run_test.cpp DEPS sitfly_common)
 add_dependencies(test_cli sitfly)
+# test_cli_contract: the bad-input matrix of README.md (exit status, message, what is
+# written) for every subcommand, identify/export end to end, and the matrix's own check.
+sitfly_add_test(cli_contract
+  SOURCES bad_input_test.cpp identify_export_test.cpp matrix_test.cpp
+  DEPS sitfly_aero sitfly_common)
+add_dependencies(test_cli_contract sitfly)

@@ -1,0 +1,414 @@
+// `sitfly identify` and `sitfly export` through the real binary (issue #3): the stable
+// contract only — file names, columns, exit codes, message shape, options taking effect —
+// not the identified numbers (those are tested in tests/identification and tests/export).
+//
+// Input: the committed identification/sitfly-2010/coefficients.csv with its
+// reduction.json, copied into a fresh temporary directory per test.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "aero/model.hpp"
+#include "cli_run.hpp"
+#include "common/csv_table.hpp"
+#include "common/json.hpp"
+#include "common/number_format.hpp"
+
+namespace sitfly {
+namespace {
+
+using cli_test::file_count;
+using cli_test::read_all;
+using cli_test::run_sitfly;
+using cli_test::TempDir;
+using cli_test::write_all;
+namespace fs = std::filesystem;
+
+const fs::path kBundled = cli_test::source_dir() / "identification" / "sitfly-2010";
+const std::vector<std::string> kConfigurations = {"A", "B", "C"};
+
+/// Copy the committed coefficients.csv (and reduction.json unless told not to) into `dir`.
+fs::path copy_inputs(const TempDir& dir, bool with_reduction = true) {
+  fs::copy_file(kBundled / "coefficients.csv", dir / "coefficients.csv");
+  if (with_reduction) {
+    fs::copy_file(kBundled / "reduction.json", dir / "reduction.json");
+  }
+  return dir / "coefficients.csv";
+}
+
+/// Every field of every row of `table` parses as a finite number.
+void expect_numeric(const CsvTable& table) {
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.fields.size(); ++i) {
+      const auto v = parse_double(row.fields[i]);
+      EXPECT_TRUE(v.has_value()) << table.source << ":" << row.line << " " << table.header[i];
+    }
+  }
+}
+
+/// The <configuration>.csv contract: alpha_deg first, then Cx, Cz, Cm and their u_ columns.
+void expect_model_table(const fs::path& csv) {
+  const CsvTable t = read_csv_file(csv);
+  ASSERT_FALSE(t.header.empty()) << csv;
+  EXPECT_EQ(t.header.front(), "alpha_deg");
+  for (const char* col : {"Cx", "Cz", "Cm", "u_Cx", "u_Cz", "u_Cm"}) {
+    EXPECT_TRUE(t.column(col).has_value()) << csv << " lacks " << col;
+  }
+  EXPECT_GT(t.rows.size(), 10U) << csv;
+  expect_numeric(t);
+}
+
+Json read_json(const fs::path& p) {
+  return Json::parse(read_all(p));
+}
+
+class IdentifyCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::getenv("SITFLY_EXE") == nullptr) {
+      GTEST_SKIP() << "SITFLY_EXE not set (run under ctest)";
+    }
+  }
+};
+using ExportCli = IdentifyCli;
+
+TEST_F(IdentifyCli, IdentifiesTheCommittedCoefficients) {
+  TempDir dir("identify-ok");
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"identify", copy_inputs(dir).string(), "-o", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& c : kConfigurations) {
+    const aero::Model m = aero::read_model_json(out / (c + ".json"));
+    EXPECT_EQ(m.configuration, c);
+    EXPECT_EQ(m.campaign, "sitfly-2010");  // from reduction.json's campaign block
+    EXPECT_EQ(m.pose, "sitfly-" + std::string(1, static_cast<char>(c[0] - 'A' + 'a')));
+    EXPECT_EQ(m.reference.area_m2, 0.25);
+    EXPECT_EQ(m.reference.length_m, 0.5);
+    expect_model_table(out / (c + ".csv"));
+    EXPECT_NE(r.out.find(c + ":"), std::string::npos) << r.out;  // one summary line each
+  }
+  const Json summary = read_json(out / "identification.json");
+  EXPECT_EQ(summary.at("campaign"), "sitfly-2010");
+  EXPECT_EQ(summary.at("configurations").size(), 3U);
+  EXPECT_TRUE(summary.at("diagnostics").is_array());
+  EXPECT_TRUE(summary.at("provenance").at("inputs").contains("coefficients.csv"));
+  EXPECT_TRUE(summary.at("provenance").at("inputs").contains("reduction.json"));
+  EXPECT_EQ(file_count(out), 7);
+  EXPECT_NE(r.out.find("wrote 7 files to " + out.string()), std::string::npos) << r.out;
+}
+
+TEST_F(IdentifyCli, MissingRequiredColumnNamesFileAndColumnAndWritesNothing) {
+  for (const std::string drop : {"Cm", "u_Cx", "alpha_deg", "configuration"}) {
+    SCOPED_TRACE(drop);
+    TempDir dir("identify-nocol");
+    const fs::path csv = copy_inputs(dir);
+    // Rewrite the table without column `drop`.
+    const CsvTable t = read_csv_file(csv);
+    const std::size_t k = t.require_column(drop);
+    std::string text;
+    auto join_without = [&](const std::vector<std::string>& fields) {
+      std::string line;
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (i != k) {
+          line += (line.empty() ? "" : ",") + fields[i];
+        }
+      }
+      return line + "\n";
+    };
+    text += join_without(t.header);
+    for (const auto& row : t.rows) {
+      text += join_without(row.fields);
+    }
+    write_all(csv, text);
+    const fs::path out = dir / "out";
+    const auto r = run_sitfly({"identify", csv.string(), "-o", out.string()});
+    SITFLY_EXPECT_FATAL(r, "identify", csv.string() + ": missing column '" + drop + "'");
+    EXPECT_EQ(file_count(out), 0);
+  }
+}
+
+TEST_F(IdentifyCli, ValueColumnWithoutItsUncertaintyIsFatal) {
+  TempDir dir("identify-nou");
+  const fs::path csv = dir / "coefficients.csv";
+  write_all(csv,
+            "configuration,run,alpha_deg,Cx,u_Cx,Cz,u_Cz,Cm,u_Cm,Cy\n"
+            "A,1,0,0.1,0.01,0.1,0.01,0.1,0.01,0\n");
+  const auto r = run_sitfly({"identify", csv.string(), "-o", (dir / "out").string()});
+  SITFLY_EXPECT_FATAL(r, "identify", "column 'Cy' needs its uncertainty column 'u_Cy'");
+  EXPECT_EQ(file_count(dir / "out"), 0);
+}
+
+TEST_F(IdentifyCli, EmptyConfigurationFieldIsFatal) {
+  TempDir dir("identify-noconf");
+  const fs::path csv = dir / "coefficients.csv";
+  write_all(csv,
+            "configuration,run,alpha_deg,Cx,u_Cx,Cz,u_Cz,Cm,u_Cm\n"
+            "A,1,0,0.1,0.01,0.1,0.01,0.1,0.01\n"
+            ",1,2,0.1,0.01,0.1,0.01,0.1,0.01\n");
+  const auto r = run_sitfly({"identify", csv.string(), "-o", (dir / "out").string()});
+  SITFLY_EXPECT_FATAL(r, "identify", csv.string() + ":3: empty configuration field");
+  EXPECT_EQ(file_count(dir / "out"), 0);
+}
+
+TEST_F(IdentifyCli, BadReductionJsonBesideTheTableIsFatal) {
+  TempDir dir("identify-badreduction");
+  const fs::path csv = copy_inputs(dir, false);
+  const fs::path out = dir / "out";
+  write_all(dir / "reduction.json", "{\"campaign\": ");
+  SITFLY_EXPECT_FATAL(run_sitfly({"identify", csv.string(), "-o", out.string()}), "identify",
+                      (dir / "reduction.json").string() + ": not valid JSON");
+  write_all(dir / "reduction.json", "{\"provenance\": {}}");
+  SITFLY_EXPECT_FATAL(run_sitfly({"identify", csv.string(), "-o", out.string()}), "identify",
+                      (dir / "reduction.json").string() + ": key 'campaign': missing");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(IdentifyCli, HeaderOnlyTableHasNoReducedPoint) {
+  TempDir dir("identify-empty");
+  const fs::path csv = dir / "coefficients.csv";
+  write_all(csv, "configuration,run,alpha_deg,Cx,u_Cx,Cz,u_Cz,Cm,u_Cm\n");
+  const auto r = run_sitfly({"identify", csv.string(), "-o", (dir / "out").string()});
+  SITFLY_EXPECT_FATAL(r, "identify", csv.string() + ": no reduced point");
+  EXPECT_EQ(file_count(dir / "out"), 0);
+}
+
+TEST_F(IdentifyCli, MissingInputFileIsFatal) {
+  TempDir dir("identify-nofile");
+  const auto r =
+      run_sitfly({"identify", (dir / "nope.csv").string(), "-o", (dir / "out").string()});
+  SITFLY_EXPECT_FATAL(r, "identify", (dir / "nope.csv").string() + ": cannot open file");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(IdentifyCli, BadNumberBecomesADiagnosticAndTheRestIsIdentified) {
+  TempDir dir("identify-nan");
+  const fs::path csv = copy_inputs(dir);
+  CsvTable t = read_csv_file(csv);
+  const std::size_t a = t.require_column("alpha_deg");
+  std::string text = read_all(csv);
+  // Replace the alpha of the first data row by text.
+  const std::string first_alpha = t.rows.front().fields[a];
+  const auto line_end = text.find('\n');
+  const auto pos = text.find("," + first_alpha + ",", line_end);
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos + 1, first_alpha.size(), "abc");
+  write_all(csv, text);
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"identify", csv.string(), "-o", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("alpha_deg 'abc' is not a number; point left out"), std::string::npos)
+      << r.err;
+  const Json summary = read_json(out / "identification.json");
+  bool listed = false;
+  for (const auto& d : summary.at("diagnostics")) {
+    listed = listed || d.at("rule") == "not_a_number";
+  }
+  EXPECT_TRUE(listed) << summary.at("diagnostics").dump();
+  EXPECT_EQ(file_count(out), 7);
+}
+
+TEST_F(IdentifyCli, CampaignOptionNamesTheModels) {
+  TempDir dir("identify-campaign");
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly(
+      {"identify", copy_inputs(dir).string(), "-o", out.string(), "--campaign", "my-campaign"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& c : kConfigurations) {
+    EXPECT_EQ(aero::read_model_json(out / (c + ".json")).campaign, "my-campaign");
+  }
+  EXPECT_EQ(read_json(out / "identification.json").at("campaign"), "my-campaign");
+}
+
+TEST_F(IdentifyCli, WithoutReductionJsonTheReferenceComesFromTheOptions) {
+  TempDir dir("identify-noreduction");
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"identify", copy_inputs(dir, false).string(), "-o", out.string(),
+                             "--reference-area", "0.5", "--reference-length", "0.75"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const aero::Model m = aero::read_model_json(out / "A.json");
+  EXPECT_EQ(m.reference.area_m2, 0.5);
+  EXPECT_EQ(m.reference.length_m, 0.75);
+  EXPECT_EQ(m.campaign, dir.path().filename().string());  // the CSV's directory name
+  const auto bad = run_sitfly({"identify", (dir / "coefficients.csv").string(), "-o",
+                               (dir / "out2").string(), "--reference-area", "0"});
+  SITFLY_EXPECT_FATAL(bad, "identify", "--reference-area and --reference-length must be positive");
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
+TEST_F(IdentifyCli, CriterionAndCandidatesTakeEffect) {
+  TempDir dir("identify-criterion");
+  const fs::path csv = copy_inputs(dir);
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"identify", csv.string(), "-o", out.string(), "--criterion", "aicc",
+                             "--candidates", "polynomial"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& c : kConfigurations) {
+    const Json j = read_json(out / (c + ".json"));
+    EXPECT_EQ(j.at("provenance").at("options").at("criterion"), "aicc");
+    EXPECT_EQ(j.at("provenance").at("options").at("families"), Json::array({"polynomial"}));
+    const aero::Model m = aero::read_model_json(out / (c + ".json"));
+    for (const auto& [coef, cm] : m.coefficients) {
+      EXPECT_NE(cm.structure.kind, aero::StructureKind::kFourier) << c << " " << aero::name(coef);
+      EXPECT_NE(cm.structure.kind, aero::StructureKind::kCrossFlow) << c << " " << aero::name(coef);
+    }
+  }
+}
+
+TEST_F(IdentifyCli, StructureOptionFixesTheStructure) {
+  TempDir dir("identify-structure");
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"identify", copy_inputs(dir).string(), "-o", out.string(),
+                             "--structure", "Cm=fourier-2", "--structure", "Cx=polynomial-2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& c : kConfigurations) {
+    const aero::Model m = aero::read_model_json(out / (c + ".json"));
+    EXPECT_EQ(m.coefficients.at(aero::Coefficient::Cm).structure.label(), "fourier-2");
+    EXPECT_EQ(m.coefficients.at(aero::Coefficient::Cx).structure.label(), "polynomial-2");
+  }
+}
+
+TEST_F(IdentifyCli, BadOptionValuesAreFatalAndWriteNothing) {
+  TempDir dir("identify-badopt");
+  const std::string csv = copy_inputs(dir).string();
+  const std::string out = (dir / "out").string();
+  struct Case {
+    std::vector<std::string> extra;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--criterion", "xyz"}, "--criterion: unknown 'xyz'"},
+      {{"--candidates", "spline"}, "--candidates: unknown family 'spline'"},
+      {{"--candidates", ""}, "--candidates: give at least one family"},
+      {{"--loss", "l1"}, "--loss: unknown 'l1'"},
+      {{"--loss-scale", "0"}, "--loss-scale must be positive"},
+      {{"--structure", "Cq=fourier-1"}, "--structure 'Cq=fourier-1': expected COEFFICIENT="},
+      {{"--structure", "Cm=wavelet-3"}, "--structure 'Cm=wavelet-3': expected COEFFICIENT="},
+      {{"--grid-step", "0"}, "--grid-step must be positive, got 0"},
+      {{"--max-fourier-order", "two"},
+       "the argument ('two') for option '--max-fourier-order' "
+       "is invalid"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.message);
+    std::vector<std::string> args = {"identify", csv, "-o", out};
+    args.insert(args.end(), c.extra.begin(), c.extra.end());
+    SITFLY_EXPECT_FATAL(run_sitfly(args), "identify", c.message);
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+/// Tags open and close in order (a small well-formedness check of the JSBSim file:
+/// comments, the declaration and self-closing tags are skipped).
+bool xml_balanced(const std::string& xml, std::string* root) {
+  std::vector<std::string> stack;
+  std::size_t i = 0;
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = xml.find("-->", i);
+      if (i == std::string::npos) {
+        return false;
+      }
+      continue;
+    }
+    const std::size_t end = xml.find('>', i);
+    if (end == std::string::npos) {
+      return false;
+    }
+    const std::string tag = xml.substr(i + 1, end - i - 1);
+    i = end;
+    if (tag.empty() || tag.front() == '?' || tag.back() == '/') {
+      continue;
+    }
+    const std::string name = tag.substr(tag.front() == '/' ? 1 : 0,
+                                        tag.find_first_of(" \t\n/", 1) - (tag.front() == '/'));
+    if (tag.front() == '/') {
+      if (stack.empty() || stack.back() != name) {
+        return false;
+      }
+      stack.pop_back();
+    } else {
+      if (stack.empty() && root->empty()) {
+        *root = name;
+      }
+      stack.push_back(name);
+    }
+  }
+  return stack.empty();
+}
+
+TEST_F(ExportCli, WritesCsvJsonAndJsbsim) {
+  TempDir dir("export-ok");
+  const std::string model = (kBundled / "A.json").string();
+  for (const std::string format : {"csv", "json", "jsbsim"}) {
+    SCOPED_TRACE(format);
+    const fs::path out = dir / ("A." + format);
+    const auto r = run_sitfly({"export", model, "--format", format, "-o", out.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote " + out.string() + "\n");
+    const std::string text = read_all(out);
+    ASSERT_FALSE(text.empty());
+    if (format == "csv") {
+      expect_model_table(out);
+      // The same table as identify's A.csv at the default 1 deg step.
+      EXPECT_EQ(read_csv_file(out).header, read_csv_file(kBundled / "A.csv").header);
+    } else if (format == "json") {
+      const Json j = Json::parse(text);
+      EXPECT_EQ(j.at("format"), "sitfly-aero-table/1");
+      EXPECT_EQ(j.at("configuration"), "A");
+      const std::size_t n = j.at("alpha_deg").size();
+      EXPECT_GT(n, 10U);
+      for (const char* c : {"Cx", "Cz", "Cm"}) {
+        EXPECT_EQ(j.at("coefficients").at(c).size(), n) << c;
+        EXPECT_EQ(j.at("u").at(c).size(), n) << c;
+      }
+    } else {
+      EXPECT_EQ(text.rfind("<?xml", 0), 0U);
+      std::string root;
+      EXPECT_TRUE(xml_balanced(text, &root));
+      EXPECT_EQ(root, "aerodynamics");
+      for (const char* axis : {"DRAG", "LIFT", "PITCH"}) {
+        EXPECT_NE(text.find(std::string("name=\"") + axis + "\""), std::string::npos) << axis;
+      }
+      EXPECT_NE(text.find("aero/alpha-rad"), std::string::npos);
+    }
+  }
+}
+
+TEST_F(ExportCli, StepOptionSetsTheGrid) {
+  TempDir dir("export-step");
+  const std::string model = (kBundled / "B.json").string();
+  const auto fine = run_sitfly({"export", model, "--format", "csv", "-o", (dir / "fine.csv")});
+  const auto coarse =
+      run_sitfly({"export", model, "--format", "csv", "--step", "5", "-o", (dir / "coarse.csv")});
+  ASSERT_EQ(fine.status, 0) << fine.err;
+  ASSERT_EQ(coarse.status, 0) << coarse.err;
+  const auto n_fine = read_csv_file(dir / "fine.csv").rows.size();
+  const auto n_coarse = read_csv_file(dir / "coarse.csv").rows.size();
+  EXPECT_GT(n_fine, 3 * n_coarse);
+  EXPECT_GE(n_coarse, 3U);
+}
+
+TEST_F(ExportCli, BadFormatStepOrModelIsFatalAndWritesNothing) {
+  TempDir dir("export-bad");
+  const std::string model = (kBundled / "A.json").string();
+  const fs::path out = dir / "x.out";
+  SITFLY_EXPECT_FATAL(run_sitfly({"export", model, "--format", "xlsx", "-o", out.string()}),
+                      "export", "--format: unknown 'xlsx'");
+  SITFLY_EXPECT_FATAL(
+      run_sitfly({"export", model, "--format", "csv", "--step", "-1", "-o", out.string()}),
+      "export", "--step must be a positive number of degrees");
+  SITFLY_EXPECT_FATAL(
+      run_sitfly({"export", (dir / "nope.json").string(), "--format", "csv", "-o", out.string()}),
+      "export", (dir / "nope.json").string() + ": cannot open file");
+  write_all(dir / "bad.json", "{\"format\": 3");
+  SITFLY_EXPECT_FATAL(
+      run_sitfly({"export", (dir / "bad.json").string(), "--format", "csv", "-o", out.string()}),
+      "export", (dir / "bad.json").string() + ": not valid JSON");
+  SITFLY_EXPECT_FATAL(run_sitfly({"export", model, "-o", out.string()}), "export",
+                      "the option '--format' is required");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace sitfly
