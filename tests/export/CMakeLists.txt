@@ -1,1 +1,1 @@
-sitfly_add_test(export SOURCES export_test.cpp jsbsim_aircraft_test.cpp DEPS sitfly_export)
+sitfly_add_test(export SOURCES export_test.cpp jsbsim_aircraft_test.cpp jsbsim_loads_test.cpp DEPS sitfly_export sitfly_simulation)
