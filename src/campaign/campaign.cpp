@@ -9,6 +9,7 @@
 
 #include "campaign/run_reader.hpp"
 #include "common/error.hpp"
+#include "common/toml_read.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::campaign {
@@ -31,8 +32,8 @@ struct Section {
     if (n == nullptr) {
       return std::nullopt;
     }
-    const auto v = n->value<double>();
-    if (!v || !(n->is_integer() || n->is_floating_point())) {
+    const auto v = toml_read::number(*n);
+    if (!v) {
       fail(k, "must be a number");
     }
     if (!std::isfinite(*v)) {
@@ -64,10 +65,11 @@ struct Section {
     if (n == nullptr) {
       return std::nullopt;
     }
-    if (!n->is_string()) {
+    auto v = toml_read::string(*n);
+    if (!v) {
       fail(k, "must be a string");
     }
-    return std::string(*n->value<std::string_view>());
+    return v;
   }
   std::string req_string(std::string_view k) const {
     auto v = opt_string(k);
@@ -78,14 +80,14 @@ struct Section {
   }
   std::vector<double> numbers(std::string_view k, const toml::node& n, std::size_t size,
                               std::string_view what) const {
-    const toml::array* a = n.as_array();
-    if (a == nullptr || a->size() != size) {
+    const toml::array* a = toml_read::array_of_size(&n, size);
+    if (a == nullptr) {
       fail(k, fmt::format("must be {} of {} numbers", what, size));
     }
     std::vector<double> out;
     for (const auto& e : *a) {
-      const auto v = e.value<double>();
-      if (!(e.is_integer() || e.is_floating_point()) || !v || !std::isfinite(*v)) {
+      const auto v = toml_read::number(e);
+      if (!v || !std::isfinite(*v)) {
         fail(k, fmt::format("must be {} of {} finite numbers", what, size));
       }
       out.push_back(*v);
@@ -106,8 +108,8 @@ struct Section {
     if (n == nullptr) {
       return std::nullopt;
     }
-    const toml::array* rows = n->as_array();
-    if (rows == nullptr || rows->size() != static_cast<std::size_t>(Rows)) {
+    const toml::array* rows = toml_read::array_of_size(n, static_cast<std::size_t>(Rows));
+    if (rows == nullptr) {
       fail(k, fmt::format("must be {} rows of {} numbers ({}x{})", Rows, Cols, Rows, Cols));
     }
     Eigen::Matrix<double, Rows, Cols> m;

@@ -12,6 +12,7 @@
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/sha256.hpp"
+#include "common/toml_read.hpp"
 #include "synth/spec.hpp"
 
 namespace sitfly::synth {
@@ -101,10 +102,11 @@ class Section {
     if (n == nullptr) {
       return fallback;
     }
-    if (!n->is_string()) {
+    auto v = toml_read::string(*n);
+    if (!v) {
       fail(n, key, "must be a string");
     }
-    return *n->value<std::string>();
+    return *v;
   }
   bool boolean(std::string_view key, bool fallback) const {
     const auto* n = get(key);
@@ -162,14 +164,15 @@ class Section {
   template <int R, int C>
   Eigen::Matrix<double, R, C> matrix(std::string_view key) const {
     const auto* n = get(key);
-    const auto* rows = n != nullptr ? n->as_array() : nullptr;
-    if (rows == nullptr || static_cast<int>(rows->size()) != R) {
+    const auto* rows = toml_read::array_of_size(n, static_cast<std::size_t>(R));
+    if (rows == nullptr) {
       fail(n, key, fmt::format("must be {} rows of {} numbers", R, C));
     }
     Eigen::Matrix<double, R, C> m;
     for (int i = 0; i < R; ++i) {
-      const auto* row = (*rows)[static_cast<std::size_t>(i)].as_array();
-      if (row == nullptr || static_cast<int>(row->size()) != C) {
+      const auto* row = toml_read::array_of_size(rows->get(static_cast<std::size_t>(i)),
+                                                 static_cast<std::size_t>(C));
+      if (row == nullptr) {
         fail(n, key, fmt::format("row {} must have {} numbers", i + 1, C));
       }
       for (int j = 0; j < C; ++j) {
@@ -194,10 +197,11 @@ class Section {
 
  private:
   double as_number(const toml::node* n, std::string_view key) const {
-    if (!n->is_number()) {
+    const auto number = toml_read::number(*n);
+    if (!number) {
       fail(n, key, "must be a number");
     }
-    const double v = *n->value<double>();
+    const double v = *number;
     if (!std::isfinite(v)) {
       fail(n, key, "must be finite");
     }

@@ -1,8 +1,11 @@
 // read_campaign(): values, and each fatal rule with its one-line message.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "campaign/campaign.hpp"
 #include "common/error.hpp"
+#include "common/toml_read.hpp"
 #include "tiny_campaign.hpp"
 
 namespace sitfly::campaign {
@@ -237,6 +240,38 @@ TEST(ReadCampaignErrors, BadConfigurationId) {
   replace_all(t.manifest, "id = \"A\"", "id = \"A B\"");
   EXPECT_EQ(error_of(t),
             "campaign.toml: configuration[0].id: 'A B' must be letters, digits, '-' and '_'");
+}
+
+// common/toml_read.hpp, the typed reads both TOML readers share.
+TEST(TomlRead, NumbersStringsAndSizedArrays) {
+  const toml::table t = toml::parse(R"(
+i = 3
+f = -2.5
+b = true
+s = "3"
+inf = inf
+xyz = [1, 2.5, "x"]
+empty = []
+)");
+  EXPECT_EQ(toml_read::number(*t.get("i")), 3.0);
+  EXPECT_EQ(toml_read::number(*t.get("f")), -2.5);
+  EXPECT_FALSE(toml_read::number(*t.get("b")));                // a boolean is not a number
+  EXPECT_FALSE(toml_read::number(*t.get("s")));                // nor is a numeric string
+  EXPECT_TRUE(std::isinf(*toml_read::number(*t.get("inf"))));  // finiteness: the caller's
+  EXPECT_EQ(toml_read::string(*t.get("s")), "3");
+  EXPECT_FALSE(toml_read::string(*t.get("i")));
+  EXPECT_EQ(toml_read::array_of_size(t.get("xyz"), 3), t.get("xyz")->as_array());
+  EXPECT_EQ(toml_read::array_of_size(t.get("xyz"), 2), nullptr);
+  EXPECT_EQ(toml_read::array_of_size(t.get("i"), 1), nullptr);
+  EXPECT_EQ(toml_read::array_of_size(t.get("missing"), 0), nullptr);
+  EXPECT_NE(toml_read::array_of_size(t.get("empty"), 0), nullptr);
+}
+
+TEST(ReadCampaignErrors, VectorWithAStringElement) {
+  TinyCampaign t("vecstring");
+  replace_all(t.manifest, "mrc_from_bmc_m = [0.0,", "mrc_from_bmc_m = [\"a\",");
+  EXPECT_EQ(error_of(t),
+            "campaign.toml: model.mrc_from_bmc_m: must be an array of 3 finite numbers");
 }
 
 }  // namespace
