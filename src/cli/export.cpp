@@ -67,9 +67,8 @@ int run_export(const Args& args) {
   pos.add("model", 1);
   po::variables_map vm;
   if (!parse_options(args,
-                     "sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH\n"
-                     "       sitfly export MODEL_JSON --format jsbsim-aircraft -o DIR [--mass "
-                     "70 --height 1.7 --rig-mass 8 --pose NAME ...]",
+                     "sitfly export MODEL_JSON --format csv|json|jsbsim|jsbsim-aircraft -o "
+                     "PATH (jsbsim-aircraft: a directory; body options as sitfly simulate)",
                      opts, pos, vm)) {
     return 0;
   }
