@@ -1,5 +1,6 @@
 #include "campaign/run_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -141,6 +142,177 @@ NumberStatus parse_number(std::string_view text, double& value) {
   return std::isfinite(value) ? NumberStatus::kOk : NumberStatus::kNotFinite;
 }
 
+// ---- The one-pass parser of the common line ------------------------------------------
+//
+// A well-formed sample line is parsed in a single left-to-right walk: each field is read
+// where it starts, guided by the column roles, with no splitting pass, no trimming pass and
+// no copies. Anything unusual (exponents, long mantissas, a bad field, a wrong field count)
+// makes it give up; the general path below then parses the line again and gives the same
+// values (both end in Clinger's fast path or std::from_chars) and the diagnostics.
+
+enum Role : std::uint8_t {
+  kIgnore = 0,
+  kTime,
+  kPoint,
+  kPhase,
+  kAlpha,
+  kBeta,
+  kQ,
+  kP,
+  kT,
+  kChannel0,  // kChannel0 + c: balance channel c
+  kRoleCount = kChannel0 + 6
+};
+
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
+inline bool is_trailing_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';  // as trim_blanks()
+}
+inline unsigned digit(char c) {
+  return static_cast<unsigned>(static_cast<unsigned char>(c)) - unsigned{'0'};
+}
+
+// Trailing blanks of a field, then the field must end (',' or the end of the line).
+inline const char* end_of_field(const char* p, const char* end) {
+  while (p != end && is_trailing_blank(*p)) {
+    ++p;
+  }
+  return (p == end || *p == ',') ? p : nullptr;
+}
+
+// [blanks][+|-]digits[.digits][blanks] with at most 19 digits in all, at most 22 after the
+// point and a mantissa <= 2^53: the same Clinger fast path as parse_simple_decimal(), so
+// the same correctly rounded double. Returns the position of the ',' (or the end), or
+// nullptr when the field is of another form.
+inline const char* scan_simple_number(const char* p, const char* end, double& value) {
+  while (p != end && is_blank(*p)) {
+    ++p;
+  }
+  bool negative = false;
+  if (p != end && (*p == '-' || *p == '+')) {
+    negative = *p == '-';
+    ++p;
+  }
+  std::uint64_t mantissa = 0;  // wraps past 19 digits, but is then not used
+  const char* const first = p;
+  while (p != end && digit(*p) < 10) {
+    mantissa = mantissa * 10 + digit(*p);
+    ++p;
+  }
+  long digits = p - first;
+  long fraction = 0;
+  if (p != end && *p == '.') {
+    const char* const point = ++p;
+    while (p != end && digit(*p) < 10) {
+      mantissa = mantissa * 10 + digit(*p);
+      ++p;
+    }
+    fraction = p - point;
+    digits += fraction;
+  }
+  if (digits == 0 || digits > 19 || fraction > 22 || mantissa > (std::uint64_t{1} << 53)) {
+    return nullptr;
+  }
+  p = end_of_field(p, end);
+  if (p == nullptr) {
+    return nullptr;
+  }
+  const auto m = static_cast<double>(mantissa);
+  value = fraction > 0 ? m / kPow10[fraction] : m;
+  if (negative) {
+    value = -value;
+  }
+  return p;
+}
+
+// [blanks][+|-]digits (at most 18)[blanks]: the point number.
+inline const char* scan_simple_integer(const char* p, const char* end, long long& value) {
+  while (p != end && is_blank(*p)) {
+    ++p;
+  }
+  bool negative = false;
+  if (p != end && (*p == '-' || *p == '+')) {
+    negative = *p == '-';
+    ++p;
+  }
+  long long v = 0;
+  const char* const first = p;
+  while (p != end && digit(*p) < 10 && p - first < 18) {
+    v = v * 10 + static_cast<long long>(digit(*p));
+    ++p;
+  }
+  if (p == first || (p != end && digit(*p) < 10)) {
+    return nullptr;
+  }
+  value = negative ? -v : v;
+  return end_of_field(p, end);
+}
+
+inline const char* scan_phase(const char* p, const char* end, Phase& phase) {
+  while (p != end && is_blank(*p)) {
+    ++p;
+  }
+  if (end - p < 4) {
+    return nullptr;
+  }
+  if (std::memcmp(p, "data", 4) == 0) {
+    phase = Phase::kData;
+  } else if (std::memcmp(p, "zero", 4) == 0) {
+    phase = Phase::kZero;
+  } else {
+    return nullptr;
+  }
+  return end_of_field(p + 4, end);
+}
+
+// True when the whole line was read; false: take the general path.
+bool parse_line_fast(std::string_view line, const RunColumns& columns, RunSample& s) {
+  double* const number[kRoleCount] = {nullptr,     &s.time_s, nullptr,   nullptr,   &s.alpha_deg,
+                                      &s.beta_deg, &s.q_Pa,   &s.p_Pa,   &s.T_K,    &s.raw[0],
+                                      &s.raw[1],   &s.raw[2], &s.raw[3], &s.raw[4], &s.raw[5]};
+  const std::uint8_t* const role = columns.role.data();
+  const std::size_t n = columns.role.size();
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (std::size_t i = 0;; ++i) {
+    if (i == n) {
+      return false;  // more fields than the header
+    }
+    const std::uint8_t r = role[i];
+    const char* const field = p;
+    if (r == kIgnore) {
+      while (p != end && *p != ',') {
+        ++p;
+      }
+    } else if (r == kPoint) {
+      p = scan_simple_integer(p, end, s.point);
+    } else if (r == kPhase) {
+      p = scan_phase(p, end, s.phase);
+    } else {
+      p = scan_simple_number(p, end, *number[r]);
+      if (p == nullptr) {  // e.g. an exponent: the general number parser, this field only
+        p = field;
+        while (p != end && *p != ',') {
+          ++p;
+        }
+        if (parse_number({field, static_cast<std::size_t>(p - field)}, *number[r]) !=
+            NumberStatus::kOk) {
+          return false;
+        }
+      }
+    }
+    if (p == nullptr) {
+      return false;
+    }
+    if (p == end) {
+      return i + 1 == n;
+    }
+    ++p;  // the comma
+  }
+}
+
 }  // namespace
 
 bool parse_run_number(std::string_view text, double& value) {
@@ -151,27 +323,34 @@ std::vector<std::string> locate_columns(const std::vector<std::string>& header,
                                         const std::array<std::string, 6>& channels,
                                         RunColumns& columns) {
   std::vector<std::string> missing;
-  auto find = [&](std::string_view name, std::size_t& index) {
+  columns.role.assign(header.size(), kIgnore);
+  bool shared = false;  // one column in two roles (a channel named "q_Pa"...)
+  auto find = [&](std::string_view name, std::size_t& index, std::uint8_t role) {
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) {
         index = i;
+        shared = shared || columns.role[i] != kIgnore;
+        columns.role[i] = role;
         return;
       }
     }
     missing.emplace_back(name);
   };
   columns.field_count = header.size();
-  find("time_s", columns.time);
-  find("point", columns.point);
-  find("phase", columns.phase);
-  find("alpha_deg", columns.alpha);
-  find("beta_deg", columns.beta);
-  find("q_Pa", columns.q);
-  find("p_Pa", columns.p);
-  find("T_K", columns.T);
+  find("time_s", columns.time, kTime);
+  find("point", columns.point, kPoint);
+  find("phase", columns.phase, kPhase);
+  find("alpha_deg", columns.alpha, kAlpha);
+  find("beta_deg", columns.beta, kBeta);
+  find("q_Pa", columns.q, kQ);
+  find("p_Pa", columns.p, kP);
+  find("T_K", columns.T, kT);
   for (std::size_t c = 0; c < 6; ++c) {
-    find(channels[c], columns.channel[c]);
+    find(channels[c], columns.channel[c], static_cast<std::uint8_t>(kChannel0 + c));
     columns.channel_name[c] = channels[c];
+  }
+  if (shared || header.size() > kMaxFields) {
+    columns.role.clear();
   }
   return missing;
 }
@@ -188,6 +367,12 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
       return LineStatus::kSkipped;
     }
   }
+  if (columns.role.size() == columns.field_count && parse_line_fast(line, columns, sample)) {
+    const bool other = (filter == PhaseFilter::kZeroOnly && sample.phase != Phase::kZero) ||
+                       (filter == PhaseFilter::kDataOnly && sample.phase != Phase::kData);
+    return other ? LineStatus::kOtherPhase : LineStatus::kSample;
+  }
+  // The general path: split, then check field count, phase and every number in turn.
   const Fields fields(line);
   const std::size_t n = fields.count;
   if (n != columns.field_count) {
@@ -340,6 +525,7 @@ bool RunFileReader::read_line(std::string_view& line) {
       line = std::string_view(start, len);
       begin_ = end_;
       ++line_number_;
+      unterminated_ = true;
       return true;
     }
     // Move the partial line to the front, grow when a single line fills the buffer.
@@ -373,6 +559,12 @@ RunFileReader::Status RunFileReader::next(RunSample& sample, Diagnostic& diagnos
     if (line.empty() || trim_blanks(line).empty()) {
       continue;
     }
+    if (unterminated_) {
+      if (filter == PhaseFilter::kZeroOnly) {
+        continue;  // reported by the data pass
+      }
+      return cut_line(line, sample, diagnostic);
+    }
     const LineStatus st = parse_run_line(line, columns_, filter, sample, rule_, message_);
     if (st == LineStatus::kSkipped) {
       continue;
@@ -389,6 +581,37 @@ RunFileReader::Status RunFileReader::next(RunSample& sample, Diagnostic& diagnos
     return kRejected;
   }
   return kEnd;
+}
+
+RunFileReader::Status RunFileReader::cut_line(std::string_view line, RunSample& sample,
+                                              Diagnostic& diagnostic) {
+  // A field is whole only when a comma follows it (the cut may have shortened the last).
+  const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  cut_ = Cut{line_number_, std::nullopt, std::nullopt};
+  if (columns_.point + 1 < fields) {
+    std::string_view text = trim_blanks(field_at(line, columns_.point));
+    if (!text.empty() && text.front() == '+') {
+      text.remove_prefix(1);
+    }
+    long long point = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), point);
+    if (!text.empty() && r.ec == std::errc{} && r.ptr == text.data() + text.size()) {
+      cut_.point = point;
+    }
+  }
+  if (columns_.phase + 1 < fields) {
+    const std::string_view ph = trim_blanks(field_at(line, columns_.phase));
+    if (ph == "zero" || ph == "data") {
+      cut_.phase = ph == "zero" ? Phase::kZero : Phase::kData;
+    }
+  }
+  sample.line = line_number_;
+  diagnostic =
+      Diagnostic{name_, line_number_, "", "truncated_line",
+                 fmt::format("the file ends inside this line (no line end, {} of {} fields): the "
+                             "acquisition was cut and the line is not used",
+                             fields, columns_.field_count)};
+  return kRejected;
 }
 
 }  // namespace sitfly::campaign

@@ -11,6 +11,11 @@
 // that cannot be read (wrong number of fields, a non-numeric field, NaN or infinity,
 // an unknown phase) is yielded as a Diagnostic naming the file, the line, the column and
 // the rule, never silently dropped. Blank lines are skipped; extra columns are ignored.
+// A final line without a line end is a write that was cut (see cut()).
+//
+// Speed: a well-formed line is parsed in one left-to-right walk (column roles, Clinger's
+// fast path, no copies, no allocation); any unusual line is parsed again by the general
+// path, which gives the same values and the diagnostics.
 //
 // A phase filter lets a caller make two passes cheaply (the reduction reads the zero
 // points first, then the data): lines of the other phase are skipped after splitting,
@@ -26,9 +31,11 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -61,6 +68,9 @@ struct RunColumns {
   std::size_t time = 0, point = 0, phase = 0, alpha = 0, beta = 0, q = 0, p = 0, T = 0;
   std::array<std::size_t, 6> channel{};
   std::array<std::string, 6> channel_name;  ///< for messages
+  /// What each header field is, for the one-pass parser (filled by locate_columns();
+  /// empty, e.g. when two roles share a column: every line takes the general path).
+  std::vector<std::uint8_t> role;
 };
 
 /// Locate the standard columns and the channels in a header. Returns the names that are
@@ -104,6 +114,17 @@ class RunFileReader {
   /// filled) or end of file (kEnd). Lines the filter excludes are skipped.
   Status next(RunSample& sample, Diagnostic& diagnostic, PhaseFilter filter = PhaseFilter::kAll);
 
+  /// The final line of a file that does not end with a line end: the acquisition was cut
+  /// mid-write. That line is never used as a sample (its last field may have lost
+  /// digits): passes that include data lines yield it as kRejected with the rule
+  /// `truncated_line`; the zero pass skips it (so it is reported once).
+  struct Cut {
+    long line = 0;                   ///< its line number; 0: no cut (seen so far)
+    std::optional<long long> point;  ///< the point written on it, when that field is whole
+    std::optional<Phase> phase;      ///< its phase, when that field is whole
+  };
+  const Cut& cut() const { return cut_; }
+
   /// Number of lines read so far.
   long lines_read() const { return line_number_; }
   /// Number of well-formed lines skipped so far because the filter excluded their phase.
@@ -111,6 +132,7 @@ class RunFileReader {
 
  private:
   bool read_line(std::string_view& line);
+  Status cut_line(std::string_view line, RunSample& sample, Diagnostic& diagnostic);
 
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
@@ -121,6 +143,8 @@ class RunFileReader {
   std::size_t begin_ = 0;
   std::size_t end_ = 0;
   bool eof_ = false;
+  bool unterminated_ = false;  // the line just read ended at the end of the file, no '\n'
+  Cut cut_;
   long line_number_ = 0;
   long other_phase_ = 0;
   bool has_header_ = false;

@@ -4,7 +4,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "campaign/run_reader.hpp"
 #include "tiny_campaign.hpp"
@@ -127,6 +129,84 @@ TEST(ParseRunNumber, FastPathGivesTheSameDoubleAsFromChars) {
   EXPECT_FALSE(parse_run_number("1e400", v));
 }
 
+// The one-pass parser and the general path must agree on every line: the same values for
+// the lines both read, the general path's diagnostics for the rest. Lines mix the forms the
+// fast scanner takes (blanks, signs, decimals) with those it hands over (exponents, long
+// mantissas, '+' and '-' together, bad text), in every column.
+TEST(ParseRunLine, OnePassParserAgreesWithTheGeneralPath) {
+  std::mt19937_64 rng(7);
+  const std::vector<std::string> odd = {"1e-3", "-2.5E+2", "12345678901234567890.5",
+                                        "+-5",  "abc",     "nan",
+                                        "",     " ",       "1.2.3",
+                                        "0.",   ".5",      "-0",
+                                        "\t7 ", "3\r",     "00000000000000000000001.25"};
+  auto number = [&] {
+    if (rng() % 8 == 0) {
+      return odd[rng() % odd.size()];
+    }
+    std::string t = rng() % 4 == 0 ? " " : "";
+    t += rng() % 3 == 0 ? "-" : (rng() % 9 == 0 ? "+" : "");
+    t += std::to_string(rng() % 100000);
+    if (rng() % 4 != 0) {
+      t += "." + std::to_string(rng() % 1000000);
+    }
+    return t + (rng() % 5 == 0 ? "  " : "");
+  };
+  // The same header twice: once with roles (one pass), once with a channel that shares a
+  // column with T_K, which disables the one-pass parser (general path only).
+  const RunColumns fast = columns();
+  ASSERT_FALSE(fast.role.empty());
+  std::vector<std::string> header = {"time_s", "point", "phase", "alpha_deg", "beta_deg",
+                                     "q_Pa",   "p_Pa",  "T_K",   "N1",        "N2",
+                                     "AF",     "S1",    "S2",    "RM"};
+  const std::array<std::string, 6> shared_channels = {"N1", "N2", "AF", "S1", "S2", "T_K"};
+  RunColumns general;
+  ASSERT_TRUE(locate_columns(header, shared_channels, general).empty());
+  ASSERT_TRUE(general.role.empty());
+  general.channel[5] = fast.channel[5];  // back to RM, still without roles
+  general.channel_name[5] = "RM";
+  int both_read = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string line = number() + "," +
+                       (rng() % 20 == 0 ? std::string("1.5") : std::to_string(rng() % 50)) + "," +
+                       (rng() % 20 == 0 ? "wind" : (rng() % 2 != 0U ? "data" : " zero "));
+    const int fields = rng() % 30 == 0 ? static_cast<int>(rng() % 16) : 11;
+    for (int k = 0; k < fields; ++k) {
+      line += "," + number();
+    }
+    for (const PhaseFilter filter :
+         {PhaseFilter::kAll, PhaseFilter::kDataOnly, PhaseFilter::kZeroOnly}) {
+      RunSample a;
+      RunSample b;
+      std::string rule_a, message_a, rule_b, message_b;
+      const LineStatus sa = parse_run_line(line, fast, filter, a, rule_a, message_a);
+      const LineStatus sb = parse_run_line(line, general, filter, b, rule_b, message_b);
+      ASSERT_EQ(sa, sb) << line;
+      if (sa == LineStatus::kRejected) {
+        ASSERT_EQ(rule_a, rule_b) << line;
+        ASSERT_EQ(message_a, message_b) << line;
+      }
+      if (sa == LineStatus::kSample) {
+        ++both_read;
+        ASSERT_EQ(a.point, b.point) << line;
+        ASSERT_EQ(a.phase, b.phase) << line;
+        for (const auto& [x, y] :
+             {std::pair{a.time_s, b.time_s}, std::pair{a.alpha_deg, b.alpha_deg},
+              std::pair{a.beta_deg, b.beta_deg}, std::pair{a.q_Pa, b.q_Pa},
+              std::pair{a.p_Pa, b.p_Pa}, std::pair{a.T_K, b.T_K}}) {
+          ASSERT_EQ(x, y) << line;
+          ASSERT_EQ(std::signbit(x), std::signbit(y)) << line;
+        }
+        for (std::size_t c = 0; c < 6; ++c) {
+          ASSERT_EQ(a.raw[c], b.raw[c]) << line;
+          ASSERT_EQ(std::signbit(a.raw[c]), std::signbit(b.raw[c])) << line;
+        }
+      }
+    }
+  }
+  EXPECT_GT(both_read, 5000);  // the comparison is not vacuous
+}
+
 TEST(ParseRunLine, PhaseFilters) {
   RunSample s;
   std::string rule;
@@ -178,10 +258,42 @@ TEST_F(RunReaderFile, MetadataLineNumbersAndDiagnostics) {
   EXPECT_EQ(d.line, 6);
   EXPECT_EQ(d.rule, "non_numeric");
   EXPECT_EQ(to_string(d), "runs/r.csv:6: column 'AF': 'x' is not a number (non_numeric)");
-  ASSERT_EQ(reader.next(s, d), RunFileReader::kSample);
-  EXPECT_EQ(s.line, 7);
-  EXPECT_DOUBLE_EQ(s.raw[5], 6.0);
+  // The last line has no line end: a cut write, never used as a sample.
+  EXPECT_EQ(reader.cut().line, 0);
+  ASSERT_EQ(reader.next(s, d), RunFileReader::kRejected);
+  EXPECT_EQ(to_string(d),
+            "runs/r.csv:7: the file ends inside this line (no line end, 14 of 14 fields): the "
+            "acquisition was cut and the line is not used (truncated_line)");
+  EXPECT_EQ(reader.cut().line, 7);
+  EXPECT_EQ(reader.cut().point, 1);
+  EXPECT_EQ(reader.cut().phase, Phase::kData);
   EXPECT_EQ(reader.next(s, d), RunFileReader::kEnd);
+}
+
+TEST_F(RunReaderFile, CutLineSaysOnlyWhatIsWhole) {
+  const std::string start = kHeader + "\n0,0,zero,0,0,0,101325,288,1,2,3,4,5,6\n";
+  struct Case {
+    std::string kept;
+    std::optional<long long> point;
+    std::optional<Phase> phase;
+  };
+  for (const Case& c : {Case{"0.1,1", std::nullopt, std::nullopt},  // "1" may be "17"
+                        Case{"0.1,17,da", 17, std::nullopt}, Case{"0.1,17,zero,", 17, Phase::kZero},
+                        Case{"0.1", std::nullopt, std::nullopt}}) {
+    put(start + c.kept);
+    RunFileReader zeros(path_, "runs/c.csv", kChannels);
+    RunSample s;
+    Diagnostic d;
+    ASSERT_EQ(zeros.next(s, d, PhaseFilter::kZeroOnly), RunFileReader::kSample);
+    EXPECT_EQ(zeros.next(s, d, PhaseFilter::kZeroOnly), RunFileReader::kEnd) << c.kept;
+    RunFileReader data(path_, "runs/c.csv", kChannels);
+    ASSERT_EQ(data.next(s, d, PhaseFilter::kDataOnly), RunFileReader::kRejected) << c.kept;
+    EXPECT_EQ(d.rule, "truncated_line");
+    EXPECT_EQ(d.line, 3);
+    EXPECT_EQ(data.cut().line, 3);
+    EXPECT_EQ(data.cut().point, c.point) << c.kept;
+    EXPECT_EQ(data.cut().phase, c.phase) << c.kept;
+  }
 }
 
 TEST_F(RunReaderFile, EmptyFileHasNoHeader) {
