@@ -40,6 +40,7 @@ struct PointBlock {
   long first_line = 0;
   long last_line = 0;
   std::size_t rejected = 0;  ///< samples of this point rejected before this stage
+  bool truncated = false;    ///< the file was cut while this point was being written
   std::vector<SampleRecord> samples;
 };
 
@@ -200,6 +201,8 @@ class Reducer {
     bool any_data = false;
     double previous_time = -std::numeric_limits<double>::infinity();
     std::unordered_set<long long> seen;
+    long other_phase_at_last = 0;  // zero lines skipped when the block's last sample was read
+    const bool direct = c_.balance.form == campaign::CalibrationForm::kDirect;
     auto finish = [&] {
       if (in_point) {
         on_point(block);
@@ -211,7 +214,10 @@ class Reducer {
       any_data = true;
       if (st == campaign::RunFileReader::kRejected) {
         ++rep.samples_rejected;
-        if (in_point) {
+        if (d.rule == "truncated_line") {
+          attribute_cut(run, data_pass.cut(),
+                        in_point && data_pass.other_phase_lines() == other_phase_at_last, block, d);
+        } else if (in_point) {
           ++block.rejected;
         }
         result_.diagnostics.push_back(d);
@@ -232,6 +238,7 @@ class Reducer {
         block.point = s.point;
         block.first_line = s.line;
         block.rejected = 0;
+        block.truncated = false;
         block.samples.clear();
         in_point = true;
         if (!seen.insert(s.point).second) {
@@ -240,6 +247,7 @@ class Reducer {
         }
       }
       block.last_line = s.line;
+      other_phase_at_last = data_pass.other_phase_lines();
       if (block.rejected == std::numeric_limits<std::size_t>::max()) {
         continue;
       }
@@ -254,7 +262,11 @@ class Reducer {
       previous_time = s.time_s;
       // Step 1: zero-referenced readings; step 2: loads; capacity check.
       const Vector6d r = Eigen::Map<const Vector6d>(s.raw.data()) - zero_at(rep.zeros, s.time_s);
-      const CalibrationResult cal = calibrator_.loads(r);
+      // Direct calibrations take the checked-free hot path (the same loads, no result
+      // struct with a message per sample).
+      const CalibrationResult cal = direct
+                                        ? CalibrationResult{true, calibrator_.direct(r), 0, 0.0, {}}
+                                        : calibrator_.loads(r);
       if (!cal.ok) {
         ++rep.samples_rejected;
         ++block.rejected;
@@ -280,6 +292,34 @@ class Reducer {
       return false;
     }
     return true;
+  }
+
+  /// The run file was cut inside its final line (`d`, rule truncated_line). The cut line
+  /// belongs to the data point being read (`block`) when no zero line came after that
+  /// point's last sample (`block_is_current`), the cut line does not say it is a zero line,
+  /// and its point field, when whole, names the same point: that point is then partial
+  /// (flag "truncated"). `d` gets the point and what happens to it.
+  void attribute_cut(const RunSpec& run, const campaign::RunFileReader::Cut& cut,
+                     bool block_is_current, PointBlock& block, Diagnostic& d) {
+    const bool zero_line = cut.phase && *cut.phase == campaign::Phase::kZero;
+    if (block_is_current && !zero_line && (!cut.point || *cut.point == block.point) &&
+        block.rejected != std::numeric_limits<std::size_t>::max()) {
+      ++block.rejected;
+      block.truncated = true;
+      d.point = point_id(run, block.point);
+      d.message += fmt::format(
+          "; point {} is partial: reduced from the {} samples before the cut, flagged "
+          "'truncated'",
+          block.point, block.samples.size());
+      return;
+    }
+    if (cut.point) {
+      d.point = point_id(run, *cut.point);
+    }
+    d.message += zero_line ? "; it is a zero line: no data point is partial"
+                 : cut.point
+                     ? "; no sample of that point precedes the cut: no data point is partial"
+                     : "; it follows a zero line: no data point is partial";
   }
 
   /// Common checks at the end of a point; false (and a diagnostic) when it is rejected.
@@ -493,6 +533,9 @@ class Reducer {
       }
       if (b.rejected > 0) {
         p.flags.emplace_back("samples_rejected");
+      }
+      if (b.truncated) {
+        p.flags.emplace_back("truncated");
       }
       ++rep.points_reduced;
       result_.points.push_back(std::move(p));

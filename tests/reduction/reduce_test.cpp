@@ -566,6 +566,89 @@ TEST(BadInput, PointWithEverySampleRejected) {
   EXPECT_EQ(r.counts.points_rejected, 1U);
 }
 
+// A run file cut mid-write: the text up to the last line, and that line cut to `kept`.
+std::string cut_last_line(const std::string& text, const std::string& kept) {
+  const std::size_t last = text.rfind('\n', text.size() - 2);  // end of the line before
+  return text.substr(0, last + 1) + kept;
+}
+
+TEST(TruncatedPoint, CutInsideTheLastLineFlagsThePartialPoint) {
+  // Lines 12-15 are point 2; line 15 is cut after 6 of its 14 fields.
+  TinyCampaign t("cut");
+  const Result whole = reduce(t);
+  t.raw_runs["runs/A_1.csv"] = cut_last_line(t.runs["runs/A_1.csv"].text(), "1.1,2,data,5,0,98");
+  const Result r = reduce(t);
+  ASSERT_EQ(r.points.size(), 2U);
+  EXPECT_TRUE(r.points[0].flags.empty());
+  EXPECT_EQ(r.points[1].n, 3U);
+  EXPECT_EQ(r.points[1].flags, (std::vector<std::string>{"samples_rejected", "truncated"}));
+  for (int k = 0; k < 6; ++k) {  // the three whole samples are as in the whole file
+    EXPECT_NEAR(r.points[1].C[k], whole.points[1].C[k], 1e-14);
+  }
+  const Diagnostic* d = find_rule(r, "truncated_line");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(to_string(*d),
+            "runs/A_1.csv:15 [A-1/2]: the file ends inside this line (no line end, 6 of 14 "
+            "fields): the acquisition was cut and the line is not used; point 2 is partial: "
+            "reduced from the 3 samples before the cut, flagged 'truncated' (truncated_line)");
+  EXPECT_EQ(r.counts.samples_rejected, 1U);
+  EXPECT_EQ(r.counts.samples_read, whole.counts.samples_read);  // 24 tare + 12 wind lines
+  EXPECT_EQ(r.diagnostics.size(), 1U);  // reported once (the zero pass skips the cut line)
+}
+
+TEST(TruncatedPoint, WholeLastLineWithoutLineEndIsStillACut) {
+  // The last field may have lost digits ("6.125" -> "6.1"): the line is never used.
+  TinyCampaign t("cut-whole");
+  std::string text = t.runs["runs/A_1.csv"].text();
+  text.pop_back();
+  t.raw_runs["runs/A_1.csv"] = text;
+  const Result r = reduce(t);
+  ASSERT_EQ(r.points.size(), 2U);
+  EXPECT_EQ(r.points[1].n, 3U);
+  EXPECT_EQ(r.points[1].flags, (std::vector<std::string>{"samples_rejected", "truncated"}));
+  ASSERT_NE(find_rule(r, "truncated_line"), nullptr);
+  EXPECT_EQ(find_rule(r, "truncated_line")->point, "A-1/2");
+}
+
+TEST(TruncatedPoint, CutInTheFirstLineOfANewPointFlagsNothing) {
+  TinyCampaign t("cut-new");
+  t.runs["runs/A_1.csv"].points.push_back({3, "data", 10, 0, 980, {-49, 0, -24.5, 0, 6.125, 0}, 1});
+  t.raw_runs["runs/A_1.csv"] = cut_last_line(t.runs["runs/A_1.csv"].text(), "1.2,3,data,1");
+  const Result r = reduce(t);
+  ASSERT_EQ(r.points.size(), 2U);
+  EXPECT_TRUE(r.points[1].flags.empty());
+  EXPECT_EQ(r.points[1].n, 4U);
+  const Diagnostic* d = find_rule(r, "truncated_line");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->line, 16);
+  EXPECT_EQ(d->point, "A-1/3");
+  EXPECT_NE(d->message.find("; no sample of that point precedes the cut: no data point is partial"),
+            std::string::npos)
+      << d->message;
+}
+
+TEST(TruncatedPoint, CutInTheEndZeroFlagsNothing) {
+  for (const std::string kept : {"1.3,0,zero,0,0", "1.3"}) {
+    TinyCampaign t("cut-zero");
+    t.runs["runs/A_1.csv"].points.push_back({0, "zero", 0, 0, 0, {}, 2});
+    t.raw_runs["runs/A_1.csv"] = cut_last_line(t.runs["runs/A_1.csv"].text(), kept);
+    const Result r = reduce(t);
+    ASSERT_EQ(r.points.size(), 2U);
+    EXPECT_TRUE(r.points[1].flags.empty());
+    EXPECT_EQ(r.points[1].n, 4U);
+    ASSERT_EQ(r.runs[1].zeros.size(), 2U);
+    EXPECT_EQ(r.runs[1].zeros[1].samples, 1U);  // the end zero from its whole line only
+    const Diagnostic* d = find_rule(r, "truncated_line");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->line, 17);
+    EXPECT_EQ(d->point, kept == "1.3" ? "" : "A-1/0");
+    EXPECT_NE(d->message.find(kept == "1.3" ? "; it follows a zero line: no data point is partial"
+                                            : "; it is a zero line: no data point is partial"),
+              std::string::npos)
+        << d->message;
+  }
+}
+
 TEST(BadInput, FatalProblemsThrowOneLine) {
   // Missing column, unknown reference, malformed TOML: nothing can be reduced.
   TinyCampaign t("fatal");
