@@ -212,6 +212,7 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   }
   x += "  </ground_reactions>\n\n";
   x += "  <propulsion/>\n\n";
+  x += "  <flight_control name=\"FGFCS\"/>\n\n";  // no controls, as JSBSim's own ball
   x += jsbsim_aerodynamics_element(model, o.tables, o.aero, "  ");
   x += "</fdm_config>\n";
   a.files.push_back({fs::path(aircraft_dir) / (a.name + ".xml"), std::move(x)});

@@ -3,7 +3,8 @@
 //
 // Files (relative to DIR, JSBSim's --root):
 //   aircraft/<name>/<name>.xml        <fdm_config>: fileheader, metrics, mass_balance,
-//                                     ground_reactions, empty propulsion, aerodynamics
+//                                     ground_reactions, empty propulsion and flight
+//                                     control, aerodynamics
 //   aircraft/<name>/reset00.xml       <initialize>: the drop (2000 m, at rest, trim pitch)
 //   aircraft/<name>/<name>-set.xml    FlightGear's aircraft entry (flight-model jsb)
 //   scripts/<name>_drop.xml           <runscript>: use the aircraft and reset00, CSV output

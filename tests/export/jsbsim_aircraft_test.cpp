@@ -130,7 +130,7 @@ TEST(JsbsimAircraft, FilesParseAndEveryFileTheScriptNamesExists) {
   EXPECT_EQ(fdm->attribute("name"), ac);
   EXPECT_EQ(fdm->attribute("version"), "2.0");
   for (const char* section : {"fileheader", "metrics", "mass_balance", "ground_reactions",
-                              "propulsion", "aerodynamics"}) {
+                              "propulsion", "flight_control", "aerodynamics"}) {
     EXPECT_NE(fdm->child(section), nullptr) << section;
   }
   EXPECT_TRUE(fdm->child("propulsion")->children.empty());
