@@ -186,8 +186,9 @@ inline const char* end_of_field(const char* p, const char* end) {
 // point and a mantissa <= 2^53: the same Clinger fast path as parse_simple_decimal(), so
 // the same correctly rounded double. Returns the position of the ',' (or the end), or
 // nullptr when the field is of another form.
+template <bool kTerminated>
 inline const char* scan_simple_number(const char* p, const char* end, double& value) {
-  while (p != end && is_blank(*p)) {
+  while ((kTerminated || p != end) && is_blank(*p)) {
     ++p;
   }
   bool negative = false;
@@ -197,7 +198,7 @@ inline const char* scan_simple_number(const char* p, const char* end, double& va
   }
   std::uint64_t mantissa = 0;  // wraps past 19 digits, but is then not used
   const char* const first = p;
-  while (p != end && digit(*p) < 10) {
+  while ((kTerminated || p != end) && digit(*p) < 10) {
     mantissa = mantissa * 10 + digit(*p);
     ++p;
   }
@@ -205,7 +206,7 @@ inline const char* scan_simple_number(const char* p, const char* end, double& va
   long fraction = 0;
   if (p != end && *p == '.') {
     const char* const point = ++p;
-    while (p != end && digit(*p) < 10) {
+    while ((kTerminated || p != end) && digit(*p) < 10) {
       mantissa = mantissa * 10 + digit(*p);
       ++p;
     }
@@ -228,8 +229,9 @@ inline const char* scan_simple_number(const char* p, const char* end, double& va
 }
 
 // [blanks][+|-]digits (at most 18)[blanks]: the point number.
+template <bool kTerminated>
 inline const char* scan_simple_integer(const char* p, const char* end, long long& value) {
-  while (p != end && is_blank(*p)) {
+  while ((kTerminated || p != end) && is_blank(*p)) {
     ++p;
   }
   bool negative = false;
@@ -239,11 +241,11 @@ inline const char* scan_simple_integer(const char* p, const char* end, long long
   }
   long long v = 0;
   const char* const first = p;
-  while (p != end && digit(*p) < 10 && p - first < 18) {
+  while ((kTerminated || p != end) && digit(*p) < 10 && p - first < 18) {
     v = v * 10 + static_cast<long long>(digit(*p));
     ++p;
   }
-  if (p == first || (p != end && digit(*p) < 10)) {
+  if (p == first || ((kTerminated || p != end) && digit(*p) < 10)) {
     return nullptr;
   }
   value = negative ? -v : v;
@@ -267,7 +269,10 @@ inline const char* scan_phase(const char* p, const char* end, Phase& phase) {
   return end_of_field(p + 4, end);
 }
 
-// True when the whole line was read; false: take the general path.
+// True when the whole line was read; false: take the general path. kTerminated: the byte
+// after the line is its line end ('\r' or '\n', as in the reader's buffer), a sentinel
+// that lets the digit and leading-blank loops skip the end-of-line test.
+template <bool kTerminated>
 bool parse_line_fast(std::string_view line, const RunColumns& columns, RunSample& s) {
   double* const number[kRoleCount] = {nullptr,     &s.time_s, nullptr,   nullptr,   &s.alpha_deg,
                                       &s.beta_deg, &s.q_Pa,   &s.p_Pa,   &s.T_K,    &s.raw[0],
@@ -287,11 +292,11 @@ bool parse_line_fast(std::string_view line, const RunColumns& columns, RunSample
         ++p;
       }
     } else if (r == kPoint) {
-      p = scan_simple_integer(p, end, s.point);
+      p = scan_simple_integer<kTerminated>(p, end, s.point);
     } else if (r == kPhase) {
       p = scan_phase(p, end, s.phase);
     } else {
-      p = scan_simple_number(p, end, *number[r]);
+      p = scan_simple_number<kTerminated>(p, end, *number[r]);
       if (p == nullptr) {  // e.g. an exponent: the general number parser, this field only
         p = field;
         while (p != end && *p != ',') {
@@ -355,8 +360,11 @@ std::vector<std::string> locate_columns(const std::vector<std::string>& header,
   return missing;
 }
 
-LineStatus parse_run_line(std::string_view line, const RunColumns& columns, PhaseFilter filter,
-                          RunSample& sample, std::string& rule, std::string& message) {
+namespace {
+
+template <bool kTerminated>
+LineStatus parse_line(std::string_view line, const RunColumns& columns, PhaseFilter filter,
+                      RunSample& sample, std::string& rule, std::string& message) {
   if (filter == PhaseFilter::kZeroOnly) {
     // Zero pass: look at the phase first; only zero lines are split and parsed.
     const std::string_view ph = trim_blanks(field_at(line, columns.phase));
@@ -367,7 +375,8 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
       return LineStatus::kSkipped;
     }
   }
-  if (columns.role.size() == columns.field_count && parse_line_fast(line, columns, sample)) {
+  if (columns.role.size() == columns.field_count &&
+      parse_line_fast<kTerminated>(line, columns, sample)) {
     const bool other = (filter == PhaseFilter::kZeroOnly && sample.phase != Phase::kZero) ||
                        (filter == PhaseFilter::kDataOnly && sample.phase != Phase::kData);
     return other ? LineStatus::kOtherPhase : LineStatus::kSample;
@@ -449,6 +458,13 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
     }
   }
   return LineStatus::kSample;
+}
+
+}  // namespace
+
+LineStatus parse_run_line(std::string_view line, const RunColumns& columns, PhaseFilter filter,
+                          RunSample& sample, std::string& rule, std::string& message) {
+  return parse_line<false>(line, columns, filter, sample, rule, message);
 }
 
 RunFileReader::RunFileReader(const std::filesystem::path& path, std::string display_name,
@@ -565,7 +581,8 @@ RunFileReader::Status RunFileReader::next(RunSample& sample, Diagnostic& diagnos
       }
       return cut_line(line, sample, diagnostic);
     }
-    const LineStatus st = parse_run_line(line, columns_, filter, sample, rule_, message_);
+    // read_line() leaves the line end after the line: the sentinel of the fast scanner.
+    const LineStatus st = parse_line<true>(line, columns_, filter, sample, rule_, message_);
     if (st == LineStatus::kSkipped) {
       continue;
     }

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <utility>
@@ -166,6 +167,7 @@ TEST(ParseRunLine, OnePassParserAgreesWithTheGeneralPath) {
   general.channel[5] = fast.channel[5];  // back to RM, still without roles
   general.channel_name[5] = "RM";
   int both_read = 0;
+  std::vector<std::string> lines;
   for (int i = 0; i < 20000; ++i) {
     std::string line = number() + "," +
                        (rng() % 20 == 0 ? std::string("1.5") : std::to_string(rng() % 50)) + "," +
@@ -174,6 +176,7 @@ TEST(ParseRunLine, OnePassParserAgreesWithTheGeneralPath) {
     for (int k = 0; k < fields; ++k) {
       line += "," + number();
     }
+    lines.push_back(line);
     for (const PhaseFilter filter :
          {PhaseFilter::kAll, PhaseFilter::kDataOnly, PhaseFilter::kZeroOnly}) {
       RunSample a;
@@ -205,6 +208,38 @@ TEST(ParseRunLine, OnePassParserAgreesWithTheGeneralPath) {
     }
   }
   EXPECT_GT(both_read, 5000);  // the comparison is not vacuous
+
+  // The reader parses lines in its buffer, with the line end as a sentinel: the same again.
+  const auto path = std::filesystem::temp_directory_path() /
+                    fmt::format("sitfly-run-reader-{}-agree.csv", static_cast<long>(::getpid()));
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << kHeader << "\n";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      out << lines[i] << (i % 2 == 0 ? "\n" : "\r\n");
+    }
+  }
+  RunFileReader reader(path, "runs/agree.csv", kChannels);
+  for (const std::string& line : lines) {
+    RunSample a;
+    RunSample b;
+    Diagnostic d;
+    std::string rule, message;
+    const LineStatus expected = parse_run_line(line, fast, PhaseFilter::kAll, b, rule, message);
+    const auto st = reader.next(a, d);
+    ASSERT_EQ(st == RunFileReader::kSample, expected == LineStatus::kSample) << line;
+    if (st == RunFileReader::kSample) {
+      ASSERT_EQ(a.point, b.point) << line;
+      ASSERT_EQ(a.time_s, b.time_s) << line;
+      ASSERT_EQ(a.q_Pa, b.q_Pa) << line;
+      ASSERT_EQ(a.T_K, b.T_K) << line;
+      ASSERT_EQ(a.raw, b.raw) << line;
+    } else {
+      ASSERT_EQ(d.rule, rule) << line;
+      ASSERT_EQ(d.message, message) << line;
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(ParseRunLine, PhaseFilters) {
