@@ -263,6 +263,19 @@ TEST_F(ValidateCli, BadSettingsAreFatalAndWriteNothing) {
   }
 }
 
+TEST_F(ValidateCli, TableThatIsNotNumericIsFatal) {
+  TempDir dir("validate-table");
+  std::string table = read_all(cli_test::source_dir() / "identification" / "sitfly-2010" / "A.csv");
+  const auto second = table.find('\n') + 1;
+  table.replace(second, table.find(',', second) - second, "abc");  // alpha_deg of line 2
+  write_all(dir / "A.csv", table);
+  const fs::path out = dir / "out";
+  SITFLY_EXPECT_FATAL(run_sitfly({"validate", "--model", kModel, "--table",
+                                  (dir / "A.csv").string(), "-o", out.string()}),
+                      "validate", (dir / "A.csv").string() + ":2: alpha_deg or Cx is not a number");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(ValidateCli, FailedCheckExits4AndWritesTheVerdict) {
   TempDir dir("validate-fail");
   const fs::path out = dir / "out";
