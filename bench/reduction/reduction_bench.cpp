@@ -4,8 +4,11 @@
 // not grow with the number of runs (run files are streamed).
 //
 // The campaign is written by a small generator of its own in the setup (not by the synth
-// stage): one tare run and N wind runs of 1,000,000 samples each (1000 points of 1000
-// samples, AR(1) noise on every channel), a direct calibration with quadratic terms.
+// stage): one tare run and N wind runs of P points of 1000 samples each (AR(1) noise on
+// every channel), a direct calibration with quadratic terms. BM_ReduceCampaign/N/P:
+// 1 x 1000 points (1 M samples), 10 x 1000 (10 M) and 200 x 50 (10 M in 200 runs): if
+// samples/s stays the same from 1 to 200 runs, nothing in the reduction grows with the
+// number of runs or of samples (nothing is quadratic).
 // Run: build-*/bench/reduction/bench_reduction   (SITFLY_BENCH_DIR overrides /tmp)
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -26,7 +29,6 @@
 
 namespace {
 
-constexpr int kPointsPerRun = 1000;
 constexpr int kSamplesPerPoint = 1000;
 
 double peak_rss_MiB() {
@@ -40,7 +42,8 @@ double uniform(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-52 - 1.0;
 }
 
-void write_run(const std::filesystem::path& path, bool wind, std::uint64_t seed) {
+void write_run(const std::filesystem::path& path, bool wind, int points_per_run,
+               std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::FILE* f = std::fopen(path.c_str(), "wb");
   fmt::memory_buffer buf;
@@ -50,7 +53,7 @@ void write_run(const std::filesystem::path& path, bool wind, std::uint64_t seed)
                  "N1,N2,AF,S1,S2,RM\n");
   double t = 0.0;
   double noise[6] = {};
-  const int points = wind ? kPointsPerRun : 41;
+  const int points = wind ? points_per_run : 41;
   for (int p = -1; p <= points; ++p) {
     const bool zero = p < 0 || p == points;
     const int n = zero ? 200 : (wind ? kSamplesPerPoint : 200);
@@ -81,7 +84,7 @@ void write_run(const std::filesystem::path& path, bool wind, std::uint64_t seed)
   std::fclose(f);
 }
 
-std::filesystem::path make_campaign(int wind_runs) {
+std::filesystem::path make_campaign(int wind_runs, int points_per_run) {
   const char* root = std::getenv("SITFLY_BENCH_DIR");
   const auto dir =
       std::filesystem::path(root != nullptr ? root : "/tmp") /
@@ -140,9 +143,9 @@ kind = "tare"
                  .c_str(),
              f);
   std::fclose(f);
-  write_run(dir / "runs/tare.csv", false, 1);
+  write_run(dir / "runs/tare.csv", false, 0, 1);
   for (int r = 0; r < wind_runs; ++r) {
-    write_run(dir / fmt::format("runs/wind_{}.csv", r + 1), true,
+    write_run(dir / fmt::format("runs/wind_{}.csv", r + 1), true, points_per_run,
               100 + static_cast<std::uint64_t>(r));
   }
   return dir;
@@ -150,7 +153,7 @@ kind = "tare"
 
 void BM_ReduceCampaign(benchmark::State& state) {
   const int runs = static_cast<int>(state.range(0));
-  const auto dir = make_campaign(runs);
+  const auto dir = make_campaign(runs, static_cast<int>(state.range(1)));
   std::size_t samples = 0;
   std::size_t points = 0;
   for (auto _ : state) {
@@ -175,7 +178,7 @@ void BM_ReduceCampaign(benchmark::State& state) {
 // The streaming reader alone (one data pass over one 1M-sample run file): the parsing
 // share of the end-to-end figure.
 void BM_ReadRunFile(benchmark::State& state) {
-  const auto dir = make_campaign(1);
+  const auto dir = make_campaign(1, 1000);
   std::size_t samples = 0;
   const std::array<std::string, 6> channels = {"N1", "N2", "AF", "S1", "S2", "RM"};
   for (auto _ : state) {
@@ -206,6 +209,11 @@ BENCHMARK(BM_ReadRunFile)
 
 // Smaller first: ru_maxrss is the process's peak so far, so if the 10-run campaign does not
 // raise it, memory does not grow with the number of runs.
-BENCHMARK(BM_ReduceCampaign)->Arg(1)->Arg(3)->Arg(10)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_ReduceCampaign)
+    ->Args({1, 1000})
+    ->Args({10, 1000})
+    ->Args({200, 50})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();
