@@ -1,5 +1,7 @@
 // Identification of a campaign like the bundled one: 3 configurations x 6 coefficients x
 // all candidate structures (with cross-validation refits), 15-60 points each.
+// Since session 2 each configuration also fits the joint Cx+Cz cross-flow candidate (with
+// its CV refits), offers the zero structure and builds the model averages.
 // Target: under 0.5 s per campaign on the project machine.
 #include <benchmark/benchmark.h>
 

@@ -48,10 +48,10 @@ std::vector<double> criterion_weights(const std::vector<double>& scores) {
   return w;
 }
 
-std::vector<WeightedFit> prune(std::vector<WeightedFit> members, double min_weight) {
+std::vector<WeightedFit> prune(const std::vector<WeightedFit>& members, double min_weight) {
   std::vector<WeightedFit> kept;
   double total = 0.0;
-  for (auto& m : members) {
+  for (const auto& m : members) {
     if (m.selected || m.weight >= min_weight) {
       total += m.weight;
       kept.push_back(m);
@@ -96,7 +96,10 @@ aero::CoefficientModel combine(aero::Coefficient c, const std::vector<WeightedFi
     }
     const std::string label = m.structure.label();
     for (const auto& nm : aero::structure_parameter_names(m.structure, c)) {
-      cm.parameter_names.push_back(label + ":" + nm);
+      std::string full = label;
+      full += ":";
+      full += nm;
+      cm.parameter_names.push_back(std::move(full));
     }
     cm.members.push_back({m.structure, m.weight, offset, k});
     offset += k;

@@ -46,7 +46,7 @@ double log_sum_exp(const std::vector<double>& x);
 std::vector<double> criterion_weights(const std::vector<double>& scores);
 
 /// Drop members below min_weight (never the selected one) and renormalise to sum 1.
-std::vector<WeightedFit> prune(std::vector<WeightedFit> members, double min_weight);
+std::vector<WeightedFit> prune(const std::vector<WeightedFit>& members, double min_weight);
 
 /// The coefficient model of the members (weights summing to 1): the selected structure
 /// alone when it is the only member, else the averaged form with concatenated
