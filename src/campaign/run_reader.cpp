@@ -176,6 +176,9 @@ inline unsigned digit(char c) {
 
 // Trailing blanks of a field, then the field must end (',' or the end of the line).
 inline const char* end_of_field(const char* p, const char* end) {
+  if (p != end && *p == ',') {  // the common case first
+    return p;
+  }
   while (p != end && is_trailing_blank(*p)) {
     ++p;
   }
@@ -213,7 +216,8 @@ inline const char* scan_simple_number(const char* p, const char* end, double& va
     fraction = p - point;
     digits += fraction;
   }
-  if (digits == 0 || digits > 19 || fraction > 22 || mantissa > (std::uint64_t{1} << 53)) {
+  // 1..19 digits (so at most 19 < 22 after the point); below 16 digits m < 10^15 < 2^53.
+  if (digits == 0 || (digits > 15 && (digits > 19 || mantissa > (std::uint64_t{1} << 53)))) {
     return nullptr;
   }
   p = end_of_field(p, end);
