@@ -286,7 +286,7 @@ class Reducer {
     }
     finish();
     if (!any_data) {
-      reject_run(run, rep, rep.zeros.empty() ? "empty_run" : "empty_run",
+      reject_run(run, rep, "empty_run",
                  rep.zeros.empty() ? "the run file has no samples"
                                    : "the run has zero points but no data samples");
       return false;

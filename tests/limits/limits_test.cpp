@@ -116,10 +116,10 @@ std::uintmax_t write_run(const fs::path& path, const RunShape& shape, std::uint6
       const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
       append_fixed(buf, wind ? 97000 + static_cast<long long>(400 * u) : 0, 2);
       buf += ",101325,288.15";
-      for (int c = 0; c < 6; ++c) {
+      for (const double b : base) {
         const double noise = 0.01 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5);
         buf += ',';
-        append_fixed(buf, std::llround((base[c] + noise) * 1e5), 5);
+        append_fixed(buf, std::llround((b + noise) * 1e5), 5);
       }
       buf += note;
       buf += '\n';
