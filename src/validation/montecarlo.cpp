@@ -8,7 +8,6 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <Eigen/Eigenvalues>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -78,23 +77,11 @@ double GaussianSource::next() {
 }
 
 aero::Model perturbed_model(const aero::Model& model, std::uint64_t seed) {
-  aero::Model out = model;
+  // One draw from the identification uncertainty: structure member and parameters
+  // (aero::draw_parameters, model.hpp), so averaged and joint Cx+Cz models spread as
+  // their unconditional bands.
   GaussianSource gauss(seed);
-  for (auto& [c, cm] : out.coefficients) {
-    const Eigen::Index n = cm.parameters.size();
-    if (n == 0 || cm.covariance.rows() != n || cm.covariance.cols() != n) {
-      continue;
-    }
-    const Eigen::MatrixXd cov = 0.5 * (cm.covariance + cm.covariance.transpose());
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
-    const Eigen::VectorXd sd = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-    Eigen::VectorXd z(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      z(i) = gauss.next();
-    }
-    cm.parameters += eig.eigenvectors() * sd.cwiseProduct(z);
-  }
-  return out;
+  return aero::draw_parameters(model, [&gauss] { return gauss.next(); });
 }
 
 std::pair<long, long> shard_range(const MonteCarloOptions& o) {

@@ -1,13 +1,15 @@
 // Monte Carlo over the identification uncertainty: N parameter sets drawn from the
 // identified covariance, each flown, summarised as mean and 2.5-97.5 % range.
 //
-// Draws. For each coefficient c of the model (in the model's order Cx, Cy, ... Cn) the
-// parameters are drawn as p = p_hat + L z, with L L^T = Cov(p_hat) (L = V sqrt(D) from
-// the symmetric eigen-decomposition, so a semi-definite covariance is fine; negative
-// round-off eigenvalues are clipped to 0) and z standard normal by the Box-Muller
-// transform (Box & Muller, Ann. Math. Stat. 29 (1958) 610) of uniforms taken from
-// std::mt19937_64's 53 high bits. Coefficients are drawn independently (the model file
-// holds no cross-coefficient covariance). Draw k uses its own generator seeded with
+// Draws. Each draw is aero::draw_parameters (aero/model.hpp): for each coefficient (in
+// the model's order Cx, Cy, ... Cn) a structure member is picked with its averaging
+// weight (a joint Cx+Cz cross-flow member for both at once), and its parameters are
+// drawn as p = p_hat + L z, with L L^T = Cov(p_hat) (L = V sqrt(D) from the symmetric
+// eigen-decomposition, so a semi-definite covariance is fine), z standard normal by the
+// Box-Muller transform (Box & Muller, Ann. Math. Stat. 29 (1958) 610) of uniforms taken
+// from std::mt19937_64's 53 high bits. Coefficients other than a joint Cx+Cz block are
+// drawn independently (the model file holds no other cross-coefficient covariance).
+// Draw k uses its own generator seeded with
 // draw_seed(seed, k) (SplitMix64 of seed and k; Steele, Lea & Flood, OOPSLA 2014), so a
 // draw's parameters do not depend on the thread that flies it, on the thread count, or
 // on how the run is split into shards.
