@@ -125,6 +125,17 @@ TEST_F(CliOptions, OptionValueOfTheWrongType) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(CliOptions, NegativeValueOfAnUnsignedOptionIsRefused) {
+  // Boost's lexical_cast would wrap "-1" to 2^64 - 1 and the command would run.
+  TempDir dir("opt-negative");
+  const std::string out = (dir / "out").string();
+  SITFLY_EXPECT_FATAL(run_sitfly({"synth", "spec.toml", "--seed", "-1", "-o", out}), "synth",
+                      "--seed: '-1' is not a non-negative integer");
+  SITFLY_EXPECT_FATAL(run_sitfly({"validate", "--model", kModel, "--seed=-7", "-o", out}),
+                      "validate", "--seed: '-7' is not a non-negative integer");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // ---- body ----------------------------------------------------------------------------
 
 TEST_F(BodyCli, BadTablePoseOrJumperIsFatal) {
@@ -249,7 +260,7 @@ TEST_F(ValidateCli, BadSettingsAreFatalAndWriteNothing) {
        "--shard '3/2': expected i/n with 1 <= i <= n"},
       {{"--model", kModel, "--shard", "1/2"}, "--shard needs --montecarlo N > 0"},
       {{"--model", (dir / "nope.json").string()}, (dir / "nope.json").string() + ": cannot open"},
-      {{"--model", kModel, "--table", (dir / "t.csv").string()},
+      {{"--model", kModel, "--check-table", (dir / "t.csv").string()},
        (dir / "t.csv").string() + ": cannot open file"},
       {{"--model", kModel, "--pose", "handstand"}, ": no pose 'handstand' (available: "},
       {{"--merge", (dir / "shard.json").string()}, (dir / "shard.json").string() + ": "},
@@ -270,7 +281,7 @@ TEST_F(ValidateCli, TableThatIsNotNumericIsFatal) {
   table.replace(second, table.find(',', second) - second, "abc");  // alpha_deg of line 2
   write_all(dir / "A.csv", table);
   const fs::path out = dir / "out";
-  SITFLY_EXPECT_FATAL(run_sitfly({"validate", "--model", kModel, "--table",
+  SITFLY_EXPECT_FATAL(run_sitfly({"validate", "--model", kModel, "--check-table",
                                   (dir / "A.csv").string(), "-o", out.string()}),
                       "validate", (dir / "A.csv").string() + ":2: alpha_deg or Cx is not a number");
   EXPECT_FALSE(fs::exists(out));
