@@ -26,7 +26,7 @@ int run_pipeline(const Args& args) {
       ("seed", po::value(&seed)->default_value(seed), "Monte Carlo master seed")  //
       ("threads", po::value(&o.threads)->default_value(o.threads), "Monte Carlo threads")(
           "mass", po::value(&o.flight.mass_kg)->default_value(o.flight.mass_kg), "exit mass, kg")(
-          "stature", po::value(&o.flight.stature_m)->default_value(o.flight.stature_m),
+          "height", po::value(&o.flight.stature_m)->default_value(o.flight.stature_m),
           "stature, m")  //
       ("altitude", po::value(&o.flight.drop_altitude_m)->default_value(o.flight.drop_altitude_m),
        "drop altitude, m");

@@ -81,16 +81,17 @@ int run_validate(const Args& args) {
   od.add_options()                                                                //
       ("model", po::value(&model_path), "identified model <configuration>.json")  //
       ("out,o", po::value(&out_dir)->required(), "output directory")              //
-      ("table", po::value<std::string>(),
+      ("check-table", po::value<std::string>(),
        "tabulated model to check (default: <configuration>.csv beside the model)")(
-          "no-table", po::bool_switch(&no_table), "do not check a tabulated model")  //
+          "no-check-table", po::bool_switch(&no_table), "do not check a tabulated model")  //
       ("mass", po::value(&flight.mass_kg)->default_value(flight.mass_kg), "exit mass, kg")(
-          "stature", po::value(&flight.stature_m)->default_value(flight.stature_m), "stature, m")(
+          "height", po::value(&flight.stature_m)->default_value(flight.stature_m), "stature, m")(
           "pose", po::value(&flight.pose), "body pose (default: the model's)")  //
       ("pose-dir", po::value<std::string>(), "pose directory")                  //
       ("altitude", po::value(&flight.drop_altitude_m)->default_value(flight.drop_altitude_m),
        "drop altitude, m")  //
-      ("ground", po::value(&flight.ground_altitude_m)->default_value(flight.ground_altitude_m),
+      ("ground-altitude",
+       po::value(&flight.ground_altitude_m)->default_value(flight.ground_altitude_m),
        "ground altitude, m")  //
       ("integrator", po::value(&integrator)->default_value(integrator), "rk4 | dormand-prince")(
           "step", po::value(&flight.step_s)->default_value(flight.step_s), "RK4 step, s")  //
@@ -149,8 +150,8 @@ int run_validate(const Args& args) {
   vo.flight = flight;
   const fs::path model_file(model_path);
   const aero::Model model = aero::read_model_json(model_file);
-  if (vm.count("table") != 0U) {
-    vo.table_csv = vm["table"].as<std::string>();
+  if (vm.count("check-table") != 0U) {
+    vo.table_csv = vm["check-table"].as<std::string>();
   } else if (!no_table) {
     const fs::path beside = model_file.parent_path() / (model.configuration + ".csv");
     if (fs::exists(beside)) {
