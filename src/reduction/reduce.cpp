@@ -499,6 +499,7 @@ class Reducer {
         p.C[k] = st.mean;
         p.uA[k] = st.standard_uncertainty;
         p.tau[k] = st.autocorrelation_time;
+        p.nu_A[k] = st.degrees_of_freedom;
       }
       // Type B: first-order propagation with central differences (GUM 5.1.3), one
       // standard uncertainty per input: six loads, q, alpha and beta.

@@ -42,20 +42,6 @@ Json channels_object(const campaign::Campaign& c, const Vector6d& v) {
   return o;
 }
 
-/// nu_A of coefficient k (statistics.hpp). ReducedPoint does not carry nu_A yet (it is
-/// in reduction/reduce.hpp, another engineer's file): until it does, nu_A is taken as
-/// n_eff - 1 = n / tau - 1 from the stored tau (Bayley & Hammersley's effective number
-/// of independent observations), which is n - 1 when tau = 1. Once a `nu_A` member
-/// exists, it is used.
-template <typename Point>
-double type_a_degrees_of_freedom(const Point& p, int k) {
-  if constexpr (requires { p.nu_A[k]; }) {
-    return p.nu_A[k];
-  } else {
-    return std::max(1.0, static_cast<double>(p.n) / p.tau[k] - 1.0);
-  }
-}
-
 /// Welch-Satterthwaite nu_eff of u (GUM G.4.1) and U95 = t_0.975(nu_eff) u (GUM G.4.1).
 struct Expanded {
   double nu_eff = kInfiniteDegreesOfFreedom;
@@ -65,7 +51,7 @@ struct Expanded {
 Expanded expanded_uncertainty(const ReducedPoint& p, int k) {
   Expanded e;
   if (p.has_type_a) {
-    e.nu_eff = welch_satterthwaite(p.u[k], p.uA[k], type_a_degrees_of_freedom(p, k));
+    e.nu_eff = welch_satterthwaite(p.u[k], p.uA[k], p.nu_A[k]);
   }
   e.U95 = student_t_coverage_factor(e.nu_eff) * p.u[k];
   return e;

@@ -186,29 +186,13 @@ TEST(RoundTrip, TunnelBalanceIterativeCalibration) {
   round_trip(BalanceAxes::kTunnel, CalibrationForm::kIterative, "tunnel-iterative");
 }
 
-// The U95 columns use nu_A = n / (2K + 1) (reduction/statistics.hpp) only once
-// reduction::ReducedPoint carries it (member nu_A, set in reduce.cpp from
-// SeriesStatistics::degrees_of_freedom); until then the writer falls back to
-// nu_A = n_eff - 1, which over-states nu at ~6 effective samples (U95 covers 89-94 %).
-template <typename Point>
-constexpr bool kHasNuA = requires(Point p) {
-  p.nu_A[0];
-};
-constexpr bool kReduceStoresNuA = kHasNuA<reduction::ReducedPoint>;
-
 // ~6 effective samples per point (48 samples, tau = 8 samples): the U95 rule, on 281
 // points so that the binomial scatter of the coverage (sd 1.5 % at 93 %) is small.
 TEST(StrongCorrelation, BodyBalanceDirectCalibration) {
-  if (!kReduceStoresNuA) {
-    GTEST_SKIP() << "needs reduction::ReducedPoint::nu_A (see the comment above)";
-  }
   round_trip(BalanceAxes::kBody, CalibrationForm::kDirect, "strong-body-direct",
              {.rule = Rule::kExpanded95, .samples_per_point = 48, .points = 281});
 }
 TEST(StrongCorrelation, TunnelBalanceIterativeCalibration) {
-  if (!kReduceStoresNuA) {
-    GTEST_SKIP() << "needs reduction::ReducedPoint::nu_A (see the comment above)";
-  }
   round_trip(BalanceAxes::kTunnel, CalibrationForm::kIterative, "strong-tunnel-iterative",
              {.rule = Rule::kExpanded95, .samples_per_point = 48, .points = 281});
 }
