@@ -1,6 +1,7 @@
-// Bisection for a sign change: the one root finder of the validation stage (the trim
-// search about the CoM in quasi_steady.cpp and the check of the recorded trim in
-// validate.cpp both use it).
+// Bisection for a sign change: the one root finder of sitfly's trim searches (the
+// identified trim in identification/trim.cpp, the simulator's initial attitude in
+// simulation/simulate.cpp, the trim about the CoM in validation/quasi_steady.cpp and the
+// check of the recorded trim in validation/validate.cpp).
 //
 // Given a continuous f on [lo, hi] whose values at the ends lie on opposite sides of 0
 // (one end > 0, the other <= 0), the interval is halved keeping the end whose sign test
@@ -10,7 +11,7 @@
 // sec. 9.1): from a 0.25 deg bracket, 1e-13 rad is reached in ~36 halvings.
 #pragma once
 
-namespace sitfly::validation {
+namespace sitfly {
 
 template <typename F>
 double bisect_sign_change(const F& f, double lo, double hi, double tolerance = 1e-13,
@@ -23,4 +24,4 @@ double bisect_sign_change(const F& f, double lo, double hi, double tolerance = 1
   return 0.5 * (lo + hi);
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "common/bisection.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::identification {
@@ -37,18 +38,7 @@ aero::Trim find_trim(const aero::Model& model, double scan_step_deg) {
     const double fa = f(a);
     if ((f_prev > 0.0 && fa <= 0.0) || (f_prev < 0.0 && fa >= 0.0)) {
       const bool down = f_prev > 0.0;
-      double x0 = a_prev;
-      double x1 = a;
-      for (int it = 0; it < 80 && x1 - x0 > 1e-13; ++it) {
-        const double xm = 0.5 * (x0 + x1);
-        const double fm = f(xm);
-        if ((fm > 0.0) == down) {
-          x0 = xm;
-        } else {
-          x1 = xm;
-        }
-      }
-      (down ? stable : unstable).push_back(0.5 * (x0 + x1));
+      (down ? stable : unstable).push_back(bisect_sign_change(f, a_prev, a, 1e-13, 80));
     }
     a_prev = a;
     f_prev = fa;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "common/bisection.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 
@@ -185,13 +186,8 @@ double static_trim_alpha_rad(const AeroModel& aero, const body::MassState& mass)
     for (int i = 1; i <= n; ++i) {
       const double b = lo + (hi - lo) * i / n;
       const double fb = moment(b);
-      if (fa > 0.0 && fb <= 0.0) {  // restoring: dM/dalpha < 0
-        double l = a, r = b;
-        for (int k = 0; k < 80; ++k) {
-          const double m = 0.5 * (l + r);
-          (moment(m) > 0.0 ? l : r) = m;
-        }
-        const double root = 0.5 * (l + r);
+      if (fa > 0.0 && fb <= 0.0) {                                      // restoring: dM/dalpha < 0
+        const double root = bisect_sign_change(moment, a, b, 0.0, 80);  // 80 halvings
         if (std::isnan(best) || std::abs(root - mid) < std::abs(best - mid)) {
           best = root;
         }

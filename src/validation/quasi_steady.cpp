@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "common/bisection.hpp"
 #include "common/units.hpp"
-#include "validation/bisection.hpp"
 
 namespace sitfly::validation {
 namespace {

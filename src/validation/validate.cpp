@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "common/bisection.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "simulation/identified_aero.hpp"
-#include "validation/bisection.hpp"
 
 namespace sitfly::validation {
 namespace {

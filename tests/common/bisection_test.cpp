@@ -1,12 +1,12 @@
-// The one bisection of the validation stage (src/validation/bisection.hpp).
+// The one bisection for a sign change (src/common/bisection.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "validation/bisection.hpp"
+#include "common/bisection.hpp"
 
-namespace sitfly::validation {
+namespace sitfly {
 namespace {
 
 TEST(Bisection, FindsTheRootFromEitherSign) {
@@ -36,4 +36,4 @@ TEST(Bisection, ZeroAtTheUpperEndIsTheNonPositiveSide) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly
