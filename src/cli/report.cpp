@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "common/error.hpp"
 #include "report/report.hpp"
 
 namespace sitfly::cli {
@@ -27,6 +28,14 @@ int run_report(const Args& args) {
     return 0;
   }
   const std::filesystem::path dir(identification);
+  // A mistyped directory would otherwise give an empty page and exit 0; an existing but
+  // empty directory still gives the empty page (docs/report.md).
+  for (const auto& [given, what] :
+       {std::pair{identification, "identification"}, std::pair{validation, "validation"}}) {
+    if (!given.empty() && !std::filesystem::is_directory(given)) {
+      throw Error(given + ": no such " + what + " directory");
+    }
+  }
   if (std::filesystem::exists(dir / "coefficients.csv")) {
     in.coefficients_csv = dir / "coefficients.csv";
   }

@@ -354,8 +354,21 @@ TEST_F(ReportCli, NonNumericTrajectoryFieldIsFatal) {
   EXPECT_FALSE(fs::exists(out / "report.html"));
 }
 
-TEST_F(ReportCli, MissingInputsGiveAnEmptyButValidPage) {
+TEST_F(ReportCli, MissingDirectoryIsFatal) {
+  TempDir dir("report-missing");
+  const fs::path out = dir / "out";
+  SITFLY_EXPECT_FATAL(run_sitfly({"report", (dir / "nothing").string(), "-o", out.string()}),
+                      "report", (dir / "nothing").string() + ": no such identification directory");
+  fs::create_directories(dir / "id");
+  SITFLY_EXPECT_FATAL(run_sitfly({"report", (dir / "id").string(), "--validation",
+                                  (dir / "nope").string(), "-o", out.string()}),
+                      "report", (dir / "nope").string() + ": no such validation directory");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ReportCli, EmptyInputsGiveAnEmptyButValidPage) {
   TempDir dir("report-empty");
+  fs::create_directories(dir / "nothing");
   const fs::path out = dir / "out";
   const auto r = run_sitfly({"report", (dir / "nothing").string(), "-o", out.string()});
   EXPECT_EQ(r.status, 0) << r.err;
