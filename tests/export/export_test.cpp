@@ -13,6 +13,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "export/export.hpp"
+#include "test_models.hpp"
 #include "xml_reader.hpp"
 
 namespace sitfly::exporting {
@@ -32,28 +33,7 @@ TEST(XmlReader, RejectsMalformed) {
 }
 
 aero::Model model() {
-  aero::Model m;
-  m.campaign = "synthetic";
-  m.configuration = "A";
-  m.pose = "sitfly-a";
-  m.reference.area_m2 = 0.25;
-  m.reference.length_m = 0.5;
-  m.reference.mrc_in_body_m = Eigen::Vector3d(0.01, 0.0, -0.02);
-  const auto add = [&](Coefficient c, aero::Structure s, std::vector<double> p) {
-    aero::CoefficientModel cm;
-    cm.structure = s;
-    cm.parameter_names = aero::structure_parameter_names(s, c);
-    cm.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
-    cm.covariance = Eigen::MatrixXd::Identity(cm.parameters.size(), cm.parameters.size()) * 1e-6;
-    cm.alpha_min_rad = deg_to_rad(-30.5);
-    cm.alpha_max_rad = deg_to_rad(40.0);
-    m.coefficients[c] = cm;
-  };
-  add(Coefficient::Cz, {StructureKind::kCrossFlow, 0}, {0.3, 0.4, 0.0, 1.1});
-  add(Coefficient::Cx, {StructureKind::kPolar, 0}, {0.8, 0.3, 0.1});
-  add(Coefficient::Cm, {StructureKind::kFourier, 2}, {0.02, 0.01, -0.1, 0.003, 0.002});
-  add(Coefficient::Cn, {StructureKind::kPolynomial, 1}, {0.001, 0.004});
-  return m;
+  return test_models::mixed_model();
 }
 
 TEST(Jsbsim, ParsesAndTablesEqualTheModel) {

@@ -18,6 +18,7 @@
 #include "export/export.hpp"
 #include "simulation/aero_loads.hpp"
 #include "simulation/identified_aero.hpp"
+#include "test_models.hpp"
 #include "xml_reader.hpp"
 
 namespace sitfly::exporting {
@@ -29,28 +30,16 @@ using test_support::Node;
 using test_support::XmlReader;
 
 aero::Model full_model() {
-  aero::Model m;
-  m.campaign = "synthetic";
-  m.configuration = "A";
-  m.reference.area_m2 = 0.25;
-  m.reference.length_m = 0.5;
-  m.reference.mrc_in_body_m = Eigen::Vector3d(0.01, 0.0, -0.02);
-  const auto add = [&](Coefficient c, aero::Structure s, std::vector<double> p) {
-    aero::CoefficientModel cm;
-    cm.structure = s;
-    cm.parameter_names = aero::structure_parameter_names(s, c);
-    cm.parameters = Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
-    cm.covariance = Eigen::MatrixXd::Identity(cm.parameters.size(), cm.parameters.size()) * 1e-6;
-    cm.alpha_min_rad = deg_to_rad(-30.0);
-    cm.alpha_max_rad = deg_to_rad(40.0);
-    m.coefficients[c] = cm;
-  };
-  add(Coefficient::Cx, {StructureKind::kPolynomial, 2}, {0.8, 0.05, 0.3});
-  add(Coefficient::Cy, {StructureKind::kPolynomial, 1}, {0.01, -0.02});
-  add(Coefficient::Cz, {StructureKind::kPolynomial, 1}, {0.05, 0.6});
-  add(Coefficient::Cl, {StructureKind::kPolynomial, 1}, {0.003, 0.001});
-  add(Coefficient::Cm, {StructureKind::kPolynomial, 1}, {0.02, -0.12});
-  add(Coefficient::Cn, {StructureKind::kPolynomial, 1}, {-0.004, 0.002});
+  aero::Model m = test_models::empty_model();
+  test_models::add(m, Coefficient::Cx, {StructureKind::kPolynomial, 2}, {0.8, 0.05, 0.3}, -30.0,
+                   40.0);
+  test_models::add(m, Coefficient::Cy, {StructureKind::kPolynomial, 1}, {0.01, -0.02}, -30.0, 40.0);
+  test_models::add(m, Coefficient::Cz, {StructureKind::kPolynomial, 1}, {0.05, 0.6}, -30.0, 40.0);
+  test_models::add(m, Coefficient::Cl, {StructureKind::kPolynomial, 1}, {0.003, 0.001}, -30.0,
+                   40.0);
+  test_models::add(m, Coefficient::Cm, {StructureKind::kPolynomial, 1}, {0.02, -0.12}, -30.0, 40.0);
+  test_models::add(m, Coefficient::Cn, {StructureKind::kPolynomial, 1}, {-0.004, 0.002}, -30.0,
+                   40.0);
   return m;
 }
 
