@@ -12,6 +12,7 @@
 
 #include "body/body.hpp"
 #include "cli/commands.hpp"
+#include "cli/lateral_option.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -114,17 +115,7 @@ int run_export(const Args& args) {
   // What the simulator would fly: derivatives, lateral decisions, the initial trim pitch.
   simulation::IdentifiedAero::Options aopt;
   aopt.stature_m = height_m;
-  using Lateral = simulation::IdentifiedAero::Options::LateralAtZeroBeta;
-  if (lateral_arg == "auto") {
-    aopt.lateral_at_zero_beta = Lateral::kAuto;
-  } else if (lateral_arg == "identified") {
-    aopt.lateral_at_zero_beta = Lateral::kIdentified;
-  } else if (lateral_arg == "zero") {
-    aopt.lateral_at_zero_beta = Lateral::kZero;
-  } else {
-    throw Error(
-        fmt::format("--lateral-zero-beta: '{}' is not auto, identified or zero", lateral_arg));
-  }
+  aopt.lateral_at_zero_beta = parse_lateral_at_zero_beta(lateral_arg);
   const simulation::IdentifiedAero flown(model, aopt);
   const simulation::Derivatives& d = flown.derivatives();
   ac.aero.derivatives = {d.Cy_beta, d.Cl_beta, d.Cn_beta, d.Clp, d.Clr, d.Cmq, d.Cnp, d.Cnr};

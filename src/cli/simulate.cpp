@@ -14,6 +14,7 @@
 #include "atmosphere/wind.hpp"
 #include "body/body.hpp"
 #include "cli/commands.hpp"
+#include "cli/lateral_option.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -159,17 +160,7 @@ int run_simulate(const Args& args) {
     throw Error(fmt::format("--gravity: '{}' is not inverse-square or constant", gravity_arg));
   }
 
-  using Lateral = simulation::IdentifiedAero::Options::LateralAtZeroBeta;
-  if (lateral_arg == "auto") {
-    aero_opt.lateral_at_zero_beta = Lateral::kAuto;
-  } else if (lateral_arg == "identified") {
-    aero_opt.lateral_at_zero_beta = Lateral::kIdentified;
-  } else if (lateral_arg == "zero") {
-    aero_opt.lateral_at_zero_beta = Lateral::kZero;
-  } else {
-    throw Error(
-        fmt::format("--lateral-zero-beta: '{}' is not auto, identified or zero", lateral_arg));
-  }
+  aero_opt.lateral_at_zero_beta = parse_lateral_at_zero_beta(lateral_arg);
 
   Json inputs = Json::object();
   // Aerodynamics.
