@@ -12,7 +12,7 @@
 
 #include "body/body.hpp"
 #include "cli/commands.hpp"
-#include "cli/lateral_option.hpp"
+#include "cli/flight_options.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -94,14 +94,7 @@ int run_export(const Args& args) {
   if (std::isnan(height_m)) {
     height_m = model.reference.full_scale_length_m;
   }
-  const auto table = body::table_source_from_name(table_name);
-  if (!table) {
-    throw Error(fmt::format("--table: '{}' is not paper or de-leva", table_name));
-  }
-  body::Jumper::Options jopt;
-  jopt.table = *table;
-  jopt.rig_mass_kg = rig_kg;
-  const body::Jumper jumper = body::make_jumper(mass_kg, height_m, jopt);
+  const body::Jumper jumper = make_jumper_from_options(mass_kg, height_m, table_name, rig_kg);
   const std::filesystem::path pose_dir =
       pose_dir_arg.empty() ? body::default_pose_directory() : std::filesystem::path(pose_dir_arg);
   const std::string pose_name = pose_arg.empty() ? model.pose : pose_arg;

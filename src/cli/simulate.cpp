@@ -14,7 +14,7 @@
 #include "atmosphere/wind.hpp"
 #include "body/body.hpp"
 #include "cli/commands.hpp"
-#include "cli/lateral_option.hpp"
+#include "cli/flight_options.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -188,15 +188,8 @@ int run_simulate(const Args& args) {
   }
 
   // Body.
-  const auto table = body::table_source_from_name(table_name);
-  if (!table) {
-    throw Error(fmt::format("--table: '{}' is not paper or de-leva", table_name));
-  }
-  body::Jumper::Options jopt;
-  jopt.table = *table;
-  jopt.rig_mass_kg = rig_kg;
-  const auto jumper =
-      std::make_shared<const body::Jumper>(body::make_jumper(mass_kg, height_m, jopt));
+  const auto jumper = std::make_shared<const body::Jumper>(
+      make_jumper_from_options(mass_kg, height_m, table_name, rig_kg));
   const std::filesystem::path pose_dir =
       pose_dir_arg.empty() ? body::default_pose_directory() : std::filesystem::path(pose_dir_arg);
   Json scenario_json;
