@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace sitfly::reduction {
 namespace {
@@ -81,23 +84,17 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x) {
   for (double& v : d) {
     v -= s.mean;
   }
-  auto gamma = [&](std::size_t k) {
-    const double* a = d.data();
-    const double* b = d.data() + k;
-    const std::size_t m = s.n - k;
-    double acc0 = 0.0;
-    double acc1 = 0.0;
-    std::size_t i = 0;
-    for (; i + 1 < m; i += 2) {
-      acc0 += a[i] * b[i];
-      acc1 += a[i + 1] * b[i + 1];
-    }
-    if (i < m) {
-      acc0 += a[i] * b[i];
-    }
-    return (acc0 + acc1) / n;
+  // gamma(k) and gamma(k + 1): Eigen's vectorised dot products.
+  const Eigen::Map<const Eigen::VectorXd> dv(d.data(), static_cast<Eigen::Index>(s.n));
+  auto gamma_pair = [&](std::size_t k, double& g_k, double& g_k1) {
+    const auto m = static_cast<Eigen::Index>(s.n - k);
+    const auto k0 = static_cast<Eigen::Index>(k);
+    g_k = dv.head(m).dot(dv.segment(k0, m)) / n;
+    g_k1 = m > 1 ? dv.head(m - 1).dot(dv.segment(k0 + 1, m - 1)) / n : 0.0;
   };
-  const double gamma0 = gamma(0);
+  double gamma0 = 0.0;
+  double gamma1 = 0.0;
+  gamma_pair(0, gamma0, gamma1);
   s.standard_deviation = std::sqrt(gamma0 * n / (n - 1.0));
   s.window_lags = 1;
   s.degrees_of_freedom = n - 1.0;
@@ -106,9 +103,15 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x) {
   }
   // Initial monotone sequence: S = 2 sum Gamma_m - gamma_0 estimates n var(mean).
   double total = 0.0;
-  double previous = gamma0 + gamma(1);
+  double previous = gamma0 + gamma1;
   for (std::size_t m = 0; 2 * m + 1 < s.n; ++m) {
-    double pair = m == 0 ? previous : gamma(2 * m) + gamma(2 * m + 1);
+    double pair = previous;
+    if (m > 0) {
+      double g_even = 0.0;
+      double g_odd = 0.0;
+      gamma_pair(2 * m, g_even, g_odd);
+      pair = g_even + g_odd;
+    }
     if (!(pair > 0.0)) {
       break;
     }
@@ -142,31 +145,75 @@ double welch_satterthwaite(double u_combined, double u_type_a, double nu_type_a)
   return nu_type_a * r * r * r * r;
 }
 
-double student_t_coverage_factor(double nu, double p) {
-  // Bisection on the two-sided tail; for nu >= 1e4 (where lgamma's cancellation would
-  // cost digits) the normal quantile z with the Cornish-Fisher expansion in 1/nu
-  // (Abramowitz & Stegun 26.7.5; the next term is below 1e-14 there).
-  const bool asymptotic = nu >= 1e4;
-  const double tail = 1.0 - p;
-  const double dof = asymptotic ? kInfiniteDegreesOfFreedom : nu;
+namespace {
+
+/// Root t > 0 of P(|T_dof| > t) = tail, from the estimate `t0`, by Newton's method
+/// safeguarded with a bracket (Press et al., Numerical Recipes, 3rd ed., 9.4 "rtsafe"):
+/// the slope of the two-sided tail is minus twice the density (A&S 26.7.1). The tail is
+/// convex and decreasing for t > 0, so the iteration converges from any start; from a good
+/// one it takes two or three tail evaluations.
+double two_sided_quantile(double dof, double tail, double t0) {
+  // log of the density's constant factor: normal, or Gamma((nu+1)/2) / (Gamma(nu/2) sqrt(nu pi)).
+  const bool normal = std::isinf(dof);
+  const double log_c =
+      normal ? -0.5 * std::log(2.0 * M_PI)
+             : std::lgamma(0.5 * (dof + 1.0)) - std::lgamma(0.5 * dof) - 0.5 * std::log(dof * M_PI);
+  auto density = [&](double t) {
+    return normal ? std::exp(log_c - 0.5 * t * t)
+                  : std::exp(log_c - 0.5 * (dof + 1.0) * std::log1p(t * t / dof));
+  };
   double lo = 0.0;
-  double hi = 1.0;
-  while (two_sided_tail(dof, hi) > tail && hi < 1e12) {
-    hi *= 2.0;
+  double hi = std::numeric_limits<double>::infinity();
+  double t = t0;
+  for (int i = 0; i < 200; ++i) {
+    const double g = two_sided_tail(dof, t) - tail;  // decreasing in t
+    if (g == 0.0) {
+      break;
+    }
+    (g > 0.0 ? lo : hi) = t;
+    double next = t + g / (2.0 * density(t));  // Newton: t - g / g'
+    if (!(next > lo && next < hi)) {
+      next = std::isinf(hi) ? 2.0 * t : 0.5 * (lo + hi);  // outside the bracket
+    }
+    const bool converged =
+        std::abs(next - t) <= 1e-15 * t || (std::isfinite(hi) && hi - lo <= 1e-15 * hi);
+    t = next;
+    if (converged) {
+      break;
+    }
   }
-  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (two_sided_tail(dof, mid) > tail ? lo : hi) = mid;
-  }
-  const double z = 0.5 * (lo + hi);
-  if (!asymptotic || std::isinf(nu)) {
-    return z;
-  }
+  return t;
+}
+
+/// Cornish-Fisher expansion of the t quantile in 1/nu about the normal quantile z
+/// (Abramowitz & Stegun 26.7.5, terms g1..g4).
+double cornish_fisher_t(double z, double nu) {
   const double z2 = z * z;
   const double g1 = (z2 + 1.0) * z / 4.0;
   const double g2 = ((5.0 * z2 + 16.0) * z2 + 3.0) * z / 96.0;
   const double g3 = (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) * z / 384.0;
-  return z + (g1 + (g2 + g3 / nu) / nu) / nu;
+  const double g4 =
+      ((((79.0 * z2 + 776.0) * z2 + 1482.0) * z2 - 1920.0) * z2 - 945.0) * z / 92160.0;
+  return z + (g1 + (g2 + (g3 + g4 / nu) / nu) / nu) / nu;
+}
+
+}  // namespace
+
+double student_t_coverage_factor(double nu, double p) {
+  // The normal quantile z first, then for nu >= 1e3 the Cornish-Fisher expansion (its
+  // first neglected term, g5 / nu^5, is below 1e-13 there; and lgamma's cancellation
+  // would cost digits in the density for very large nu), else the t quantile by
+  // safeguarded Newton steps from that expansion (a close start for all but tiny nu).
+  const double tail = 1.0 - p;
+  const double z = two_sided_quantile(kInfiniteDegreesOfFreedom, tail, 2.0);
+  if (std::isinf(nu)) {
+    return z;
+  }
+  const double estimate = cornish_fisher_t(z, nu);
+  if (nu >= 1e3) {
+    return estimate;
+  }
+  return two_sided_quantile(nu, tail, estimate > z ? estimate : z);
 }
 
 }  // namespace sitfly::reduction

@@ -79,8 +79,8 @@ double welch_satterthwaite(double u_combined, double u_type_a, double nu_type_a)
 
 /// Two-sided Student-t coverage factor: P(|T_nu| <= k) = p, for nu >= 1 (not
 /// necessarily an integer) or nu = infinity (then the normal quantile, k95 = 1.95996).
-/// Solved to ~1e-13 by bisection on the regularized incomplete beta function,
-/// P(|T| > t) = I_{nu/(nu+t^2)}(nu/2, 1/2) (Abramowitz & Stegun 26.7.1, 26.5.27).
+/// Solved to ~1e-15 by safeguarded Newton steps on the regularized incomplete beta
+/// function, P(|T| > t) = I_{nu/(nu+t^2)}(nu/2, 1/2) (Abramowitz & Stegun 26.7.1, 26.5.27).
 double student_t_coverage_factor(double nu, double p = 0.95);
 
 inline constexpr double kInfiniteDegreesOfFreedom = std::numeric_limits<double>::infinity();

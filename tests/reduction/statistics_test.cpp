@@ -246,5 +246,25 @@ TEST(StudentT, ClosedFormsAndTable) {
   EXPECT_GT(k, student_t_coverage_factor(3.0));
 }
 
+TEST(StudentT, AgreesWithAnIndependentQuantileToTwelveDigits) {
+  // Reference values: boost::math::quantile(complement(students_t_distribution(nu), a))
+  // (Boost 1.74, an independent inverse incomplete beta), for a = 0.025 and 0.005, i.e. the
+  // two-sided 95 % and 99 % coverage factors, at non-integer nu too.
+  struct Case {
+    double nu, k95, k99;
+  };
+  for (const Case& c : {Case{1.0, 12.706204736174705, 63.656741162871583},
+                        Case{1.5, 6.0166631044279315, 17.820310514462808},
+                        Case{3.7, 2.8675207071911903, 4.8692522532278293},
+                        Case{6.5, 2.4020020079102777, 3.5931239959839552},
+                        Case{18.0, 2.1009220402410387, 2.8784404727386081},
+                        Case{99.0, 1.9842169515864174, 2.6264054572808275},
+                        Case{2500.0, 1.9609133447955673, 2.5777973369278238},
+                        Case{9999.0, 1.9602012636213577, 2.5763210958565979}}) {
+    EXPECT_NEAR(student_t_coverage_factor(c.nu, 0.95), c.k95, 1e-12 * c.k95) << c.nu;
+    EXPECT_NEAR(student_t_coverage_factor(c.nu, 0.99), c.k99, 1e-12 * c.k99) << c.nu;
+  }
+}
+
 }  // namespace
 }  // namespace sitfly::reduction
