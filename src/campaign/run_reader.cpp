@@ -472,10 +472,13 @@ LineStatus parse_run_line(std::string_view line, const RunColumns& columns, Phas
 }
 
 RunFileReader::RunFileReader(const std::filesystem::path& path, std::string display_name,
-                             const std::array<std::string, 6>& channels)
+                             const std::array<std::string, 6>& channels, bool hash_content)
     : file_(std::fopen(path.c_str(), "rb")),
       name_(std::move(display_name)),
       buffer_(kInitialBuffer) {
+  if (hash_content) {
+    hash_.emplace();
+  }
   if (!file_) {
     throw Error(fmt::format("{}: cannot open run file ({})", name_, std::strerror(errno)));
   }
@@ -565,6 +568,9 @@ bool RunFileReader::read_line(std::string_view& line) {
       }
       eof_ = true;
     }
+    if (hash_) {
+      hash_->update(buffer_.data() + end_, got);
+    }
     end_ += got;
   }
 }
@@ -602,6 +608,13 @@ RunFileReader::Status RunFileReader::next(RunSample& sample, Diagnostic& diagnos
     return kRejected;
   }
   return kEnd;
+}
+
+const std::optional<std::string>& RunFileReader::content_sha256() {
+  if (hash_ && !digest_ && eof_ && begin_ == end_) {
+    digest_ = hash_->hex_digest();
+  }
+  return digest_;
 }
 
 RunFileReader::Status RunFileReader::cut_line(std::string_view line, RunSample& sample,

@@ -17,6 +17,10 @@
 // fast path, no copies, no allocation); any unusual line is parsed again by the general
 // path, which gives the same values and the diagnostics.
 //
+// With `hash_content`, the reader also takes the SHA-256 of every byte it reads, so a caller
+// that reads the file to its end gets the provenance digest of exactly what it parsed,
+// without reading the file once more (content_sha256()).
+//
 // A phase filter lets a caller make two passes cheaply (the reduction reads the zero
 // points first, then the data): lines of the other phase are skipped after splitting,
 // without parsing their numbers, and structural problems (field count, phase text) are
@@ -42,6 +46,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/sha256.hpp"
 
 namespace sitfly::campaign {
 
@@ -103,7 +108,7 @@ class RunFileReader {
   /// used in diagnostics (the path relative to the campaign). Throws sitfly::Error when
   /// the file cannot be opened or a header lacks a column (naming the columns).
   RunFileReader(const std::filesystem::path& path, std::string display_name,
-                const std::array<std::string, 6>& channels);
+                const std::array<std::string, 6>& channels, bool hash_content = false);
 
   /// False when the file ends before a header line (an empty run).
   bool has_header() const { return has_header_; }
@@ -125,6 +130,10 @@ class RunFileReader {
   };
   const Cut& cut() const { return cut_; }
 
+  /// SHA-256 (lower-case hex) of the whole file, once next() has returned kEnd on a reader
+  /// made with `hash_content`; nullopt before that or without hashing.
+  const std::optional<std::string>& content_sha256();
+
   /// Number of lines read so far.
   long lines_read() const { return line_number_; }
   /// Number of well-formed lines skipped so far because the filter excluded their phase.
@@ -140,6 +149,8 @@ class RunFileReader {
   std::unique_ptr<std::FILE, FileCloser> file_;
   std::string name_;
   std::vector<char> buffer_;
+  std::optional<Sha256> hash_;  // the bytes read so far, when hashing
+  std::optional<std::string> digest_;
   std::size_t begin_ = 0;
   std::size_t end_ = 0;
   bool eof_ = false;

@@ -195,7 +195,7 @@ class Reducer {
       flush();
     }
 
-    campaign::RunFileReader data_pass(path, run.file, c_.balance.channels);
+    campaign::RunFileReader data_pass(path, run.file, c_.balance.channels, /*hash_content=*/true);
     PointBlock block;
     bool in_point = false;
     bool any_data = false;
@@ -285,6 +285,9 @@ class Reducer {
                                            s.p_Pa, s.T_K, cal.loads});
     }
     finish();
+    if (const auto& digest = data_pass.content_sha256()) {
+      rep.file_sha256 = *digest;
+    }
     if (!any_data) {
       reject_run(run, rep, "empty_run",
                  rep.zeros.empty() ? "the run file has no samples"

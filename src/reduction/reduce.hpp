@@ -87,6 +87,9 @@ struct RunReport {
   std::size_t points_reduced = 0;
   std::size_t points_rejected = 0;
   std::vector<ZeroPoint> zeros;  ///< zero points in time order (start, [end])
+  /// SHA-256 of the run file as the data pass read it, to its end (provenance); empty when
+  /// the run was rejected before its file was read whole.
+  std::string file_sha256;
 };
 
 struct Counts {

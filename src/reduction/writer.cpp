@@ -139,6 +139,14 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
 
   // Provenance: every input file by digest, and the settings in force.
   Json inputs = Json::object();
+  // Run files read to their end were hashed as they were parsed (RunReport::file_sha256);
+  // the others, and the manifest and calibration, are hashed here.
+  std::map<std::string, std::string> digest_of;
+  for (const RunReport& r : result.runs) {
+    if (!r.file_sha256.empty()) {
+      digest_of.emplace(r.file, r.file_sha256);
+    }
+  }
   std::set<std::string> done;
   std::vector<std::string> files = {"campaign.toml", c.balance_file};
   for (const auto& r : c.runs) {
@@ -146,7 +154,8 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
   }
   for (const auto& f : files) {
     if (done.insert(f).second) {
-      inputs[f] = sha256_hex_of_file(c.directory / f);
+      const auto it = digest_of.find(f);
+      inputs[f] = it != digest_of.end() ? it->second : sha256_hex_of_file(c.directory / f);
     }
   }
   const auto& fac = c.facility;

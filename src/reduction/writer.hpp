@@ -29,7 +29,8 @@ namespace sitfly::reduction {
 std::string coefficients_csv_header();
 /// The whole coefficients.csv text.
 std::string coefficients_csv(const Result& result);
-/// The reduction.json document (reads the input files again for their SHA-256).
+/// The reduction.json document; inputs the reduction did not read whole (manifest,
+/// calibration, rejected runs) are hashed here, the others carry RunReport::file_sha256.
 Json reduction_json(const campaign::Campaign& campaign, const Result& result,
                     const Options& options);
 /// Write both files into `out_dir` (created if needed), together or not at all.

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "campaign/run_reader.hpp"
+#include "common/sha256.hpp"
 #include "tiny_campaign.hpp"
 
 namespace sitfly::campaign {
@@ -374,6 +375,33 @@ TEST_F(RunReaderFile, StreamsAcrossBufferRefillsAndCountsOtherPhase) {
     expected += i % 100 == 0 ? 0.0 : i;
   }
   EXPECT_DOUBLE_EQ(sum, expected);
+}
+
+TEST_F(RunReaderFile, HashesWhatItReadsOnlyOnceTheFileIsReadWhole) {
+  // Several buffer refills (and a cut last line): the digest is the file's, and it is given
+  // only after the end of the file, never for a part.
+  std::string text = "# a: b\n" + kHeader + "\n";
+  for (int i = 0; i < 40000; ++i) {
+    text += fmt::format("{},{},data,1,0,980,101325,288,{},2,3,4,5,6\n", i, i / 100, i);
+  }
+  text += "40000,400,data,1,0,9";  // cut
+  put(text);
+  const std::string expected = sha256_hex_of_file(path_);
+  ASSERT_EQ(expected, sha256_hex(text));
+  RunFileReader reader(path_, "runs/h.csv", kChannels, /*hash_content=*/true);
+  RunSample s;
+  Diagnostic d;
+  ASSERT_EQ(reader.next(s, d), RunFileReader::kSample);
+  EXPECT_FALSE(reader.content_sha256().has_value());
+  while (reader.next(s, d) != RunFileReader::kEnd) {
+  }
+  ASSERT_TRUE(reader.content_sha256().has_value());
+  EXPECT_EQ(*reader.content_sha256(), expected);
+  EXPECT_EQ(*reader.content_sha256(), expected);  // asked twice, the same
+  RunFileReader plain(path_, "runs/h.csv", kChannels);
+  while (plain.next(s, d) != RunFileReader::kEnd) {
+  }
+  EXPECT_FALSE(plain.content_sha256().has_value());
 }
 
 }  // namespace

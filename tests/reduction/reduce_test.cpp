@@ -514,6 +514,34 @@ TEST(BadInput, RunWithoutZeroPointIsRejected) {
             "zero at line 12)");
 }
 
+TEST(Reduce, RunDigestsComeFromTheDataPassAndRejectedRunsAreStillHashed) {
+  // Reduced runs carry the SHA-256 of the bytes their data pass read; a run rejected before
+  // its file was read whole has none, and the writer hashes its file itself: every input
+  // gets the same digest either way.
+  TinyCampaign t("digests");
+  t.manifest +=
+      "\n[[run]]\nid = \"A-2\"\nfile = \"runs/A_2.csv\"\nconfiguration = \"A\"\n"
+      "kind = \"wind\"\ntare = \"A-tare\"\n";
+  RunText w = t.runs["runs/A_1.csv"];
+  w.points.erase(w.points.begin());
+  t.runs["runs/A_2.csv"] = w;
+  const Result r = reduce(t);
+  ASSERT_EQ(r.runs.size(), 3U);
+  for (const RunReport& rep : r.runs) {
+    if (rep.status == RunStatus::kReduced) {
+      EXPECT_EQ(rep.file_sha256, sha256_hex(read_text_file(t.dir / rep.file))) << rep.id;
+    } else {
+      EXPECT_EQ(rep.file_sha256, "") << rep.id;
+    }
+  }
+  EXPECT_EQ(r.runs[2].status, RunStatus::kRejected);
+  const Json j = reduction_json(campaign::read_campaign(t.dir), r, {});
+  for (const char* f :
+       {"campaign.toml", "balance.toml", "runs/A_1.csv", "runs/A_2.csv", "runs/A_tare.csv"}) {
+    EXPECT_EQ(j["provenance"]["inputs"][f], sha256_hex(read_text_file(t.dir / f))) << f;
+  }
+}
+
 TEST(BadInput, RejectedTareRunRejectsItsWindRuns) {
   TinyCampaign t("taregone");
   t.raw_runs["runs/A_tare.csv"] = "";
