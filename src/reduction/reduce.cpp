@@ -52,10 +52,11 @@ class CoefficientModel {
       : tunnel_axes_(c.balance.axes == BalanceAxes::kTunnel),
         d_m_(c.model.mrc_from_bmc_m),
         S_m2_(c.model.reference_area_m2),
-        h_m_(c.model.reference_length_m),
+        per_h_(1.0 / c.model.reference_length_m),
         upflow_rad_(deg_to_rad(c.facility.upflow_deg)),
-        geometry_{c.facility.test_section, c.facility.section_area_m2(), c.model.volume_m3,
-                  c.model.reference_area_m2, c.facility.corrections} {}
+        walls_(WallGeometry{c.facility.test_section, c.facility.section_area_m2(),
+                            c.model.volume_m3, c.model.reference_area_m2, c.facility.corrections}) {
+  }
 
   struct Output {
     WallCorrected wc;
@@ -77,11 +78,18 @@ class CoefficientModel {
     }
     Vector6d F = tunnel_axes_ ? rotate_loads(R_BT_, net_loads) : net_loads;  // step 5
     F = transfer_moments(F, d_m_);
-    const double qS = q_Pa * S_m2_;
-    Vector6d Cu;  // step 7
-    Cu << wind_ * F.head<3>() / qS, F.tail<3>() / (qS * h_m_);
+    const double per_qS = 1.0 / (q_Pa * S_m2_);
+    const double per_qSh = per_qS * per_h_;
+    const Eigen::Vector3d w = wind_ * F.head<3>();  // D, Side, Lift
+    Vector6d Cu;                                    // step 7
+    Cu[0] = w[0] * per_qS;
+    Cu[1] = w[1] * per_qS;
+    Cu[2] = w[2] * per_qS;
+    Cu[3] = F[3] * per_qSh;
+    Cu[4] = F[4] * per_qSh;
+    Cu[5] = F[5] * per_qSh;
     Output out;
-    out.wc = correct_for_walls(Cu, q_Pa, geometry_);  // step 8
+    out.wc = walls_.apply(Cu, q_Pa);  // step 8
     out.alpha_rad = alpha_set_rad + upflow_rad_ + out.wc.dalpha_rad;
     return out;
   }
@@ -90,9 +98,9 @@ class CoefficientModel {
   bool tunnel_axes_;
   Eigen::Vector3d d_m_;
   double S_m2_;
-  double h_m_;
+  double per_h_;  ///< 1 / h, 1/m
   double upflow_rad_;
-  WallGeometry geometry_;
+  WallCorrector walls_;
   double cached_alpha_ = kNaN;
   double cached_beta_ = kNaN;
   Eigen::Matrix3d R_BT_ = Eigen::Matrix3d::Identity();

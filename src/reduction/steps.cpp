@@ -11,29 +11,6 @@
 
 namespace sitfly::reduction {
 
-// ---- Step 1 ---------------------------------------------------------------------------
-
-Vector6d zero_at(std::span<const ZeroPoint> zeros, double time_s) {
-  if (zeros.size() == 1 || time_s <= zeros.front().time_s) {
-    return zeros.front().reading;
-  }
-  if (time_s >= zeros.back().time_s) {
-    return zeros.back().reading;
-  }
-  std::size_t k = 1;
-  while (zeros[k].time_s < time_s) {
-    ++k;
-  }
-  const ZeroPoint& a = zeros[k - 1];
-  const ZeroPoint& b = zeros[k];
-  const double span = b.time_s - a.time_s;
-  if (!(span > 0.0)) {
-    return b.reading;
-  }
-  const double w = (time_s - a.time_s) / span;
-  return a.reading + w * (b.reading - a.reading);
-}
-
 // ---- Step 2 ---------------------------------------------------------------------------
 
 Eigen::Matrix<double, 21, 1> quadratic_terms(const Vector6d& v) {
@@ -65,13 +42,6 @@ Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOp
   if (cal_.form == campaign::CalibrationForm::kIterative) {
     linear_inverse_ = cal_.linear.fullPivLu().inverse();
   }
-}
-
-Vector6d Calibrator::direct(const Vector6d& r) const {
-  if (!has_quadratic_) {
-    return cal_.linear * r;
-  }
-  return cal_.linear * r + cal_.quadratic * quadratic_terms(r);
 }
 
 CalibrationResult Calibrator::loads(const Vector6d& r) const {
@@ -116,15 +86,6 @@ CalibrationResult Calibrator::loads(const Vector6d& r) const {
       "tolerance {:.3g})",
       out.iterations, out.relative_change, options_.relative_tolerance);
   return out;
-}
-
-std::optional<int> over_capacity(const Vector6d& loads, const Vector6d& capacity) {
-  for (int i = 0; i < 6; ++i) {
-    if (std::abs(loads[i]) > capacity[i]) {
-      return i;
-    }
-  }
-  return std::nullopt;
 }
 
 const char* load_name(int index) {
@@ -266,18 +227,6 @@ Eigen::Matrix3d rotation_body_from_tunnel(double alpha_rad, double beta_rad) {
   return R;
 }
 
-Vector6d rotate_loads(const Eigen::Matrix3d& R, const Vector6d& loads) {
-  Vector6d out;
-  out << R * loads.head<3>(), R * loads.tail<3>();
-  return out;
-}
-
-Vector6d transfer_moments(const Vector6d& loads, const Eigen::Vector3d& d_m) {
-  Vector6d out = loads;
-  out.tail<3>() -= d_m.cross(Eigen::Vector3d(loads.head<3>()));
-  return out;
-}
-
 // ---- Steps 6-8 ------------------------------------------------------------------------
 
 Eigen::Vector3d wind_axis_forces(const Vector6d& F, double a, double b) {
@@ -300,22 +249,18 @@ Vector6d coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta
   return C;
 }
 
+WallCorrector::WallCorrector(const WallGeometry& g)
+    : closed_(g.section == campaign::TestSection::kClosed),
+      eps_sb_(closed_ ? g.corrections.solid_blockage_factor * g.volume_m3 /
+                            (g.section_area_m2 * std::sqrt(g.section_area_m2))
+                      : 0.0),
+      wake_factor_(closed_
+                       ? 0.5 * g.corrections.maskell_theta * g.reference_area_m2 / g.section_area_m2
+                       : 0.0),
+      k_(g.corrections.lift_interference_delta * g.reference_area_m2 / g.section_area_m2) {}
+
 WallCorrected correct_for_walls(const Vector6d& Cu, double q_Pa, const WallGeometry& g) {
-  WallCorrected out;
-  const double area = g.section_area_m2;
-  if (g.section == campaign::TestSection::kClosed) {
-    out.eps_sb = g.corrections.solid_blockage_factor * g.volume_m3 / (area * std::sqrt(area));
-    out.eps_wb = 0.5 * g.corrections.maskell_theta * Cu[0] * g.reference_area_m2 / area;
-  }
-  const double f = 1.0 + out.eps_sb + out.eps_wb;
-  out.q_corr_Pa = q_Pa * f * f;
-  out.C = Cu / (f * f);
-  const double k = g.corrections.lift_interference_delta * g.reference_area_m2 / area;
-  const double Cz = out.C[2];
-  out.dalpha_rad = k * Cz;
-  out.dCx_lift = k * Cz * Cz;
-  out.C[0] += out.dCx_lift;
-  return out;
+  return WallCorrector(g).apply(Cu, q_Pa);
 }
 
 // ---- Step 10 --------------------------------------------------------------------------

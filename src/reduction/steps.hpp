@@ -24,12 +24,14 @@
 // Lift = -(R_BT^T F)_z.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "campaign/campaign.hpp"
 
@@ -184,11 +186,103 @@ struct WallCorrected {
 /// Testing", 3rd ed., sec. 10.5). Open: no blockage, lift interference only.
 WallCorrected correct_for_walls(const Vector6d& C_uncorrected, double q_Pa, const WallGeometry& g);
 
+/// correct_for_walls() with the per-geometry factors (eps_sb, the Maskell factor, k)
+/// worked out once: the per-sample form. correct_for_walls(C, q, g) is
+/// WallCorrector(g).apply(C, q).
+class WallCorrector {
+ public:
+  explicit WallCorrector(const WallGeometry& g);
+  WallCorrected apply(const Vector6d& C_uncorrected, double q_Pa) const;
+
+ private:
+  bool closed_;
+  double eps_sb_;       ///< K V / C^1.5 (closed), 0 (open)
+  double wake_factor_;  ///< (theta / 2) S / C: eps_wb = wake_factor Cx_u
+  double k_;            ///< delta S / C
+};
+
 // ---- Step 10: air state ---------------------------------------------------------------
 
 /// rho = p / (R T), R = 287.05 J/(kg K) (spec step 10).
 double air_density_kgm3(double p_Pa, double T_K);
 /// Sutherland's law, mu = 1.458e-6 T^1.5 / (T + 110.4) Pa s (US Std Atm 1976, eq. 51).
 double sutherland_viscosity_Pas(double T_K);
+
+// ---- Per-sample steps, defined here so that the reduction's sample loop inlines them ----
+
+inline Vector6d zero_at(std::span<const ZeroPoint> zeros, double time_s) {
+  if (zeros.size() == 1 || time_s <= zeros.front().time_s) {
+    return zeros.front().reading;
+  }
+  if (time_s >= zeros.back().time_s) {
+    return zeros.back().reading;
+  }
+  std::size_t k = 1;
+  while (zeros[k].time_s < time_s) {
+    ++k;
+  }
+  const ZeroPoint& a = zeros[k - 1];
+  const ZeroPoint& b = zeros[k];
+  const double span = b.time_s - a.time_s;
+  if (!(span > 0.0)) {
+    return b.reading;
+  }
+  const double w = (time_s - a.time_s) / span;
+  return a.reading + w * (b.reading - a.reading);
+}
+
+inline Vector6d Calibrator::direct(const Vector6d& r) const {
+  Vector6d F = cal_.linear * r;
+  if (!has_quadratic_) {
+    return F;
+  }
+  // F += Q H(r), column by column in the order of quadratic_terms(), without forming H
+  // (the per-sample hot path: six-wide axpys the compiler vectorises).
+  int k = 0;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = j; i < 6; ++i) {
+      F.noalias() += cal_.quadratic.col(k++) * (r[j] * r[i]);
+    }
+  }
+  return F;
+}
+
+inline std::optional<int> over_capacity(const Vector6d& loads, const Vector6d& capacity) {
+  for (int i = 0; i < 6; ++i) {
+    if (std::abs(loads[i]) > capacity[i]) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+inline Vector6d rotate_loads(const Eigen::Matrix3d& R, const Vector6d& loads) {
+  Vector6d out;
+  out << R * loads.head<3>(), R * loads.tail<3>();
+  return out;
+}
+
+inline Vector6d transfer_moments(const Vector6d& loads, const Eigen::Vector3d& d_m) {
+  Vector6d out = loads;
+  out.tail<3>() -= d_m.cross(Eigen::Vector3d(loads.head<3>()));
+  return out;
+}
+
+inline WallCorrected WallCorrector::apply(const Vector6d& Cu, double q_Pa) const {
+  WallCorrected out;
+  if (closed_) {
+    out.eps_sb = eps_sb_;
+    out.eps_wb = wake_factor_ * Cu[0];
+  }
+  const double f = 1.0 + out.eps_sb + out.eps_wb;
+  const double q_ratio = f * f;  // q_c / q
+  out.q_corr_Pa = q_Pa * q_ratio;
+  out.C = Cu * (1.0 / q_ratio);
+  const double Cz = out.C[2];
+  out.dalpha_rad = k_ * Cz;
+  out.dCx_lift = k_ * Cz * Cz;
+  out.C[0] += out.dCx_lift;
+  return out;
+}
 
 }  // namespace sitfly::reduction
