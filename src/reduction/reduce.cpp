@@ -270,27 +270,31 @@ class Reducer {
       previous_time = s.time_s;
       // Step 1: zero-referenced readings; step 2: loads; capacity check.
       const Vector6d r = Eigen::Map<const Vector6d>(s.raw.data()) - zero_at(rep.zeros, s.time_s);
-      // Direct calibrations take the checked-free hot path (the same loads, no result
-      // struct with a message per sample).
-      const CalibrationResult cal = direct
-                                        ? CalibrationResult{true, calibrator_.direct(r), 0, 0.0, {}}
-                                        : calibrator_.loads(r);
-      if (!cal.ok) {
-        ++rep.samples_rejected;
-        ++block.rejected;
-        diag(run, s.line, point_id(run, s.point), "calibration_failed", cal.message);
-        continue;
+      // Direct calibrations take the check-free hot path (the same loads, without a
+      // result struct and its message string per sample).
+      Vector6d loads;
+      if (direct) {
+        loads = calibrator_.direct(r);
+      } else {
+        const CalibrationResult cal = calibrator_.loads(r);
+        if (!cal.ok) {
+          ++rep.samples_rejected;
+          ++block.rejected;
+          diag(run, s.line, point_id(run, s.point), "calibration_failed", cal.message);
+          continue;
+        }
+        loads = cal.loads;
       }
-      if (const auto k = over_capacity(cal.loads, c_.balance.capacity)) {
+      if (const auto k = over_capacity(loads, c_.balance.capacity)) {
         ++rep.samples_rejected;
         ++block.rejected;
         diag(run, s.line, point_id(run, s.point), "over_capacity",
-             fmt::format("load {} = {} exceeds the balance capacity {}", load_name(*k),
-                         cal.loads[*k], c_.balance.capacity[*k]));
+             fmt::format("load {} = {} exceeds the balance capacity {}", load_name(*k), loads[*k],
+                         c_.balance.capacity[*k]));
         continue;
       }
-      block.samples.push_back(SampleRecord{s.line, s.time_s, s.alpha_deg, s.beta_deg, s.q_Pa,
-                                           s.p_Pa, s.T_K, cal.loads});
+      block.samples.push_back(
+          SampleRecord{s.line, s.time_s, s.alpha_deg, s.beta_deg, s.q_Pa, s.p_Pa, s.T_K, loads});
     }
     finish();
     if (const auto& digest = data_pass.content_sha256()) {

@@ -232,19 +232,24 @@ inline Vector6d zero_at(std::span<const ZeroPoint> zeros, double time_s) {
 }
 
 inline Vector6d Calibrator::direct(const Vector6d& r) const {
-  Vector6d F = cal_.linear * r;
-  if (!has_quadratic_) {
-    return F;
+  // F = L r + Q H(r), with H's terms taken in the order of quadratic_terms() and never
+  // stored: six-wide axpys into two local sums (linear and quadratic parts apart, so the
+  // additions overlap), which stay in registers (the per-sample hot path).
+  Vector6d lin = cal_.linear.col(0) * r[0];
+  for (int j = 1; j < 6; ++j) {
+    lin += cal_.linear.col(j) * r[j];
   }
-  // F += Q H(r), column by column in the order of quadratic_terms(), without forming H
-  // (the per-sample hot path: six-wide axpys the compiler vectorises).
+  if (!has_quadratic_) {
+    return lin;
+  }
+  Vector6d quad = Vector6d::Zero();
   int k = 0;
   for (int j = 0; j < 6; ++j) {
-    for (int i = j; i < 6; ++i) {
-      F.noalias() += cal_.quadratic.col(k++) * (r[j] * r[i]);
+    for (int m = j; m < 6; ++m, ++k) {
+      quad += cal_.quadratic.col(k) * (r[j] * r[m]);
     }
   }
-  return F;
+  return lin + quad;
 }
 
 inline std::optional<int> over_capacity(const Vector6d& loads, const Vector6d& capacity) {
@@ -263,8 +268,14 @@ inline Vector6d rotate_loads(const Eigen::Matrix3d& R, const Vector6d& loads) {
 }
 
 inline Vector6d transfer_moments(const Vector6d& loads, const Eigen::Vector3d& d_m) {
-  Vector6d out = loads;
-  out.tail<3>() -= d_m.cross(Eigen::Vector3d(loads.head<3>()));
+  // M - d x F, written out in scalars (no packet reloads of just-stored lanes).
+  Vector6d out;
+  out[0] = loads[0];
+  out[1] = loads[1];
+  out[2] = loads[2];
+  out[3] = loads[3] - (d_m[1] * loads[2] - d_m[2] * loads[1]);
+  out[4] = loads[4] - (d_m[2] * loads[0] - d_m[0] * loads[2]);
+  out[5] = loads[5] - (d_m[0] * loads[1] - d_m[1] * loads[0]);
   return out;
 }
 
@@ -276,12 +287,17 @@ inline WallCorrected WallCorrector::apply(const Vector6d& Cu, double q_Pa) const
   }
   const double f = 1.0 + out.eps_sb + out.eps_wb;
   const double q_ratio = f * f;  // q_c / q
+  const double per_ratio = 1.0 / q_ratio;
   out.q_corr_Pa = q_Pa * q_ratio;
-  out.C = Cu * (1.0 / q_ratio);
-  const double Cz = out.C[2];
+  const double Cz = Cu[2] * per_ratio;
   out.dalpha_rad = k_ * Cz;
   out.dCx_lift = k_ * Cz * Cz;
-  out.C[0] += out.dCx_lift;
+  out.C[0] = Cu[0] * per_ratio + out.dCx_lift;
+  out.C[1] = Cu[1] * per_ratio;
+  out.C[2] = Cz;
+  out.C[3] = Cu[3] * per_ratio;
+  out.C[4] = Cu[4] * per_ratio;
+  out.C[5] = Cu[5] * per_ratio;
   return out;
 }
 
