@@ -1,5 +1,6 @@
-// End-to-end throughput of `sitfly reduce` (read_campaign + reduce_campaign: parsing,
-// zeros, calibration, tares, corrections, statistics) on a generated campaign, and the
+// End-to-end throughput of `sitfly reduce` (read_campaign + reduce_campaign + write_outputs:
+// parsing, zeros, calibration, tares, corrections, statistics, coverage factors, SHA-256
+// provenance and the two output files) on a generated campaign, and the
 // process's peak memory (getrusage ru_maxrss) after each size, to show that memory does
 // not grow with the number of runs (run files are streamed).
 //
@@ -9,7 +10,8 @@
 // 1 x 1000 points (1 M samples), 10 x 1000 (10 M) and 200 x 50 (10 M in 200 runs): if
 // samples/s stays the same from 1 to 200 runs, nothing in the reduction grows with the
 // number of runs or of samples (nothing is quadratic).
-// Run: build-*/bench/reduction/bench_reduction   (SITFLY_BENCH_DIR overrides /tmp)
+// Run: build-*/bench/reduction/bench_reduction   (SITFLY_BENCH_DIR overrides /tmp;
+// SITFLY_BENCH_KEEP=1 keeps the generated campaigns, e.g. to profile `sitfly reduce` on them)
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -26,6 +28,8 @@
 #include "campaign/campaign.hpp"
 #include "campaign/run_reader.hpp"
 #include "reduction/reduce.hpp"
+#include "reduction/statistics.hpp"
+#include "reduction/writer.hpp"
 
 namespace {
 
@@ -151,6 +155,15 @@ kind = "tare"
   return dir;
 }
 
+void remove_campaign(const std::filesystem::path& dir) {
+  const char* keep = std::getenv("SITFLY_BENCH_KEEP");
+  if (keep != nullptr && std::string(keep) == "1") {
+    std::fprintf(stderr, "bench_reduction: kept %s\n", dir.c_str());
+    return;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 void BM_ReduceCampaign(benchmark::State& state) {
   const int runs = static_cast<int>(state.range(0));
   const auto dir = make_campaign(runs, static_cast<int>(state.range(1)));
@@ -159,11 +172,12 @@ void BM_ReduceCampaign(benchmark::State& state) {
   for (auto _ : state) {
     const auto campaign = sitfly::campaign::read_campaign(dir);
     const auto result = sitfly::reduction::reduce_campaign(campaign);
+    sitfly::reduction::write_outputs(campaign, result, {}, dir / "out");
     samples = result.counts.samples_read;
     points = result.points.size();
     benchmark::DoNotOptimize(result.points.data());
   }
-  std::filesystem::remove_all(dir);
+  remove_campaign(dir);
   state.counters["samples"] = static_cast<double>(samples);
   state.counters["points"] = static_cast<double>(points);
   state.counters["samples_per_s"] =
@@ -193,13 +207,47 @@ void BM_ReadRunFile(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sum);
   }
-  std::filesystem::remove_all(dir);
+  remove_campaign(dir);
   state.counters["samples_per_s"] =
       benchmark::Counter(static_cast<double>(samples) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
 }
 
+// One U95 coverage factor (six per reduced point in coefficients.csv), over a sweep of
+// non-integer degrees of freedom.
+void BM_CoverageFactor(benchmark::State& state) {
+  double nu = 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sitfly::reduction::student_t_coverage_factor(nu));
+    nu = nu > 5000.0 ? 1.0 : nu * 1.37;
+  }
+}
+
+// One direct calibration with a full quadratic matrix (6 x 6 linear + 6 x 21 quadratic
+// terms): the per-sample step 2.
+void BM_DirectCalibration(benchmark::State& state) {
+  sitfly::campaign::BalanceCalibration cal;
+  cal.form = sitfly::campaign::CalibrationForm::kDirect;
+  cal.linear = sitfly::campaign::Matrix6d::Identity() * 100.0;
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 21; ++k) {
+      cal.quadratic(i, k) = 0.01 * (i + 1) / (k + 1);
+    }
+  }
+  const sitfly::reduction::Calibrator calibrator(cal);
+  sitfly::campaign::Vector6d r;
+  r << 0.3, 0.01, 0.05, 0.001, 0.2, 0.002;
+  for (auto _ : state) {
+    const auto F = calibrator.direct(r);
+    benchmark::DoNotOptimize(F.data());
+    r[0] += 1e-9;
+  }
+}
+
 }  // namespace
+
+BENCHMARK(BM_CoverageFactor);
+BENCHMARK(BM_DirectCalibration);
 
 BENCHMARK(BM_ReadRunFile)
     ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kDataOnly))
