@@ -37,6 +37,77 @@ Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v) {
   return d;
 }
 
+namespace {
+// Index k of the term v_j v_i (any order of j, i) in H(v) (quadratic_terms() order).
+constexpr int quadratic_index(int j, int i) {
+  if (j > i) {
+    const int t = j;
+    j = i;
+    i = t;
+  }
+  return j * 6 - j * (j - 1) / 2 + (i - j);
+}
+}  // namespace
+
+Matrix6d calibration_jacobian(const Matrix6d& linear, const Eigen::Matrix<double, 6, 21>& quadratic,
+                              const Vector6d& v) {
+  // Column c: L e_c + sum_m Q e_k(c,m) d(v_c v_m)/dv_c, with d(v_c v_m)/dv_c = v_m for
+  // m != c and 2 v_c for m == c. Each column is summed in a local, then stored.
+  Matrix6d J;
+  for (int c = 0; c < 6; ++c) {
+    Vector6d col = linear.col(c);
+    for (int m = 0; m < 6; ++m) {
+      col += quadratic.col(quadratic_index(c, m)) * (m == c ? 2.0 * v[c] : v[m]);
+    }
+    J.col(c) = col;
+  }
+  return J;
+}
+
+bool solve_6x6(Matrix6d A, Vector6d b, Vector6d& x, double& determinant) {
+  determinant = 1.0;
+  double inverse_pivot[6];
+  for (int c = 0; c < 6; ++c) {
+    int p = c;
+    double largest = std::abs(A(c, c));
+    for (int r = c + 1; r < 6; ++r) {
+      if (std::abs(A(r, c)) > largest) {
+        largest = std::abs(A(r, c));
+        p = r;
+      }
+    }
+    if (p != c) {
+      A.row(p).swap(A.row(c));
+      std::swap(b[p], b[c]);
+      determinant = -determinant;
+    }
+    const double pivot = A(c, c);
+    determinant *= pivot;
+    if (pivot == 0.0) {
+      return false;
+    }
+    inverse_pivot[c] = 1.0 / pivot;
+    for (int r = c + 1; r < 6; ++r) {
+      const double f = A(r, c) * inverse_pivot[c];
+      for (int k = c + 1; k < 6; ++k) {
+        A(r, k) -= f * A(c, k);
+      }
+      b[r] -= f * b[c];
+    }
+  }
+  if (!std::isfinite(determinant)) {
+    return false;
+  }
+  for (int r = 5; r >= 0; --r) {
+    double sum = b[r];
+    for (int k = r + 1; k < 6; ++k) {
+      sum -= A(r, k) * x[k];
+    }
+    x[r] = sum * inverse_pivot[r];
+  }
+  return true;
+}
+
 Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options)
     : cal_(calibration), options_(options), has_quadratic_(!calibration.quadratic.isZero(0.0)) {
   if (cal_.form == campaign::CalibrationForm::kIterative) {
@@ -57,17 +128,16 @@ CalibrationResult Calibrator::loads(const Vector6d& r) const {
     return out;
   }
   for (int it = 1; it <= options_.max_iterations; ++it) {
-    const Vector6d G = cal_.linear * F + cal_.quadratic * quadratic_terms(F) - r;
-    const Matrix6d J = cal_.linear + cal_.quadratic * quadratic_terms_jacobian(F);
-    const Eigen::PartialPivLU<Matrix6d> lu(J);
-    const double det = lu.determinant();
-    if (!std::isfinite(det) || det == 0.0) {
+    const Vector6d G = direct(F) - r;  // L F + Q H(F) - r
+    const Matrix6d J = calibration_jacobian(cal_.linear, cal_.quadratic, F);
+    Vector6d dF;
+    double det = 0.0;
+    if (!solve_6x6(J, -G, dF, det)) {
       out.ok = false;
       out.iterations = it;
       out.message = fmt::format("calibration Newton solve hit a singular Jacobian at step {}", it);
       return out;
     }
-    const Vector6d dF = lu.solve(-G);
     F += dF;
     const double scale = std::max(F.cwiseAbs().maxCoeff(), 1e-300);
     out.relative_change = dF.cwiseAbs().maxCoeff() / scale;

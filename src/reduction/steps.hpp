@@ -63,6 +63,17 @@ Eigen::Matrix<double, 21, 1> quadratic_terms(const Vector6d& v);
 /// dH/dv (21x6), for the Newton solve.
 Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v);
 
+/// J = L + Q dH/dv at v: the Jacobian of L v + Q H(v), built column by column (two axpys
+/// per quadratic term, as dH_k/dv has two entries), not by the dense 6x21 by 21x6 product.
+Matrix6d calibration_jacobian(const Matrix6d& linear, const Eigen::Matrix<double, 6, 21>& quadratic,
+                              const Vector6d& v);
+
+/// Solve A x = b (6x6) by Gaussian elimination with partial pivoting (Golub & Van Loan,
+/// "Matrix Computations", 4th ed., Alg. 3.4.1). `determinant` gets det A (the product of
+/// the pivots, signed by the row swaps). False, `x` unspecified, when det A is zero or not
+/// finite. The Newton step's solver: small and allocation-free.
+bool solve_6x6(Matrix6d A, Vector6d b, Vector6d& x, double& determinant);
+
 /// Newton-solve settings of the iterative calibration.
 struct NewtonOptions {
   int max_iterations = 50;            ///< a solve still moving after this many steps fails

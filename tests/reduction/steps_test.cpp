@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "common/units.hpp"
 #include "reduction/steps.hpp"
@@ -64,6 +66,59 @@ TEST(Calibration, JacobianMatchesFiniteDifferences) {
         (2 * h);
     EXPECT_LT((fd - J.col(k)).cwiseAbs().maxCoeff(), 1e-8) << k;
   }
+}
+
+TEST(Calibration, JacobianByColumnsEqualsTheDenseProduct) {
+  // calibration_jacobian(L, Q, v) = L + Q dH/dv, formed without the 6x21 by 21x6 product.
+  const Vector6d v = v6(0.3, -1.2, 2.0, 0.7, -0.4, 1.1);
+  Matrix6d L;
+  Eigen::Matrix<double, 6, 21> Q;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      L(i, j) = 1.0 + 0.1 * i - 0.3 * j;
+    }
+    for (int k = 0; k < 21; ++k) {
+      Q(i, k) = 0.01 * (i + 1) - 0.002 * k * k;
+    }
+  }
+  const Matrix6d dense = L + Q * quadratic_terms_jacobian(v);
+  EXPECT_LT((calibration_jacobian(L, Q, v) - dense).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+TEST(Calibration, SixBySixSolverAgreesWithEigenAndRefusesSingularSystems) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Matrix6d A;
+    Vector6d b;
+    for (int i = 0; i < 6; ++i) {
+      b[i] = u(rng);
+      for (int j = 0; j < 6; ++j) {
+        A(i, j) = u(rng) + (i == j && trial % 2 == 0 ? 3.0 : 0.0);
+      }
+    }
+    if (trial % 3 == 0) {
+      A.row(0).swap(A.row(5));  // a zero-free pivot order is not needed
+      A(0, 0) = 0.0;
+    }
+    Vector6d x;
+    double det = 0.0;
+    ASSERT_TRUE(solve_6x6(A, b, x, det)) << trial;
+    const Eigen::FullPivLU<Matrix6d> lu(A);
+    EXPECT_LT((x - lu.solve(b)).norm(), 1e-10 * (1.0 + x.norm())) << trial;
+    EXPECT_NEAR(det, lu.determinant(), 1e-10 * std::abs(lu.determinant())) << trial;
+  }
+  Matrix6d singular = Matrix6d::Identity();
+  singular.row(3) = 2.0 * singular.row(1);
+  Vector6d x;
+  double det = 1.0;
+  EXPECT_FALSE(solve_6x6(singular, Vector6d::Ones(), x, det));
+  EXPECT_EQ(det, 0.0);
+  Matrix6d huge = Matrix6d::Identity() * 1e200;
+  EXPECT_FALSE(solve_6x6(huge, Vector6d::Ones(), x, det));  // det overflows
+  Matrix6d with_nan = Matrix6d::Identity();
+  with_nan(2, 4) = std::nan("");
+  EXPECT_FALSE(solve_6x6(with_nan, Vector6d::Ones(), x, det));
 }
 
 campaign::BalanceCalibration calibration(campaign::CalibrationForm form) {
