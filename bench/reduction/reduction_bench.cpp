@@ -6,7 +6,9 @@
 //
 // The campaign is written by a small generator of its own in the setup (not by the synth
 // stage): one tare run and N wind runs of P points of 1000 samples each (AR(1) noise on
-// every channel), a direct calibration with quadratic terms. BM_ReduceCampaign/N/P:
+// every channel), a calibration with quadratic terms. BM_ReduceCampaign/N/P/F: F = 0 a
+// direct calibration of a body-axis balance, F = 1 an iterative one (a Newton solve per
+// sample, the quadratic terms ~2 % of the readings) of a tunnel-axis balance.
 // 1 x 1000 points (1 M samples), 10 x 1000 (10 M) and 200 x 50 (10 M in 200 runs): if
 // samples/s stays the same from 1 to 200 runs, nothing in the reduction grows with the
 // number of runs or of samples (nothing is quadratic).
@@ -88,11 +90,11 @@ void write_run(const std::filesystem::path& path, bool wind, int points_per_run,
   std::fclose(f);
 }
 
-std::filesystem::path make_campaign(int wind_runs, int points_per_run) {
+std::filesystem::path make_campaign(int wind_runs, int points_per_run, bool iterative = false) {
   const char* root = std::getenv("SITFLY_BENCH_DIR");
-  const auto dir =
-      std::filesystem::path(root != nullptr ? root : "/tmp") /
-      fmt::format("sitfly-bench-reduction-{}-{}", static_cast<long>(::getpid()), wind_runs);
+  const auto dir = std::filesystem::path(root != nullptr ? root : "/tmp") /
+                   fmt::format("sitfly-bench-reduction-{}-{}{}", static_cast<long>(::getpid()),
+                               wind_runs, iterative ? "-iterative" : "");
   std::filesystem::create_directories(dir / "runs");
   std::string manifest = R"(format = "tunnel-campaign/1"
 name = "bench"
@@ -131,17 +133,25 @@ kind = "tare"
   for (int i = 0; i < 6; ++i) {
     q += "  [";
     for (int k = 0; k < 21; ++k) {
-      q += fmt::format("{}{}", k > 0 ? ", " : "", (k == i || k == 20 - i) ? 0.5 : 0.0);
+      const double v = (k == i || k == 20 - i) ? (iterative ? 2e-6 : 0.5) : 0.0;
+      q += fmt::format("{}{}", k > 0 ? ", " : "", v);
     }
     q += "],\n";
   }
   q += "]\n";
+  // Iterative: r = L F + Q H(F) with L the inverse of the direct form's linear matrix.
+  const char* linear =
+      iterative
+          ? "linear = [[0,0,0.004,0,0.0666666666666667,0],[0,0,0.004,0,-0.0666666666666667,0],"
+            "[0.005,0,0,0,0,0],[0,0.005,0,0,0,0.0833333333333333],"
+            "[0,0.005,0,0,0,-0.0833333333333333],[0,0,0,0.125,0,0]]\n"
+          : "linear = [[0,0,200,0,0,0],[0,0,0,100,100,0],[125,125,0,0,0,0],"
+            "[0,0,0,0,0,8],[7.5,-7.5,0,0,0,0],[0,0,0,6,-6,0]]\n";
   f = std::fopen((dir / "balance.toml").c_str(), "wb");
-  std::fputs(("format = \"balance-calibration/1\"\naxes = \"body\"\nform = \"direct\"\n"
-              "channels = [\"N1\", \"N2\", \"AF\", \"S1\", \"S2\", \"RM\"]\n"
-              "linear = [[0,0,200,0,0,0],[0,0,0,100,100,0],[125,125,0,0,0,0],"
-              "[0,0,0,0,0,8],[7.5,-7.5,0,0,0,0],[0,0,0,6,-6,0]]\n" +
-              q +
+  std::fputs((std::string("format = \"balance-calibration/1\"\n") +
+              (iterative ? "axes = \"tunnel\"\nform = \"iterative\"\n"
+                         : "axes = \"body\"\nform = \"direct\"\n") +
+              "channels = [\"N1\", \"N2\", \"AF\", \"S1\", \"S2\", \"RM\"]\n" + linear + q +
               "capacity = [1000, 1000, 1000, 100, 100, 100]\n"
               "load_uncertainty = [0.08, 0.06, 0.08, 0.006, 0.008, 0.006]\n")
                  .c_str(),
@@ -166,7 +176,7 @@ void remove_campaign(const std::filesystem::path& dir) {
 
 void BM_ReduceCampaign(benchmark::State& state) {
   const int runs = static_cast<int>(state.range(0));
-  const auto dir = make_campaign(runs, static_cast<int>(state.range(1)));
+  const auto dir = make_campaign(runs, static_cast<int>(state.range(1)), state.range(2) == 1);
   std::size_t samples = 0;
   std::size_t points = 0;
   for (auto _ : state) {
@@ -258,9 +268,10 @@ BENCHMARK(BM_ReadRunFile)
 // Smaller first: ru_maxrss is the process's peak so far, so if the 10-run campaign does not
 // raise it, memory does not grow with the number of runs.
 BENCHMARK(BM_ReduceCampaign)
-    ->Args({1, 1000})
-    ->Args({10, 1000})
-    ->Args({200, 50})
+    ->Args({1, 1000, 0})
+    ->Args({10, 1000, 0})
+    ->Args({200, 50, 0})
+    ->Args({10, 1000, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
