@@ -211,6 +211,7 @@ class Reducer {
     std::unordered_set<long long> seen;
     long other_phase_at_last = 0;  // zero lines skipped when the block's last sample was read
     const bool direct = c_.balance.form == campaign::CalibrationForm::kDirect;
+    NewtonWarmStart warm;  // iterative form: the last solve's Jacobian serves the next sample
     auto finish = [&] {
       if (in_point) {
         on_point(block);
@@ -276,7 +277,7 @@ class Reducer {
       if (direct) {
         loads = calibrator_.direct(r);
       } else {
-        const CalibrationResult cal = calibrator_.loads(r);
+        const CalibrationResult cal = calibrator_.loads(r, &warm);
         if (!cal.ok) {
           ++rep.samples_rejected;
           ++block.rejected;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
@@ -64,48 +65,62 @@ Matrix6d calibration_jacobian(const Matrix6d& linear, const Eigen::Matrix<double
   return J;
 }
 
-bool solve_6x6(Matrix6d A, Vector6d b, Vector6d& x, double& determinant) {
-  determinant = 1.0;
-  double inverse_pivot[6];
+bool Lu6::factor(const Matrix6d& A) {
+  lu_ = A;
+  determinant_ = 1.0;
+  for (int i = 0; i < 6; ++i) {
+    row_[i] = i;
+  }
   for (int c = 0; c < 6; ++c) {
     int p = c;
-    double largest = std::abs(A(c, c));
+    double largest = std::abs(lu_(c, c));
     for (int r = c + 1; r < 6; ++r) {
-      if (std::abs(A(r, c)) > largest) {
-        largest = std::abs(A(r, c));
+      if (std::abs(lu_(r, c)) > largest) {
+        largest = std::abs(lu_(r, c));
         p = r;
       }
     }
     if (p != c) {
-      A.row(p).swap(A.row(c));
-      std::swap(b[p], b[c]);
-      determinant = -determinant;
+      lu_.row(p).swap(lu_.row(c));
+      std::swap(row_[p], row_[c]);
+      determinant_ = -determinant_;
     }
-    const double pivot = A(c, c);
-    determinant *= pivot;
+    const double pivot = lu_(c, c);
+    determinant_ *= pivot;
     if (pivot == 0.0) {
       return false;
     }
-    inverse_pivot[c] = 1.0 / pivot;
+    const double inverse_pivot = 1.0 / pivot;
     for (int r = c + 1; r < 6; ++r) {
-      const double f = A(r, c) * inverse_pivot[c];
+      const double f = lu_(r, c) * inverse_pivot;
+      lu_(r, c) = f;  // the multiplier, below the diagonal
       for (int k = c + 1; k < 6; ++k) {
-        A(r, k) -= f * A(c, k);
+        lu_(r, k) -= f * lu_(c, k);
       }
-      b[r] -= f * b[c];
     }
   }
-  if (!std::isfinite(determinant)) {
-    return false;
+  return std::isfinite(determinant_);
+}
+
+Vector6d Lu6::solve(const Vector6d& b) const {
+  Vector6d x;
+  for (int i = 0; i < 6; ++i) {
+    x[i] = b[row_[i]];  // P b
   }
-  for (int r = 5; r >= 0; --r) {
-    double sum = b[r];
-    for (int k = r + 1; k < 6; ++k) {
-      sum -= A(r, k) * x[k];
-    }
-    x[r] = sum * inverse_pivot[r];
+  // L y = P b, then U x = y (Eigen's fixed-size triangular solves, unrolled).
+  lu_.triangularView<Eigen::UnitLower>().solveInPlace(x);
+  lu_.triangularView<Eigen::Upper>().solveInPlace(x);
+  return x;
+}
+
+bool solve_6x6(const Matrix6d& A, const Vector6d& b, Vector6d& x, double& determinant) {
+  Lu6 lu;
+  const bool ok = lu.factor(A);
+  determinant = lu.determinant();
+  if (ok) {
+    x = lu.solve(b);
   }
-  return true;
+  return ok;
 }
 
 Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options)
@@ -115,38 +130,72 @@ Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOp
   }
 }
 
-CalibrationResult Calibrator::loads(const Vector6d& r) const {
+CalibrationResult Calibrator::loads(const Vector6d& r, NewtonWarmStart* warm) const {
   CalibrationResult out;
   if (cal_.form == campaign::CalibrationForm::kDirect) {
     out.loads = direct(r);
     return out;
   }
-  // Iterative form: solve G(F) = L F + Q H(F) - r = 0 by Newton's method.
-  Vector6d F = linear_inverse_ * r;
+  // Iterative form: solve G(F) = L F + Q H(F) - r = 0.
+  const Vector6d F0 = linear_inverse_ * r;
   if (!has_quadratic_) {
-    out.loads = F;
+    out.loads = F0;
     return out;
   }
+  auto converged = [&](const Vector6d& F, const Vector6d& dF) {
+    const double scale = std::max(F.cwiseAbs().maxCoeff(), 1e-300);
+    out.relative_change = dF.cwiseAbs().maxCoeff() / scale;
+    return out.relative_change <= options_.relative_tolerance || dF.isZero(0.0);
+  };
+  int steps = 0;
+  if (warm != nullptr && warm->valid) {
+    // Chord steps with the previous solve's Jacobian while they contract.
+    Vector6d F = F0 + warm->correction;
+    double previous = std::numeric_limits<double>::infinity();
+    while (steps < options_.max_iterations) {
+      ++steps;
+      const Vector6d dF = warm->jacobian.solve(r - direct(F));
+      F += dF;
+      if (!F.allFinite()) {
+        break;
+      }
+      if (converged(F, dF)) {
+        out.loads = F;
+        out.iterations = steps;
+        warm->correction = F - F0;
+        return out;
+      }
+      if (!(out.relative_change <= 0.5 * previous)) {
+        break;  // not contracting: Newton's method from F0
+      }
+      previous = out.relative_change;
+    }
+  }
+  Vector6d F = F0;
+  Lu6 lu;
+  int newton_steps = 0;
   for (int it = 1; it <= options_.max_iterations; ++it) {
+    newton_steps = it;
     const Vector6d G = direct(F) - r;  // L F + Q H(F) - r
-    const Matrix6d J = calibration_jacobian(cal_.linear, cal_.quadratic, F);
-    Vector6d dF;
-    double det = 0.0;
-    if (!solve_6x6(J, -G, dF, det)) {
+    if (!lu.factor(calibration_jacobian(cal_.linear, cal_.quadratic, F))) {
       out.ok = false;
-      out.iterations = it;
+      out.iterations = steps + it;
       out.message = fmt::format("calibration Newton solve hit a singular Jacobian at step {}", it);
       return out;
     }
+    const Vector6d dF = lu.solve(-G);
     F += dF;
-    const double scale = std::max(F.cwiseAbs().maxCoeff(), 1e-300);
-    out.relative_change = dF.cwiseAbs().maxCoeff() / scale;
-    out.iterations = it;
+    out.iterations = steps + it;
     if (!F.allFinite()) {
       break;
     }
-    if (out.relative_change <= options_.relative_tolerance || dF.isZero(0.0)) {
+    if (converged(F, dF)) {
       out.loads = F;
+      if (warm != nullptr) {
+        warm->jacobian = lu;
+        warm->correction = F - F0;
+        warm->valid = true;
+      }
       return out;
     }
   }
@@ -154,7 +203,7 @@ CalibrationResult Calibrator::loads(const Vector6d& r) const {
   out.message = fmt::format(
       "calibration Newton solve did not converge in {} steps (last relative change {:.3g}, "
       "tolerance {:.3g})",
-      out.iterations, out.relative_change, options_.relative_tolerance);
+      newton_steps, out.relative_change, options_.relative_tolerance);
   return out;
 }
 

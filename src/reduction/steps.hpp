@@ -68,11 +68,27 @@ Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v);
 Matrix6d calibration_jacobian(const Matrix6d& linear, const Eigen::Matrix<double, 6, 21>& quadratic,
                               const Vector6d& v);
 
-/// Solve A x = b (6x6) by Gaussian elimination with partial pivoting (Golub & Van Loan,
-/// "Matrix Computations", 4th ed., Alg. 3.4.1). `determinant` gets det A (the product of
-/// the pivots, signed by the row swaps). False, `x` unspecified, when det A is zero or not
-/// finite. The Newton step's solver: small and allocation-free.
-bool solve_6x6(Matrix6d A, Vector6d b, Vector6d& x, double& determinant);
+/// LU factors of a 6x6 matrix by Gaussian elimination with partial pivoting (Golub &
+/// Van Loan, "Matrix Computations", 4th ed., Alg. 3.4.1), one reciprocal per pivot: the
+/// Newton step's solver, small and allocation-free, kept to be applied again.
+class Lu6 {
+ public:
+  /// Factor A. False when det A (the product of the pivots, signed by the row swaps) is
+  /// zero or not finite; the factors are then unusable.
+  bool factor(const Matrix6d& A);
+  /// x with A x = b, for the A of the last successful factor().
+  Vector6d solve(const Vector6d& b) const;
+  double determinant() const { return determinant_; }
+
+ private:
+  Matrix6d lu_;
+  int row_[6] = {0, 1, 2, 3, 4, 5};  // row_[i]: the row of A in position i
+  double determinant_ = 0.0;
+};
+
+/// Solve A x = b (6x6) with Lu6. `determinant` gets det A; false, `x` unspecified, when it
+/// is zero or not finite.
+bool solve_6x6(const Matrix6d& A, const Vector6d& b, Vector6d& x, double& determinant);
 
 /// Newton-solve settings of the iterative calibration.
 struct NewtonOptions {
@@ -91,11 +107,29 @@ struct CalibrationResult {
 
 /// The balance calibration, ready to apply (spec "balance.toml"):
 /// direct F = L r + Q H(r); iterative r = L F + Q H(F) solved by Newton from
-/// F0 = L^-1 r with Jacobian J = L + Q dH/dF (AIAA R-091-2003 practice).
+/// F0 = L^-1 r with Jacobian J = L + Q dH/dF (AIAA R-091-2003 practice). Along a stream
+/// of samples the Jacobian of one solve serves the next as a chord (Ortega & Rheinboldt,
+/// "Iterative Solution of Nonlinear Equations in Several Variables", 7.1).
+/// What an iterative solve can reuse from one sample to the next of a stream: the
+/// factored Jacobian of the last Newton solve. One per stream of samples (the Calibrator
+/// stays immutable); the results do not depend on it beyond the last bits.
+struct NewtonWarmStart {
+  bool valid = false;
+  Lu6 jacobian;
+  /// F - L^-1 r of the last sample solved: the quadratic terms' share, which changes
+  /// slowly along a stream, so F0 + correction starts the next solve close to its root.
+  Vector6d correction = Vector6d::Zero();
+};
+
 class Calibrator {
  public:
   explicit Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options = {});
-  CalibrationResult loads(const Vector6d& readings) const;
+  /// Loads from readings. Iterative form with `warm`: first simplified-Newton (chord)
+  /// steps with the stored Jacobian from F0 + the stored correction, accepted only by the
+  /// same convergence test and
+  /// abandoned as soon as a step fails to halve the last; then (or without `warm`)
+  /// Newton's method from F0 = L^-1 r, whose final Jacobian is stored in `warm`.
+  CalibrationResult loads(const Vector6d& readings, NewtonWarmStart* warm = nullptr) const;
   /// Direct form only, no checks (hot path).
   Vector6d direct(const Vector6d& readings) const;
 

@@ -164,6 +164,67 @@ TEST(Calibration, IterativeSolveThatCannotConvergeFails) {
       << out.message;
 }
 
+TEST(Calibration, WarmStartedStreamGivesTheColdSolvesLoads) {
+  // Along a stream of samples, chord steps with the previous solve's Jacobian: the same
+  // loads as independent Newton solves (to the solve's tolerance), in a sweep whose loads
+  // change by tens of percent from sample to sample and even change sign.
+  campaign::BalanceCalibration cal;
+  cal.form = campaign::CalibrationForm::kIterative;
+  cal.linear = Matrix6d::Identity() * 2.0;
+  cal.linear(0, 1) = 0.5;
+  cal.linear(4, 2) = -0.3;
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 21; ++k) {
+      cal.quadratic(i, k) = 0.004 * ((i + 2 * k) % 5 - 2);
+    }
+  }
+  const Calibrator c(cal);
+  NewtonWarmStart warm;
+  int warm_steps = 0;
+  int cold_steps = 0;
+  for (int n = 0; n < 400; ++n) {
+    const double t = 0.05 * n;
+    const Vector6d r = v6(std::sin(t), 0.5 * std::cos(0.7 * t), 1.0 + 0.2 * t / 20.0, 0.1,
+                          -0.3 * std::sin(1.3 * t), 0.05 * n / 400.0);
+    const auto cold = c.loads(r);
+    const auto hot = c.loads(r, &warm);
+    ASSERT_TRUE(cold.ok && hot.ok) << n;
+    EXPECT_TRUE(warm.valid);
+    const double scale = cold.loads.cwiseAbs().maxCoeff();
+    EXPECT_LE((hot.loads - cold.loads).cwiseAbs().maxCoeff(), 1e-9 * scale) << n;
+    // Each is a solution: the calibration gives back the readings.
+    EXPECT_LE((cal.linear * hot.loads + cal.quadratic * quadratic_terms(hot.loads) - r)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9)
+        << n;
+    warm_steps += hot.iterations;
+    cold_steps += cold.iterations;
+  }
+  RecordProperty("warm_steps", warm_steps);
+  RecordProperty("cold_steps", cold_steps);
+}
+
+TEST(Calibration, WarmStartFromAFarJacobianFallsBackToNewton) {
+  // A stored Jacobian from very different loads does not contract: the solve falls back to
+  // Newton's method and converges all the same; one that cannot converge still fails with
+  // the Newton message.
+  campaign::BalanceCalibration cal;
+  cal.form = campaign::CalibrationForm::kIterative;
+  cal.quadratic(0, 0) = 1.0;  // r1 = F1 + F1^2
+  const Calibrator c(cal, NewtonOptions{30, 1e-10});
+  NewtonWarmStart warm;
+  ASSERT_TRUE(c.loads(v6(1000.0, 0, 0, 0, 0, 0), &warm).ok);       // J11 = 1 + 2 F1 ~ 63
+  const auto near_zero = c.loads(v6(0.01, 0, 0, 0, 0, 0), &warm);  // J11 ~ 1.02 there
+  ASSERT_TRUE(near_zero.ok);
+  const double F1 = 0.5 * (std::sqrt(1.0 + 4.0 * 0.01) - 1.0);
+  EXPECT_NEAR(near_zero.loads[0], F1, 1e-14);
+  const auto none = c.loads(v6(-1.0, 0, 0, 0, 0, 0), &warm);
+  EXPECT_FALSE(none.ok);
+  EXPECT_EQ(none.message.rfind("calibration Newton solve did not converge in 30 steps", 0), 0U)
+      << none.message;
+}
+
 TEST(Calibration, CapacityCheck) {
   const Vector6d cap = v6(10, 10, 10, 1, 1, 1);
   EXPECT_FALSE(over_capacity(v6(10, -10, 0, 1, 0, -1), cap).has_value());  // at the limit: ok
