@@ -105,11 +105,6 @@ struct CalibrationResult {
   std::string message;                ///< why it failed
 };
 
-/// The balance calibration, ready to apply (spec "balance.toml"):
-/// direct F = L r + Q H(r); iterative r = L F + Q H(F) solved by Newton from
-/// F0 = L^-1 r with Jacobian J = L + Q dH/dF (AIAA R-091-2003 practice). Along a stream
-/// of samples the Jacobian of one solve serves the next as a chord (Ortega & Rheinboldt,
-/// "Iterative Solution of Nonlinear Equations in Several Variables", 7.1).
 /// What an iterative solve can reuse from one sample to the next of a stream: the
 /// factored Jacobian of the last Newton solve. One per stream of samples (the Calibrator
 /// stays immutable); the results do not depend on it beyond the last bits.
@@ -121,14 +116,19 @@ struct NewtonWarmStart {
   Vector6d correction = Vector6d::Zero();
 };
 
+/// The balance calibration, ready to apply (spec "balance.toml"):
+/// direct F = L r + Q H(r); iterative r = L F + Q H(F) solved by Newton from
+/// F0 = L^-1 r with Jacobian J = L + Q dH/dF (AIAA R-091-2003 practice). Along a stream
+/// of samples the Jacobian of one solve serves the next as a chord (Ortega & Rheinboldt,
+/// "Iterative Solution of Nonlinear Equations in Several Variables", 7.1).
 class Calibrator {
  public:
   explicit Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options = {});
   /// Loads from readings. Iterative form with `warm`: first simplified-Newton (chord)
   /// steps with the stored Jacobian from F0 + the stored correction, accepted only by the
-  /// same convergence test and
-  /// abandoned as soon as a step fails to halve the last; then (or without `warm`)
-  /// Newton's method from F0 = L^-1 r, whose final Jacobian is stored in `warm`.
+  /// same convergence test and abandoned as soon as a step fails to halve the last; then
+  /// (or without `warm`) Newton's method from F0 = L^-1 r, whose final Jacobian and
+  /// correction are stored in `warm`.
   CalibrationResult loads(const Vector6d& readings, NewtonWarmStart* warm = nullptr) const;
   /// Direct form only, no checks (hot path).
   Vector6d direct(const Vector6d& readings) const;
