@@ -466,11 +466,24 @@ TEST(BadInput, AngleOutsideTheTareSweepRejectsThePoint) {
             "(outside_tare_sweep)");
 }
 
-TEST(BadInput, EmptyRunIsRejectedTheRestReduced) {
-  TinyCampaign t("emptyrun");
+// Run A-2 (wind, configuration A, tare A-tare) in runs/A_2.csv; the caller writes the file.
+void add_second_wind_run(TinyCampaign& t) {
   t.manifest +=
       "\n[[run]]\nid = \"A-2\"\nfile = \"runs/A_2.csv\"\nconfiguration = \"A\"\n"
       "kind = \"wind\"\ntare = \"A-tare\"\n";
+}
+
+// runs/A_2.csv: a copy of run A-1 without its start zero point (returned for more edits).
+RunText without_start_zero(TinyCampaign& t) {
+  RunText w = t.runs["runs/A_1.csv"];
+  w.points.erase(w.points.begin());
+  t.runs["runs/A_2.csv"] = w;
+  return w;
+}
+
+TEST(BadInput, EmptyRunIsRejectedTheRestReduced) {
+  TinyCampaign t("emptyrun");
+  add_second_wind_run(t);
   t.raw_runs["runs/A_2.csv"] = "";
   Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U);
@@ -491,12 +504,8 @@ TEST(BadInput, EmptyRunIsRejectedTheRestReduced) {
 
 TEST(BadInput, RunWithoutZeroPointIsRejected) {
   TinyCampaign t("nozero");
-  t.manifest +=
-      "\n[[run]]\nid = \"A-2\"\nfile = \"runs/A_2.csv\"\nconfiguration = \"A\"\n"
-      "kind = \"wind\"\ntare = \"A-tare\"\n";
-  RunText w = t.runs["runs/A_1.csv"];
-  w.points.erase(w.points.begin());
-  t.runs["runs/A_2.csv"] = w;
+  add_second_wind_run(t);
+  RunText w = without_start_zero(t);
   Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U);
   const Diagnostic* d = find_rule(r, "no_zero");
@@ -519,12 +528,8 @@ TEST(Reduce, RunDigestsComeFromTheDataPassAndRejectedRunsAreStillHashed) {
   // its file was read whole has none, and the writer hashes its file itself: every input
   // gets the same digest either way.
   TinyCampaign t("digests");
-  t.manifest +=
-      "\n[[run]]\nid = \"A-2\"\nfile = \"runs/A_2.csv\"\nconfiguration = \"A\"\n"
-      "kind = \"wind\"\ntare = \"A-tare\"\n";
-  RunText w = t.runs["runs/A_1.csv"];
-  w.points.erase(w.points.begin());
-  t.runs["runs/A_2.csv"] = w;
+  add_second_wind_run(t);
+  without_start_zero(t);
   const Result r = reduce(t);
   ASSERT_EQ(r.runs.size(), 3U);
   for (const RunReport& rep : r.runs) {
