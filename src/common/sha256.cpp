@@ -33,7 +33,7 @@ std::string Sha256::hex_digest() {
   EVP_DigestFinal_ex(ctx_->md.get(), md.data(), &len);
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
-  out.reserve(2 * len);
+  out.reserve(std::size_t{2} * len);
   for (unsigned int i = 0; i < len; ++i) {
     out += kHex[md[i] >> 4];
     out += kHex[md[i] & 15];

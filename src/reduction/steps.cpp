@@ -251,7 +251,7 @@ TareTable::TareTable(std::vector<TarePoint> points, double tolerance_deg)
       }
       const auto n = static_cast<double>(b - a);
       out.alpha_deg.push_back(alpha_sum / n);
-      out.loads.push_back(sum / n);
+      out.loads.emplace_back(sum / n);
       a = b;
     }
     levels_.push_back(std::move(out));
