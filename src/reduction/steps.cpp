@@ -113,6 +113,14 @@ Vector6d Lu6::solve(const Vector6d& b) const {
   return x;
 }
 
+Matrix6d Lu6::inverse() const {
+  Matrix6d inv;
+  for (int c = 0; c < 6; ++c) {
+    inv.col(c) = solve(Vector6d::Unit(c));
+  }
+  return inv;
+}
+
 bool solve_6x6(const Matrix6d& A, const Vector6d& b, Vector6d& x, double& determinant) {
   Lu6 lu;
   const bool ok = lu.factor(A);
@@ -154,18 +162,27 @@ CalibrationResult Calibrator::loads(const Vector6d& r, NewtonWarmStart* warm) co
     double previous = std::numeric_limits<double>::infinity();
     while (steps < options_.max_iterations) {
       ++steps;
-      const Vector6d dF = warm->jacobian.solve(r - direct(F));
+      const Vector6d dF = warm->inverse_jacobian * (r - direct(F));
       F += dF;
       if (!F.allFinite()) {
         break;
       }
-      if (converged(F, dF)) {
+      const bool step_small = converged(F, dF);
+      // Contraction rate theta of the last two steps; the error left in F is then about
+      // theta / (1 - theta) |dF| (Hairer & Wanner, "Solving Ordinary Differential
+      // Equations II", 2nd ed., IV.8, eq. 8.10), so F is accepted once that is within
+      // the tolerance, or once the step itself is.
+      const double theta = out.relative_change / previous;  // 0 after the first step
+      const bool error_small =
+          std::isfinite(previous) && theta < 1.0 &&
+          theta / (1.0 - theta) * out.relative_change <= options_.relative_tolerance;
+      if (step_small || error_small) {
         out.loads = F;
         out.iterations = steps;
         warm->correction = F - F0;
         return out;
       }
-      if (!(out.relative_change <= 0.5 * previous)) {
+      if (!(theta <= 0.5)) {
         break;  // not contracting: Newton's method from F0
       }
       previous = out.relative_change;
@@ -192,7 +209,7 @@ CalibrationResult Calibrator::loads(const Vector6d& r, NewtonWarmStart* warm) co
     if (converged(F, dF)) {
       out.loads = F;
       if (warm != nullptr) {
-        warm->jacobian = lu;
+        warm->inverse_jacobian = lu.inverse();
         warm->correction = F - F0;
         warm->valid = true;
       }

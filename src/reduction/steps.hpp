@@ -78,6 +78,8 @@ class Lu6 {
   bool factor(const Matrix6d& A);
   /// x with A x = b, for the A of the last successful factor().
   Vector6d solve(const Vector6d& b) const;
+  /// A^-1, column by column from the factors.
+  Matrix6d inverse() const;
   double determinant() const { return determinant_; }
 
  private:
@@ -106,11 +108,14 @@ struct CalibrationResult {
 };
 
 /// What an iterative solve can reuse from one sample to the next of a stream: the
-/// factored Jacobian of the last Newton solve. One per stream of samples (the Calibrator
+/// inverted Jacobian of the last Newton solve. One per stream of samples (the Calibrator
 /// stays immutable); the results do not depend on it beyond the last bits.
 struct NewtonWarmStart {
   bool valid = false;
-  Lu6 jacobian;
+  /// J^-1 of the last Newton solve: a chord step is then one product. (An explicit
+  /// inverse is less accurate than the factors, but a chord step's matrix sets only the
+  /// rate of convergence; the root is that of G, evaluated exactly as in Newton.)
+  Matrix6d inverse_jacobian = Matrix6d::Identity();
   /// F - L^-1 r of the last sample solved: the quadratic terms' share, which changes
   /// slowly along a stream, so F0 + correction starts the next solve close to its root.
   Vector6d correction = Vector6d::Zero();
@@ -125,10 +130,12 @@ class Calibrator {
  public:
   explicit Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options = {});
   /// Loads from readings. Iterative form with `warm`: first simplified-Newton (chord)
-  /// steps with the stored Jacobian from F0 + the stored correction, accepted only by the
-  /// same convergence test and abandoned as soon as a step fails to halve the last; then
-  /// (or without `warm`) Newton's method from F0 = L^-1 r, whose final Jacobian and
-  /// correction are stored in `warm`.
+  /// steps with the stored Jacobian from F0 + the stored correction, accepted by the same
+  /// step test or when the error they leave, estimated from their contraction rate
+  /// theta as theta / (1 - theta) |dF|, is within the tolerance (Hairer & Wanner, ODE II,
+  /// IV.8), and abandoned as soon as a step fails to halve the last; then (or without
+  /// `warm`) Newton's method from F0 = L^-1 r, whose final Jacobian and correction are
+  /// stored in `warm`.
   CalibrationResult loads(const Vector6d& readings, NewtonWarmStart* warm = nullptr) const;
   /// Direct form only, no checks (hot path).
   Vector6d direct(const Vector6d& readings) const;
