@@ -25,19 +25,6 @@ Eigen::Matrix<double, 21, 1> quadratic_terms(const Vector6d& v) {
   return h;
 }
 
-Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v) {
-  Eigen::Matrix<double, 21, 6> d = Eigen::Matrix<double, 21, 6>::Zero();
-  int k = 0;
-  for (int j = 0; j < 6; ++j) {
-    for (int i = j; i < 6; ++i) {
-      d(k, j) += v[i];  // d(v_j v_i)/dv_j
-      d(k, i) += v[j];  // d(v_j v_i)/dv_i (both terms when i == j: 2 v_j)
-      ++k;
-    }
-  }
-  return d;
-}
-
 namespace {
 // Index k of the term v_j v_i (any order of j, i) in H(v) (quadratic_terms() order).
 constexpr int quadratic_index(int j, int i) {
@@ -119,16 +106,6 @@ Matrix6d Lu6::inverse() const {
     inv.col(c) = solve(Vector6d::Unit(c));
   }
   return inv;
-}
-
-bool solve_6x6(const Matrix6d& A, const Vector6d& b, Vector6d& x, double& determinant) {
-  Lu6 lu;
-  const bool ok = lu.factor(A);
-  determinant = lu.determinant();
-  if (ok) {
-    x = lu.solve(b);
-  }
-  return ok;
 }
 
 Calibrator::Calibrator(const campaign::BalanceCalibration& calibration, NewtonOptions options)

@@ -60,9 +60,6 @@ Vector6d zero_at(std::span<const ZeroPoint> zeros, double time_s);
 
 /// H(v): the 21 products v_j v_k, j <= k, ordered (1,1) (1,2) .. (1,6) (2,2) .. (6,6).
 Eigen::Matrix<double, 21, 1> quadratic_terms(const Vector6d& v);
-/// dH/dv (21x6), for the Newton solve.
-Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v);
-
 /// J = L + Q dH/dv at v: the Jacobian of L v + Q H(v), built column by column (two axpys
 /// per quadratic term, as dH_k/dv has two entries), not by the dense 6x21 by 21x6 product.
 Matrix6d calibration_jacobian(const Matrix6d& linear, const Eigen::Matrix<double, 6, 21>& quadratic,
@@ -88,10 +85,6 @@ class Lu6 {
   double determinant_ = 0.0;
 };
 
-/// Solve A x = b (6x6) with Lu6. `determinant` gets det A; false, `x` unspecified, when it
-/// is zero or not finite.
-bool solve_6x6(const Matrix6d& A, const Vector6d& b, Vector6d& x, double& determinant);
-
 /// Newton-solve settings of the iterative calibration.
 struct NewtonOptions {
   int max_iterations = 50;            ///< a solve still moving after this many steps fails
@@ -109,7 +102,7 @@ struct CalibrationResult {
 
 /// What an iterative solve can reuse from one sample to the next of a stream: the
 /// inverted Jacobian of the last Newton solve. One per stream of samples (the Calibrator
-/// stays immutable); the results do not depend on it beyond the last bits.
+/// stays immutable); the loads do not depend on it beyond the solve's tolerance.
 struct NewtonWarmStart {
   bool valid = false;
   /// J^-1 of the last Newton solve: a chord step is then one product. (An explicit

@@ -45,6 +45,20 @@ TEST(Zero, PiecewiseWithIntermediateZero) {
   EXPECT_DOUBLE_EQ(zero_at(zeros, 15.0)[3], 0.0);
 }
 
+// dH/dv (21x6) entry by entry: the reference for calibration_jacobian().
+Eigen::Matrix<double, 21, 6> quadratic_terms_jacobian(const Vector6d& v) {
+  Eigen::Matrix<double, 21, 6> d = Eigen::Matrix<double, 21, 6>::Zero();
+  int k = 0;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = j; i < 6; ++i) {
+      d(k, j) += v[i];  // d(v_j v_i)/dv_j
+      d(k, i) += v[j];  // d(v_j v_i)/dv_i (both terms when i == j: 2 v_j)
+      ++k;
+    }
+  }
+  return d;
+}
+
 TEST(Calibration, QuadraticTermOrder) {
   const auto h = quadratic_terms(v6(1, 2, 3, 4, 5, 6));
   EXPECT_EQ(h[0], 1.0);    // (1,1)
@@ -101,24 +115,28 @@ TEST(Calibration, SixBySixSolverAgreesWithEigenAndRefusesSingularSystems) {
       A.row(0).swap(A.row(5));  // a zero-free pivot order is not needed
       A(0, 0) = 0.0;
     }
-    Vector6d x;
-    double det = 0.0;
-    ASSERT_TRUE(solve_6x6(A, b, x, det)) << trial;
-    const Eigen::FullPivLU<Matrix6d> lu(A);
-    EXPECT_LT((x - lu.solve(b)).norm(), 1e-10 * (1.0 + x.norm())) << trial;
-    EXPECT_NEAR(det, lu.determinant(), 1e-10 * std::abs(lu.determinant())) << trial;
+    Lu6 lu;
+    ASSERT_TRUE(lu.factor(A)) << trial;
+    const Vector6d x = lu.solve(b);
+    const Eigen::FullPivLU<Matrix6d> reference(A);
+    EXPECT_LT((x - reference.solve(b)).norm(), 1e-10 * (1.0 + x.norm())) << trial;
+    EXPECT_NEAR(lu.determinant(), reference.determinant(),
+                1e-10 * std::abs(reference.determinant()))
+        << trial;
+    const Matrix6d inverse = lu.inverse();
+    EXPECT_LT((A * inverse - Matrix6d::Identity()).norm(), 1e-12 * A.norm() * inverse.norm())
+        << trial;
   }
   Matrix6d singular = Matrix6d::Identity();
   singular.row(3) = 2.0 * singular.row(1);
-  Vector6d x;
-  double det = 1.0;
-  EXPECT_FALSE(solve_6x6(singular, Vector6d::Ones(), x, det));
-  EXPECT_EQ(det, 0.0);
+  Lu6 lu;
+  EXPECT_FALSE(lu.factor(singular));
+  EXPECT_EQ(lu.determinant(), 0.0);
   Matrix6d huge = Matrix6d::Identity() * 1e200;
-  EXPECT_FALSE(solve_6x6(huge, Vector6d::Ones(), x, det));  // det overflows
+  EXPECT_FALSE(lu.factor(huge));  // det overflows
   Matrix6d with_nan = Matrix6d::Identity();
   with_nan(2, 4) = std::nan("");
-  EXPECT_FALSE(solve_6x6(with_nan, Vector6d::Ones(), x, det));
+  EXPECT_FALSE(lu.factor(with_nan));
 }
 
 campaign::BalanceCalibration calibration(campaign::CalibrationForm form) {
