@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -79,13 +78,10 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x) {
   if (s.n < 2) {
     return s;
   }
-  // Lag-k autocovariance with the 1/n normalisation (Geyer 1992), on centred samples.
-  std::vector<double> d(x.begin(), x.end());
-  for (double& v : d) {
-    v -= s.mean;
-  }
-  // gamma(k) and gamma(k + 1): Eigen's vectorised dot products.
-  const Eigen::Map<const Eigen::VectorXd> dv(d.data(), static_cast<Eigen::Index>(s.n));
+  // Lag-k autocovariance with the 1/n normalisation (Geyer 1992), on centred samples;
+  // gamma(k) and gamma(k + 1) as Eigen's vectorised dot products.
+  const Eigen::VectorXd dv =
+      Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(s.n)).array() - s.mean;
   auto gamma_pair = [&](std::size_t k, double& g_k, double& g_k1) {
     const auto m = static_cast<Eigen::Index>(s.n - k);
     const auto k0 = static_cast<Eigen::Index>(k);
