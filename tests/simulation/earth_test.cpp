@@ -171,6 +171,56 @@ TEST(RoundEarth, DroppedBodyIsDeflectedEastByTheEarthsRotation) {
   }
 }
 
+// A pure rotary damper, M = -c w_air (w_air: the rate relative to the air mass), no
+// force: only the rate the equations hand the aerodynamics matters.
+class RotaryDamper final : public AeroModel {
+ public:
+  explicit RotaryDamper(double c_Nms) : c_Nms_(c_Nms) {}
+  AeroLoads loads(const AirData& air) const override {
+    AeroLoads l;
+    l.M_Ro_B = -c_Nms_ * air.w_WB_B;
+    return l;
+  }
+  Json describe() const override { return Json{{"kind", "rotary-damper"}}; }
+
+ private:
+  double c_Nms_;
+};
+
+TEST(RoundEarth, AirDampsOnlyTheRateRelativeToTheAirMass) {
+  // Released at rest relative to the Earth, the body turns with it at Omega (7.29e-5
+  // rad/s) in inertial space, and so does the air around it: the air-relative rate is
+  // 0, the damper exerts no moment, and the attitude relative to the local NED holds.
+  // Damping on the inertial rate would brake the Earth's rotation out of the body: its
+  // attitude relative to NED would then drift at ~Omega (4e-3 rad in 60 s).
+  for (const double lat_deg : {0.0, 50.0}) {
+    Scenario sc =
+        round_drop(GravityModel::kJ2, std::make_shared<const RotaryDamper>(200.0), lat_deg);
+    sc.initial.altitude_m = 30000.0;  // 60 s of a 78 s fall (the damper has no force)
+    sc.initial.v_WRo_W_mps = Eigen::Vector3d::Zero();
+    sc.initial.w_WB_B_rps = Eigen::Vector3d::Zero();
+    Options opt;
+    opt.step_s = 1e-2;
+    opt.max_time_s = 60.0;
+    opt.output_interval_s = 1.0;
+    const Result r = simulate(sc, opt);
+    ASSERT_FALSE(r.trajectory.empty());
+    const Sample& first = r.trajectory.front();
+    // Round-off bounds: the rate recovered from the momenta (H - S x P / m cancels
+    // |S| |v| ~ 8 kg m x 465 m/s down to J Omega ~ 1e-3: eps |S| |v| / J ~ 1e-13 rad/s),
+    // 1e-12 rad/s; the damper's 200 N m s times that.
+    EXPECT_LT(first.air.w_WB_B.norm(), 1e-12) << lat_deg;
+    EXPECT_LT(first.aero.M_Ro_B.norm(), 200.0 * 1e-12) << lat_deg;
+    EXPECT_GT(first.vel.w_WB_B.norm(), 0.9 * kOmega_rps) << lat_deg;  // inertial: ~Omega
+    const Sample& last = r.trajectory.back();
+    ASSERT_GT(last.t_s, 59.0) << lat_deg;  // 60 s (max_time)
+    // What turns the local NED under the body is the fall's eastward Coriolis deflection,
+    // Omega g t^3 cos(lat) / 3 over the Earth's radius: g t^2 / (3 R) ~ 2e-3 of Omega t
+    // at 60 s. Bound: 5 % of the Omega t of damping on the inertial rate.
+    EXPECT_LT((last.euler_rad - first.euler_rad).norm(), 0.05 * kOmega_rps * last.t_s) << lat_deg;
+  }
+}
+
 TEST(RoundEarth, RefusesTheCombinationsItCannotFly) {
   Environment flat;
   flat.gravity = GravityModel::kJ2;
