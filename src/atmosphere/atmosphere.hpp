@@ -40,6 +40,10 @@
 
 namespace sitfly::atmosphere {
 
+/// Sea-level density of the 1976 standard, kg/m^3 (NOAA/NASA/USAF 1976, Table I: rho0 =
+/// 1.2250 kg/m^3), the reference of sea-level-equivalent speeds.
+inline constexpr double kSeaLevelDensity_kgm3 = 1.225;
+
 /// Effective earth radius of the 1976 standard, m.
 inline constexpr double kEarthRadius_m = 6356766.0;
 

@@ -107,7 +107,8 @@ std::vector<AirSample> air_data(const Track& track, const std::vector<double>& r
     o.airspeed_W_mps = s.v_W_mps - Eigen::Vector3d(w.x(), w.y(), 0.0);
     const double V = o.airspeed_W_mps.norm();
     o.q_Pa = 0.5 * o.rho_kgm3 * V * V;
-    o.sea_level_vertical_speed_mps = s.v_W_mps.z() * std::sqrt(o.rho_kgm3 / kSeaLevelDensity_kgm3);
+    o.sea_level_vertical_speed_mps =
+        s.v_W_mps.z() * std::sqrt(o.rho_kgm3 / atmosphere::kSeaLevelDensity_kgm3);
     o.a_W_mps2 = a[i];
     o.drag_area_per_kg_m2pkg = kNaN;
     o.lift_area_per_kg_m2pkg = kNaN;

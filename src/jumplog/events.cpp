@@ -179,7 +179,7 @@ Events find_events(const Track& track, const std::vector<double>& rho_kgm3, cons
   for (std::size_t j = e; j <= c; ++j) {
     const GnssSample& x = s[u[j]];
     const double vd = x.v_W_mps.z();
-    const double rate = std::sqrt(rho_kgm3[u[j]] / kSeaLevelDensity_kgm3) *
+    const double rate = std::sqrt(rho_kgm3[u[j]] / atmosphere::kSeaLevelDensity_kgm3) *
                         (a[u[j]].z() - 0.5 * vd * vd * log_density_slope_pm(air, x.hmsl_m));
     const bool steady = std::isfinite(rate) && std::abs(rate) < o.steady_rate_mps2 &&
                         vd >= o.min_freefall_speed_mps && (x.flags & kAfterGap) == 0;
@@ -206,7 +206,7 @@ Events find_events(const Track& track, const std::vector<double>& rho_kgm3, cons
     for (std::size_t j = best_lo; j <= best_hi; ++j) {
       const double vd = s[u[j]].v_W_mps.z();
       sv += vd;
-      sl += vd * std::sqrt(rho_kgm3[u[j]] / kSeaLevelDensity_kgm3);
+      sl += vd * std::sqrt(rho_kgm3[u[j]] / atmosphere::kSeaLevelDensity_kgm3);
     }
     const auto n = static_cast<double>(best_hi - best_lo + 1);
     st.vertical_speed_mps = sv / n;

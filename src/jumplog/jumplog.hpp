@@ -36,13 +36,11 @@
 
 #include <Eigen/Core>
 
+#include "atmosphere/atmosphere.hpp"
 #include "common/error.hpp"
 #include "common/json.hpp"
 
 namespace sitfly::jumplog {
-
-/// Sea-level density of US 1976, kg/m^3 (the reference of the sea-level-equivalent speed).
-inline constexpr double kSeaLevelDensity_kgm3 = 1.225;
 
 /// Why a sample is left out of events and fits (bits of GnssSample::flags).
 enum Flag : std::uint32_t {

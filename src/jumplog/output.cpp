@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "common/version.hpp"
 #include "jumplog/jumplog.hpp"
 
@@ -105,8 +106,9 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     id["u_lift_area_per_kg_m2pkg"] = f.u_lift_area_per_kg_m2pkg;
     // Vertical terminal speed in sea-level air of the identified drag alone:
     // g = 1/2 rho0 v^2 CdS/m.
-    id["sea_level_terminal_speed_mps"] = number_or_null(
-        std::sqrt(2.0 * 9.80665 / (kSeaLevelDensity_kgm3 * f.drag_area_per_kg_m2pkg)));
+    id["sea_level_terminal_speed_mps"] =
+        number_or_null(std::sqrt(2.0 * kStandardGravity_mps2 /
+                                 (atmosphere::kSeaLevelDensity_kgm3 * f.drag_area_per_kg_m2pkg)));
     if (a.mass_kg) {
       const double m = *a.mass_kg;
       id["drag_area_m2"] = m * f.drag_area_per_kg_m2pkg;

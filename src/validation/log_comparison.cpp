@@ -179,7 +179,7 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
   // Step 3: steady sea-level vertical speeds and the mass that matches them.
   const double g0 = atmosphere::gravity_mps2(0.0);
   const SteadyDescent f = steady_descent(fit.drag_area_per_kg_m2pkg, fit.lift_area_per_kg_m2pkg,
-                                         jumplog::kSeaLevelDensity_kgm3, g0);
+                                         atmosphere::kSeaLevelDensity_kgm3, g0);
   c.flight_steady_mps = f.v_mps;
   c.u_flight_steady_mps =
       std::hypot(f.dv_dd * fit.u_drag_area_per_kg_m2pkg, f.dv_dl * fit.u_lift_area_per_kg_m2pkg);
@@ -187,7 +187,8 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
   {
     // The tunnel's own uncertainty through the same formula at d = Cx S / m, l = Cz S / m.
     const double k = q.area_m2 / c.mass_kg;
-    const SteadyDescent t = steady_descent(q.Cx * k, q.Cz * k, jumplog::kSeaLevelDensity_kgm3, g0);
+    const SteadyDescent t =
+        steady_descent(q.Cx * k, q.Cz * k, atmosphere::kSeaLevelDensity_kgm3, g0);
     c.u_tunnel_steady_mps = std::hypot(t.dv_dd * c.u_Cx * k, t.dv_dl * c.u_Cz * k);
   }
   const double rig_kg = body::Jumper::Options{}.rig_mass_kg;

@@ -146,7 +146,8 @@ TEST(JumpEvents, SimulatedJumpHasItsSteadyStretchAndHopAndPopHasNone) {
   ASSERT_TRUE(e.steady.has_value()) << e.statement;
   EXPECT_GT(e.steady->t_end_s - e.steady->t_start_s, 20.0);
   // In steady fall v_D^2 rho CdS/m (1 + small lift term) = 2 g: v_sl ~ sqrt(2g/(rho0 k)).
-  const double v_sl = std::sqrt(2 * 9.80665 / (kSeaLevelDensity_kgm3 * f.drag_area_per_kg_m2pkg));
+  const double v_sl =
+      std::sqrt(2 * 9.80665 / (atmosphere::kSeaLevelDensity_kgm3 * f.drag_area_per_kg_m2pkg));
   EXPECT_NEAR(e.steady->sea_level_equivalent_vertical_speed_mps, v_sl, 0.05 * v_sl);
   EXPECT_FALSE(e.hop_and_pop);
 
@@ -209,7 +210,7 @@ TEST(JumpAirData, PerSampleAreasAndSeaLevelSpeedInTheSteadyFall) {
     const AirSample& x = a.air[i];
     EXPECT_NEAR(x.rho_kgm3, air.at(s.hmsl_m).density_kgm3, 1e-12);
     EXPECT_NEAR(x.sea_level_vertical_speed_mps,
-                s.v_W_mps.z() * std::sqrt(x.rho_kgm3 / kSeaLevelDensity_kgm3), 1e-12);
+                s.v_W_mps.z() * std::sqrt(x.rho_kgm3 / atmosphere::kSeaLevelDensity_kgm3), 1e-12);
     EXPECT_NEAR(x.q_Pa, 0.5 * x.rho_kgm3 * x.airspeed_W_mps.squaredNorm(), 1e-9);
     sum_kd += x.drag_area_per_kg_m2pkg;
     sum_kl += x.lift_area_per_kg_m2pkg;
