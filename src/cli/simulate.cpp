@@ -102,7 +102,7 @@ int run_simulate(const Args& args) {
   std::uint64_t gnss_seed = 0;
   std::string table_name = "paper", mode_arg = "6dof", integrator_arg = "rk4";
   std::string gravity_arg, lateral_arg = "auto", earth_arg = "flat", scenario_arg;
-  std::string compressibility_arg = "none";
+  std::string compressibility_arg = "none", rate_model_arg = "body";
   double latitude_deg = 0.0, longitude_deg = 0.0;
   double mass_kg = 70.0, height_m = kNaN, rig_kg = 8.0;
   double altitude_m = 2000.0, open_m = 0.0, ground_m = 0.0;
@@ -161,16 +161,19 @@ int run_simulate(const Args& args) {
      "inverse-square | constant | j2 (default: inverse-square on the flat Earth, j2 on the round)")
     ("reference-area", checked(&aero_opt.reference_area_m2, positive()), "full-scale S, m^2 (default S (L/h)^2)")
     ("reference-length", checked(&aero_opt.reference_length_m, positive()), "full-scale reference length, m (default L)")
+    ("rate-model", po::value(&rate_model_arg)->default_value("body"),
+     "rate and sideslip loads: body (the jumper's segments' cross-flow, docs/simulation.md) "
+     "| strip (linear strip and axisymmetric estimates)")
     ("lateral-zero-beta", po::value(&lateral_arg)->default_value("auto"),
      "identified Cy, Cl, Cn at beta = 0: auto (kept where > 3 u at trim) | identified | zero")
-    ("Cy-beta", checked(&d.Cy_beta, finite()), "side-force derivative, 1/rad (default: estimate)")
-    ("Cl-beta", checked(&d.Cl_beta, finite()), "rolling-moment derivative, 1/rad (default: 0)")
-    ("Cn-beta", checked(&d.Cn_beta, finite()), "yawing-moment derivative, 1/rad (default: estimate)")
-    ("Clp", checked(&d.Clp, finite()), "roll damping (default: strip estimate)")
-    ("Clr", checked(&d.Clr, finite()), "roll due to yaw rate (default: 0)")
-    ("Cmq", checked(&d.Cmq, finite()), "pitch damping (default: strip estimate)")
-    ("Cnp", checked(&d.Cnp, finite()), "yaw due to roll rate (default: 0)")
-    ("Cnr", checked(&d.Cnr, finite()), "yaw damping (default: strip estimate)")
+    ("Cy-beta", checked(&d.Cy_beta, finite()), "side-force derivative, 1/rad (default: the rate model's)")
+    ("Cl-beta", checked(&d.Cl_beta, finite()), "rolling-moment derivative, 1/rad (default: the rate model's)")
+    ("Cn-beta", checked(&d.Cn_beta, finite()), "yawing-moment derivative, 1/rad (default: the rate model's)")
+    ("Clp", checked(&d.Clp, finite()), "roll damping (default: the rate model's)")
+    ("Clr", checked(&d.Clr, finite()), "roll due to yaw rate (default: the rate model's)")
+    ("Cmq", checked(&d.Cmq, finite()), "pitch damping (default: the rate model's)")
+    ("Cnp", checked(&d.Cnp, finite()), "yaw due to roll rate (default: the rate model's)")
+    ("Cnr", checked(&d.Cnr, finite()), "yaw damping (default: the rate model's)")
     ("output,o", po::value(&output_arg), "output directory (required)")
     ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV")
     ("gnss-noise-seed", checked(&gnss_seed, integer_at_least(0)), "seeded GNSS noise on --flysight (docs/jumplog.md)");
@@ -241,8 +244,14 @@ int run_simulate(const Args& args) {
         fmt::format("--compressibility: '{}' is not none or bluff-body", compressibility_arg));
   }
 
+  const auto rate_model = simulation::rate_model_from_name(rate_model_arg);
+  if (!rate_model) {
+    throw Error(fmt::format("--rate-model: '{}' is not body or strip", rate_model_arg));
+  }
+
   Json inputs = Json::object();
   simulation::JumperFlightSetup setup;
+  setup.rate_model = *rate_model;
   for (const auto& f : model_files) {
     setup.models.push_back(aero::read_model_json(f));
     inputs[f] = sha256_hex_of_file(f);

@@ -68,6 +68,7 @@ int run_validate(const Args& args) {
   std::string out_dir;
   std::string integrator = "rk4";
   std::string compressibility = "none";
+  std::string rate_model = "body";
   bool longitudinal = false;
   bool no_table = false;
   po::options_description od("validate options");
@@ -95,6 +96,8 @@ int run_validate(const Args& args) {
        "report the time above this Mach number")  //
       ("compressibility", po::value(&compressibility)->default_value(compressibility),
        "none | bluff-body (drag rise with Mach)")  //
+      ("rate-model", po::value(&rate_model)->default_value(rate_model),
+       "rate and sideslip loads: body (the segments' cross-flow) | strip (linear estimates)")  //
       ("longitudinal", po::bool_switch(&longitudinal), "fly in the vertical plane only")(
           "stability-altitude",
           checked(&vo.stability.altitude_m, finite())->default_value(vo.stability.altitude_m),
@@ -139,6 +142,13 @@ int run_validate(const Args& args) {
     throw Error(fmt::format("--compressibility: '{}' is not none or bluff-body", compressibility));
   }
   flight.compressibility = *drag_rise;
+  mc_flight.compressibility = flight.compressibility;  // the draws fly with it too
+  const auto rates = simulation::rate_model_from_name(rate_model);
+  if (!rates) {
+    throw Error(fmt::format("--rate-model: '{}' is not body or strip", rate_model));
+  }
+  flight.rate_model = *rates;
+  mc_flight.rate_model = flight.rate_model;
   if (longitudinal) {
     flight.mode = simulation::Mode::kLongitudinal;
   }

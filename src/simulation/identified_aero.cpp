@@ -61,6 +61,20 @@ Derivatives IdentifiedAero::default_derivatives(const aero::Model& model, double
   return d;
 }
 
+std::string_view name(RateModel m) {
+  return m == RateModel::kBody ? "body" : "strip";
+}
+
+std::optional<RateModel> rate_model_from_name(std::string_view name) {
+  if (name == "body") {
+    return RateModel::kBody;
+  }
+  if (name == "strip") {
+    return RateModel::kStrip;
+  }
+  return std::nullopt;
+}
+
 IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     : model_(std::move(model)), options_(options) {
   if (!model_.has(aero::Coefficient::Cx) || !model_.has(aero::Coefficient::Cz)) {
@@ -159,6 +173,9 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
   }
   if (options_.body && options_.p_RoCm_B_m) {
     p_RoAir_B_ = *options_.p_RoCm_B_m;  // header: the body's flow angle is its CoM's
+  }
+  if (options_.body) {
+    tabulate_potential();
   }
   const Derivatives base = options_.body ? linearise_body(p_RoAir_B_, p_RoMrc_B_)
                                          : legacy_default(derivative_alpha_rad_);
@@ -270,6 +287,104 @@ aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
   return c;
 }
 
+IdentifiedAero::Residual IdentifiedAero::measured_residual(double alpha_rad,
+                                                           const aero::Coefficients& c, double V,
+                                                           double rho) const {
+  // Identified minus the body's static loads at the measured attitude (alpha, 0): wind-axis
+  // (D, Side, Lift) and the moment about the air-data point (aero_loads.hpp: F.x_w = -D,
+  // F.z_w = -L; header, "Body model").
+  const double qS = 0.5 * rho * V * V * area_m2_;
+  const Eigen::Vector3d F_id = wind_to_body(c.Cx * qS, c.Cy * qS, c.Cz * qS, alpha_rad, 0.0);
+  const Eigen::Vector3d M_id(c.Cl * qS * length_m_, c.Cm * qS * length_m_, c.Cn * qS * length_m_);
+  const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
+  const BodyCrossflow::Loads B0 =
+      options_.body->loads(V * Eigen::Vector3d(ca, 0.0, sa), Eigen::Vector3d::Zero(), rho);
+  const Eigen::Vector3d R = F_id - B0.F_B;
+  return Residual{Eigen::Vector3d(-(R.x() * ca + R.z() * sa), R.y(), -(R.z() * ca - R.x() * sa)),
+                  M_id + p_RoMrc_B_.cross(F_id) - B0.M_Ro_B - p_RoAir_B_.cross(R)};
+}
+
+IdentifiedAero::Residual IdentifiedAero::residual(double alpha_rad, const aero::Coefficients& c,
+                                                  double V, double rho, double bump_Cm) const {
+  if (c.in_range) {
+    return measured_residual(alpha_rad, c, V, rho);
+  }
+  // Outside the identified range the residual is bridged linearly in alpha across the
+  // unmeasured arc (through +-180 deg) from its value at one end to the other, so that it
+  // is continuous all round, plus a bump A sin(pi f) in the pitch moment (zero at both
+  // ends) that makes its mean over the circle zero: the pitch potential U is then
+  // periodic (header).
+  const auto [lo, hi] = range_;
+  const double f = arc_fraction(alpha_rad);
+  const Residual r_hi = measured_residual(hi, coefficients(hi), V, rho);
+  const Residual r_lo = measured_residual(lo, coefficients(lo), V, rho);
+  Residual r{(1.0 - f) * r_hi.DYL + f * r_lo.DYL, (1.0 - f) * r_hi.M_air + f * r_lo.M_air};
+  r.M_air.y() += bump_Cm * 0.5 * rho * V * V * area_m2_ * length_m_ * std::sin(kPi * f);
+  return r;
+}
+
+double IdentifiedAero::arc_fraction(double alpha_rad) const {
+  const auto [lo, hi] = range_;
+  const double arc = 2.0 * kPi - (hi - lo);
+  return std::clamp(std::fmod(alpha_rad - hi + 4.0 * kPi, 2.0 * kPi) / arc, 0.0, 1.0);
+}
+
+void IdentifiedAero::tabulate_potential() {
+  // u(alpha) = -integral of the residual pitch coefficient from the low end of the range
+  // once round the circle, by Simpson per cell, tabulated for cubic Hermite with the
+  // slopes -Cm_res (so u' is Cm_res at the knots); the bump amplitude from the same
+  // quadrature, so that u closes to round-off. 1 deg cells: the Hermite error
+  // h^4/384 |u^(4)| is ~1e-10 for Cm_res of order 1 varying on a scale of 0.1 rad.
+  // Residual coefficients do not depend on V and rho (all loads are quadratic in V), so
+  // they are taken at V = 50 m/s, rho = 1.225.
+  const double V = 50.0, rho = 1.225;
+  const double qSL = 0.5 * rho * V * V * area_m2_ * length_m_;
+  const double lo = range_.first;
+  const int cells = 360;
+  const double h = 2.0 * kPi / cells;
+  const auto points = static_cast<std::size_t>(2 * cells + 1);  // knots and midpoints
+  std::vector<double> cm(points), shape(points);
+  for (std::size_t j = 0; j < points; ++j) {
+    double a = lo + 0.5 * h * static_cast<double>(j);
+    a = a > kPi ? a - 2.0 * kPi : a;
+    const aero::Coefficients c = coefficients(a);
+    cm[j] = residual(a, c, V, rho, 0.0).M_air.y() / qSL;
+    shape[j] = c.in_range ? 0.0 : std::sin(kPi * arc_fraction(a));
+  }
+  auto simpson = [&](const std::vector<double>& f) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j + 2 < points; j += 2) {
+      sum += h / 6.0 * (f[j] + 4.0 * f[j + 1] + f[j + 2]);
+    }
+    return sum;
+  };
+  const double bump = simpson(shape);
+  bump_Cm_ = bump > 0.0 ? -simpson(cm) / bump : 0.0;
+  for (std::size_t j = 0; j < points; ++j) {
+    cm[j] += bump_Cm_ * shape[j];
+  }
+  potential_.lo = lo;
+  potential_.step = h;
+  potential_.cells = cells;
+  potential_.value.assign(1, 0.0);
+  potential_.slope.assign(1, -cm[0]);
+  double u = 0.0;
+  for (std::size_t j = 0; j + 2 < points; j += 2) {
+    u -= h / 6.0 * (cm[j] + 4.0 * cm[j + 1] + cm[j + 2]);
+    potential_.value.push_back(u);
+    potential_.slope.push_back(-cm[j + 2]);
+  }
+  potential_closure_ = u;  // ~0: the mean of the bumped residual is zero
+}
+
+double IdentifiedAero::potential(double alpha_rad) const {
+  if (potential_.cells == 0) {
+    return 0.0;
+  }
+  const double from_lo = std::fmod(alpha_rad - potential_.lo + 4.0 * kPi, 2.0 * kPi);
+  return potential_.at(potential_.lo + from_lo);
+}
+
 AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   AeroLoads out;
   // Air data at the MRC, where the linear derivatives are referred (without a body): the
@@ -317,48 +432,28 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
     cn += o.Cn_beta * b + o.Cnp * p + o.Cnr * r;
   }
   const double a = air.alpha_rad;
-  // The residual at the measured attitude (alpha_m, 0): wind-axis (D, Side, Lift) of
-  // identified - B0, and its moment about Ro (aero_loads.hpp: F.x_w = -D, F.z_w = -L).
-  struct Residual {
-    Eigen::Vector3d DYL, M_Ro;
-  };
-  auto residual_at = [&](double am, const aero::Coefficients& cm_) {
-    const Eigen::Vector3d F_id = wind_to_body(cm_.Cx * qS, cm_.Cy * qS, cm_.Cz * qS, am, 0.0);
-    const Eigen::Vector3d M_id(cm_.Cl * qS * length_m_, cm_.Cm * qS * length_m_,
-                               cm_.Cn * qS * length_m_);
-    const double ca = std::cos(am), sa = std::sin(am);
-    const BodyCrossflow::Loads B0 = options_.body->loads(V * Eigen::Vector3d(ca, 0.0, sa),
-                                                         Eigen::Vector3d::Zero(), air.density_kgm3);
-    const Eigen::Vector3d R = F_id - B0.F_B;
-    return Residual{Eigen::Vector3d(-(R.x() * ca + R.z() * sa), R.y(), -(R.z() * ca - R.x() * sa)),
-                    M_id + p_RoMrc_B_.cross(F_id) - B0.M_Ro_B};
-  };
-  Residual res;
-  if (c.in_range) {
-    res = residual_at(a, c);
-  } else {
-    // Outside the identified range the residual is bridged linearly in alpha across the
-    // unmeasured arc (through +-180 deg) from its value at one end to the other, so that
-    // it is continuous all round and the body model carries the shape (header).
-    const auto [lo, hi] = range_;
-    const double arc = 2.0 * kPi - (hi - lo);
-    const double f = std::fmod(a - hi + 4.0 * kPi, 2.0 * kPi) / arc;
-    const Residual r_hi = residual_at(hi, coefficients(hi));
-    const Residual r_lo = residual_at(lo, coefficients(lo));
-    res = {(1.0 - f) * r_hi.DYL + f * r_lo.DYL, (1.0 - f) * r_hi.M_Ro + f * r_lo.M_Ro};
-  }
+  const Residual res = residual(a, c, V, air.density_kgm3, bump_Cm_);
   // The residual belongs to the flow in the x-z plane, V cos(beta) (independence
-  // principle, header): it scales with cos^2 beta and turns with the wind.
+  // principle, header): its force scales with cos^2 beta and turns with the wind, acting
+  // through the air-data point; its moment about that point keeps its roll and yaw parts
+  // at cos^2 beta, and its pitch part is the conservative extension of the header,
+  // M = qbar S L d x grad U(d): (-Cm dx dy + 2 U dy dz, Cm cos^2 beta, -Cm dy dz - 2 U dx dy).
   const double scale = std::cos(b) * std::cos(b);
-  const Eigen::Vector3d F0 = wind_to_body(res.DYL.x(), res.DYL.y(), res.DYL.z(), a, 0.0);
   const Eigen::Vector3d Fb = wind_to_body(res.DYL.x(), res.DYL.y(), res.DYL.z(), a, b);
+  const Eigen::Vector3d d = air.v_air_B / V;  // flow direction at the air-data point
+  const double qSL = qS * length_m_;
+  const double cm_res = res.M_air.y() / qSL;
+  const double u = potential(a);
+  const Eigen::Vector3d M_pitch(-cm_res * d.x() * d.y() + 2.0 * u * d.y() * d.z(),
+                                cm_res * (d.x() * d.x() + d.z() * d.z()),
+                                -cm_res * d.y() * d.z() - 2.0 * u * d.x() * d.y());
+  const Eigen::Vector3d M_lateral(res.M_air.x(), 0.0, res.M_air.z());
   const BodyCrossflow::Loads B1 =
       options_.body->loads(air_Ro.v_air_B, air.w_WB_B, air.density_kgm3);
-  const Eigen::Vector3d M_over((cl - c.Cl) * qS * length_m_, (cm - c.Cm) * qS * length_m_,
-                               (cn - c.Cn) * qS * length_m_);
+  const Eigen::Vector3d M_over((cl - c.Cl) * qSL, (cm - c.Cm) * qSL, (cn - c.Cn) * qSL);
   out.F_B = scale * Fb + B1.F_B + F_over;
-  out.M_Ro_B = scale * (res.M_Ro + p_RoAir_B_.cross(Fb - F0)) + B1.M_Ro_B + M_over +
-               p_RoMrc_B_.cross(F_over);
+  out.M_Ro_B = scale * M_lateral + qSL * M_pitch + p_RoAir_B_.cross(scale * Fb) + B1.M_Ro_B +
+               M_over + p_RoMrc_B_.cross(F_over);
   return out;
 }
 
@@ -403,6 +498,12 @@ Json IdentifiedAero::describe() const {
     out["body_model"]["use"] =
         "loads = identified at (alpha, beta = 0, no rotation) + B(v, w) - B(v0, 0), "
         "v0 = V (cos alpha, 0, sin alpha)";
+    out["body_model"]["pitch_potential"] = {
+        {"bump_Cm", bump_Cm_},
+        {"closure", potential_closure_},
+        {"use",
+         "residual pitch moment extended off beta = 0 as qbar S L d x grad U(d), "
+         "U = u(alpha) cos^2 beta, u' = -Cm_res"}};
     out["body_derivatives_about_mrc"] = derivatives_json(body_derivatives_);
     out["body_derivatives_about_cm"] = derivatives_json(body_derivatives_cm_);
     out.erase("strip_extent_over_L");

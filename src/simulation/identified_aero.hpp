@@ -24,9 +24,11 @@
 // rate and sideslip loads come from the jumper's own segments (body_crossflow.hpp), as
 // an increment over that measured attitude so that nothing is counted twice:
 //
-//   R0, MR0 = F_id - B_F(v0, 0), M_id + p_RoMrc_B x F_id - B_M(v0, 0)   the residual
+//   R0, MR0 = F_id - B_F(v0, 0), M_id + p_RoMrc_B x F_id - B_M(v0, 0) - p_RoAir_B x R0
+//             (the residual: force, and moment about the air-data point p_RoAir_B)
 //   F_B     = cos^2(beta) T(beta) R0 + B_F(v_Ro, w)
-//   M_Ro_B  = cos^2(beta) [MR0 + p_RoAir_B x (T(beta) R0 - R0)] + B_M(v_Ro, w)
+//   M_Ro_B  = cos^2(beta) (MR0_x, 0, MR0_z) + qbar S L m_U(d) + p_RoAir_B x cos^2(beta) T(beta) R0
+//             + B_M(v_Ro, w)
 //
 // with F_id = wind_to_body(Cx, Cy, Cz; alpha, beta = 0) qbar S and M_id = (Cl, Cm, Cn)
 // qbar S L the identified loads at the air data (V, alpha) of the centre of mass,
@@ -47,13 +49,31 @@
 // dynamic pressure of the flow in the x-z plane, where the tunnel measured it (the
 // independence principle again): at beta = 90 deg only the body's cross-flow is left,
 // and the tunnel's Cm(alpha) no longer acts on an alpha that has lost its meaning.
-// Outside the identified alpha range the residual is bridged linearly in alpha from its
-// value at one end of the range to the other across the unmeasured arc (through 180
-// deg), so the loads are continuous all round; the body model gives their shape there.
-// (Holding the coefficients at the range ends instead leaves a jump of 0.1 in Cm at 180
+//
+// The residual pitch moment, conservatively extended. Cm_res(alpha) = MR0_y / (qbar S L)
+// is a moment about y that depends on the flow angle: on the sphere of flow directions
+// d = v_air/V (at the air-data point) the field (0, Cm_res cos^2 beta, 0) is not the
+// gradient of anything, so a body coning through the sphere gains energy from it each
+// turn (with it jumper A released at rest into a 10 m/s crosswind entered a steady spin of
+// 12 rad/s). The moment of a potential U(d) per qbar S L, m_U = d x grad U, does no net
+// work round any closed path (the body turning at w moves d at -w x d, so the power
+// m_U . w = -dU/dt). With U = u(alpha) cos^2 beta = u(alpha) (dx^2 + dz^2) and
+// u' = -Cm_res:
+//
+//   m_U = (-Cm_res dx dy + 2 u dy dz,  Cm_res (dx^2 + dz^2),  -Cm_res dy dz - 2 u dx dy)
+//
+// which at beta = 0 is (0, Cm_res, 0): the tunnel's pitch moment exactly. u must be
+// periodic: the mean of Cm_res over the circle must vanish. Outside the identified alpha
+// range the residual is bridged linearly in alpha from its value at one end of the range
+// to the other across the unmeasured arc (through 180 deg), so the loads are continuous
+// all round (the body model gives their shape there), and the pitch part gets a bump
+// A sin(pi f) (f from 0 to 1 across the arc, zero at both ends) whose amplitude A makes
+// that mean zero. u is tabulated at construction every 1 deg (Simpson; cubic Hermite
+// with slopes -Cm_res); describe() gives A and the closure u(lo + 2 pi) - u(lo) (~1e-15).
+// Holding the coefficients at the range ends instead leaves a jump of 0.1 in Cm at 180
 // deg; with it and without cos^2 beta, jumper A released into a 10 m/s crosswind spun up
-// to 26 rad/s; with both, to 12 rad/s: the residual moment is still not conservative,
-// docs/simulation.md "Open problem". That is why the CLI does not fly a body yet.) At beta = 0 and
+// to 26 rad/s; with both but the non-conservative pitch moment, to 12 rad/s; with m_U the
+// spin stops (docs/simulation.md, "Crosswind release"). At beta = 0 and
 // w = 0 the increment is exactly zero: the identified coefficients are flown as measured.
 // Everything else - the rate terms, the cross-coupling (Clr, Cnp, rate forces) and every sideslip,
 // linear or not, up to 90 deg - is the body's, nonlinear. Its linearisation at trim (Derivatives,
@@ -126,6 +146,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aero/model.hpp"
@@ -138,6 +159,14 @@ namespace sitfly::simulation {
 /// Half-width of the identified sideslip range about beta = 0 (header, "The identified
 /// sideslip range"): the tunnel-campaign spec's default angle tolerance, 0.05 deg.
 inline constexpr double kMeasuredBetaTolerance_rad = deg_to_rad(0.05);
+
+/// Where a flown jumper's rate and sideslip loads come from: its own segments
+/// (body_crossflow.hpp; header, "Body model") or the linear strip and axisymmetric
+/// estimates (header, "Without a body").
+enum class RateModel { kBody, kStrip };
+std::string_view name(RateModel m);  ///< "body", "strip"
+/// From "body" / "strip"; nullopt for anything else.
+std::optional<RateModel> rate_model_from_name(std::string_view name);
 
 /// Lateral static and damping derivatives, per radian (rates dimensionless by L/(2V)).
 struct Derivatives {
@@ -200,6 +229,11 @@ class IdentifiedAero final : public AeroModel {
   /// The same with the moments about the air-data point too (the CoM when one is given:
   /// for comparison with published damping figures and the stability modes).
   const Derivatives& body_derivatives_about_cm() const { return body_derivatives_cm_; }
+  /// Body model only (0 without): the residual pitch potential u(alpha) per qbar S L
+  /// (header, "conservatively extended"), periodic in alpha, and the amplitude A of the
+  /// bump that makes it so.
+  double pitch_potential(double alpha_rad) const { return potential(alpha_rad); }
+  double pitch_bump_Cm() const { return bump_Cm_; }
   /// The six coefficients at alpha as loads() uses them (table or exact).
   aero::Coefficients coefficients(double alpha_rad) const;
 
@@ -228,6 +262,27 @@ class IdentifiedAero final : public AeroModel {
   bool tabulated_ = false;
   bool use_cy_ = true, use_cl_ = true, use_cn_ = true;  // lateral coefficients at beta = 0
   Json lateral_decisions_ = Json::object();
+
+  // The body model's residual (header): wind-axis (D, Side, Lift) and the moment about
+  // the air-data point p_RoAir_B_, at the measured attitude (alpha, beta = 0), N and N m.
+  struct Residual {
+    Eigen::Vector3d DYL, M_air;
+  };
+  Residual measured_residual(double alpha_rad, const aero::Coefficients& c, double V,
+                             double rho) const;
+  /// The same bridged across the unmeasured arc, with the pitch bump bump_Cm sin(pi f).
+  Residual residual(double alpha_rad, const aero::Coefficients& c, double V, double rho,
+                    double bump_Cm) const;
+  /// Fraction f in [0, 1] of the unmeasured arc from the high end of the range (only
+  /// meaningful outside it).
+  double arc_fraction(double alpha_rad) const;
+  /// Tabulate U(alpha) and set bump_Cm_ (header, "conservative extension").
+  void tabulate_potential();
+  /// The pitch potential U(alpha) per qbar S L, periodic in alpha.
+  double potential(double alpha_rad) const;
+  Table potential_;
+  double bump_Cm_ = 0.0;
+  double potential_closure_ = 0.0;
 
   /// Linearise the flown loads at derivative_alpha_rad_ with the air data at p_RoAir_B
   /// and the moments about p_RoRef_B.

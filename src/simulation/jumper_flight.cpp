@@ -76,19 +76,6 @@ JumperFlight build_jumper_flight(const JumperFlightSetup& setup) {
   JumperFlight f;
   f.stature_m = std::isnan(setup.stature_m) ? first.reference.full_scale_length_m : setup.stature_m;
 
-  // Aerodynamics at the jumper's scale.
-  std::vector<std::shared_ptr<const AeroModel>> adapters;
-  std::vector<std::string> names;
-  for (const auto& m : setup.models) {
-    adapters.push_back(make_identified_aero(m, setup.aero, f.stature_m, setup.compressibility));
-    names.push_back(m.configuration);
-  }
-  std::shared_ptr<const AeroModel> aero = adapters.front();
-  if (adapters.size() > 1 || setup.schedule) {
-    aero = std::make_shared<const BlendedAero>(adapters, names,
-                                               setup.schedule.value_or(ConfigurationSchedule{}));
-  }
-
   // Mass geometry: a fixed pose, or a pose schedule.
   const auto jumper = std::make_shared<const body::Jumper>(
       body::make_jumper(setup.mass_kg, f.stature_m, setup.jumper));
@@ -115,6 +102,36 @@ JumperFlight build_jumper_flight(const JumperFlightSetup& setup) {
     body::MassState ms;
     ms.properties = body::mass_properties(*jumper, *f.pose);
     mass.emplace(ms);
+  }
+
+  // The rate and sideslip loads: the body's own segments in the flown pose, with the
+  // derivatives taken at the static trim about its centre of mass (identified_aero.hpp,
+  // "Body model"), or the linear estimates.
+  IdentifiedAero::Options aero_options = setup.aero;
+  if (setup.rate_model == RateModel::kBody) {
+    if (f.pose) {
+      aero_options.body = std::make_shared<const BodyCrossflow>(
+          BodyCrossflow::of_jumper(*jumper, f.pose->angles_rad));
+      aero_options.p_RoCm_B_m = mass->at(0.0).properties.com_m;
+    } else {
+      f.diagnostics.push_back(
+          {"", 0, "", "rate_model_strip",
+           "the body's cross-flow model needs a fixed pose: with a pose schedule the rate and "
+           "sideslip loads are the linear strip and axisymmetric estimates (--rate-model strip)"});
+    }
+  }
+
+  // Aerodynamics at the jumper's scale.
+  std::vector<std::shared_ptr<const AeroModel>> adapters;
+  std::vector<std::string> names;
+  for (const auto& m : setup.models) {
+    adapters.push_back(make_identified_aero(m, aero_options, f.stature_m, setup.compressibility));
+    names.push_back(m.configuration);
+  }
+  std::shared_ptr<const AeroModel> aero = adapters.front();
+  if (adapters.size() > 1 || setup.schedule) {
+    aero = std::make_shared<const BlendedAero>(adapters, names,
+                                               setup.schedule.value_or(ConfigurationSchedule{}));
   }
 
   f.scenario.dynamics =

@@ -34,6 +34,9 @@ struct JumperFlightSetup {
   /// Weights of the configurations in time (several models or a schedule: BlendedAero).
   std::optional<ConfigurationSchedule> schedule;
   IdentifiedAero::Options aero;  ///< stature_m is set from stature_m below
+  /// The rate and sideslip loads: the body's cross-flow model in the flown pose (its
+  /// body and CoM fill aero.body and aero.p_RoCm_B_m), or the linear estimates.
+  RateModel rate_model = RateModel::kBody;
   /// Drag rise with Mach over each configuration (compressibility.hpp); kNone: none.
   Compressibility compressibility = Compressibility::kNone;
   double mass_kg = 70.0;                                        ///< exit mass, body + rig

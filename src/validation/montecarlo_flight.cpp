@@ -8,6 +8,7 @@
 
 #include "common/number_format.hpp"
 #include "simulation/identified_aero.hpp"
+#include "simulation/jumper_flight.hpp"
 #include "validation/validate.hpp"
 
 namespace sitfly::validation {
@@ -51,7 +52,12 @@ Json montecarlo_flight_json(const MonteCarloFlight& f) {
   for (const auto& k : f.wind.knots()) {
     wind.push_back({k.altitude_m, k.wind_W_mps.x(), k.wind_W_mps.y(), k.wind_W_mps.z()});
   }
-  return {{"numerics", describe(f.numerics)}, {"wind_knots_m_mps", wind}};
+  Json j = {{"numerics", describe(f.numerics)}, {"wind_knots_m_mps", wind}};
+  if (f.compressibility != simulation::Compressibility::kNone) {
+    j["compressibility"] = std::string(simulation::name(f.compressibility));
+  }
+  j["rate_model"] = std::string(simulation::name(f.rate_model));
+  return j;
 }
 
 std::string describe(const MonteCarloNumerics& n) {
@@ -65,10 +71,17 @@ DrawMetrics fly_jumper(const JumperDraw& draw, const MonteCarloFlight& flight) {
   body::MassState mass;
   mass.properties = body::mass_properties(jumper, draw.pose);
 
+  // The identified aerodynamics at the drawn stature, with the drag rise of
+  // `simulate --compressibility` (the builder validate's own flights use).
+  // The rate loads of the drawn body in the drawn pose, derivatives at its CoM's trim.
   simulation::IdentifiedAero::Options aero_options;
-  aero_options.stature_m = draw.stature_m;
-  std::shared_ptr<const simulation::AeroModel> aero =
-      std::make_shared<const simulation::IdentifiedAero>(draw.model, aero_options);
+  if (flight.rate_model == simulation::RateModel::kBody) {
+    aero_options.body = std::make_shared<const simulation::BodyCrossflow>(
+        simulation::BodyCrossflow::of_jumper(jumper, draw.pose.angles_rad));
+    aero_options.p_RoCm_B_m = mass.properties.com_m;
+  }
+  std::shared_ptr<const simulation::AeroModel> aero = simulation::make_identified_aero(
+      draw.model, aero_options, draw.stature_m, flight.compressibility);
   if (draw.coefficient_scale != 1.0) {
     aero = std::make_shared<const ScaledAero>(aero, draw.coefficient_scale);
   }
@@ -132,6 +145,8 @@ std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSet
   MonteCarloFlight f = flight;
   f.drop_altitude_m = setup.drop_altitude_m;
   f.ground_altitude_m = setup.ground_altitude_m;
+  f.compressibility = setup.compressibility;
+  f.rate_model = setup.rate_model;
   f.altitudes_m = options.altitudes_m;
   const JumperDraw nominal = nominal_jumper(model, setup);
   const DrawSimulator simulator = [&f](const JumperDraw& draw) { return fly_jumper(draw, f); };

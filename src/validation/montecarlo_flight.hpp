@@ -7,7 +7,8 @@
 // stature (simulation::IdentifiedAero: S (L/h)^2, L), every load multiplied by the
 // drawn model-to-full-scale factor f (the same as multiplying all six coefficients by
 // f: M_Ro = M_Mrc + r x F scales with F), the US 1976 air with the drawn temperature
-// offset (OffsetAtmosphere), and the Monte Carlo's wind profile scaled and turned.
+// offset (OffsetAtmosphere), the Monte Carlo's wind profile scaled and turned, and the
+// drag rise with Mach of validate's flights (`--compressibility`).
 //
 // Numerics (MonteCarloNumerics): by default Dormand-Prince 5(4) at relative and
 // absolute tolerance 1e-6, events to 1e-7 s, not validate's RK4 at 2 ms: the per-draw
@@ -19,6 +20,8 @@
 #include <vector>
 
 #include "atmosphere/wind.hpp"
+#include "simulation/compressibility.hpp"
+#include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
 #include "validation/jumper_inputs.hpp"
 #include "validation/montecarlo.hpp"
@@ -40,6 +43,10 @@ struct MonteCarloFlight {
   double ground_altitude_m = 0.0;
   MonteCarloNumerics numerics;
   atmosphere::WindProfile wind;  ///< empty: calm (the wind inputs are then not drawn)
+  /// Drag rise with Mach (simulation/compressibility.hpp), as validate's own flights
+  simulation::Compressibility compressibility = simulation::Compressibility::kNone;
+  /// The rate loads of validate's flights: the drawn body's own segments, or the estimates
+  simulation::RateModel rate_model = simulation::RateModel::kBody;
   std::vector<double> altitudes_m = {1500.0, 1000.0, 500.0, 250.0};
 };
 
@@ -47,7 +54,8 @@ struct MonteCarloFlight {
 double airspeed_at_altitude_mps(const simulation::Summary& summary, double altitude_m);
 
 /// The numerics and wind of the Monte Carlo as JSON (joined to the provenance of its
-/// outputs, so shards flown differently do not merge).
+/// outputs, so shards flown differently do not merge); the compressibility only when it
+/// is not `none`.
 Json montecarlo_flight_json(const MonteCarloFlight& flight);
 
 /// Fly one drawn jumper. Throws sitfly::Error for an impossible jumper (a drawn mass or
@@ -62,8 +70,8 @@ JumperDraw nominal_jumper(const aero::Model& model, const FlightSetup& setup);
 InputSet drawable_inputs(const InputSet& inputs, const atmosphere::WindProfile& wind);
 
 /// Monte Carlo of `model` flown as `setup` (jumper, drop) with the numerics and wind
-/// of `flight` (its drop and ground altitudes and altitudes are taken from `setup` and
-/// `options`): the runs of the shard in `options`.
+/// of `flight` (its drop and ground altitudes and compressibility are taken from
+/// `setup`, its altitudes from `options`): the runs of the shard in `options`.
 std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
                                        const MonteCarloOptions& options,
                                        const MonteCarloFlight& flight = {});

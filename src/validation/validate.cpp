@@ -68,6 +68,7 @@ Flight make_flight(const aero::Model& model, const FlightSetup& setup) {
   js.initial.altitude_m = setup.drop_altitude_m;
   js.ground_altitude_m = setup.ground_altitude_m;
   js.compressibility = setup.compressibility;
+  js.rate_model = setup.rate_model;
   simulation::JumperFlight built = simulation::build_jumper_flight(js);
 
   Flight f;
@@ -200,10 +201,8 @@ ValidationResult validate(const aero::Model& model, const ValidateOptions& o) {
                                    run->message});
     }
   }
-  if (r.simulation.summary.lateral.detected) {
-    r.diagnostics.push_back(
-        {"", 0, model.configuration, "lateral_divergence", r.simulation.summary.lateral.statement});
-  }
+  // The sideslip statement (initial_sideslip / wind_sideslip / lateral_divergence) is
+  // among r.simulation.diagnostics, copied above: it is not pushed a second time.
   if (qs.ok) {
     r.stability = analyse_stability(*r.flight.scenario.dynamics, qs, o.stability);
   } else {
@@ -223,6 +222,7 @@ Json flight_setup_json(const FlightSetup& s) {
           {"drop_altitude_m", s.drop_altitude_m},
           {"ground_altitude_m", s.ground_altitude_m},
           {"integrator", std::string(simulation::name(s.integrator))},
+          {"rate_model", std::string(simulation::name(s.rate_model))},
           {"step_s", s.step_s},
           {"output_interval_s", s.output_interval_s},
           {"mode", std::string(simulation::name(s.mode))}};

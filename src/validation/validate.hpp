@@ -65,6 +65,9 @@ struct FlightSetup {
   simulation::Mode mode = simulation::Mode::kFull6Dof;
   double max_mach = 0.6;  ///< time above it is reported (simulate.hpp)
   simulation::Compressibility compressibility = simulation::Compressibility::kNone;
+  /// The rate and sideslip loads (simulation/identified_aero.hpp): the body's own
+  /// segments, or the linear estimates.
+  simulation::RateModel rate_model = simulation::RateModel::kBody;
 };
 
 /// Tolerances of the agreement table (defaults and why: docs/validation.md).

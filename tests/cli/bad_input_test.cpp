@@ -198,6 +198,7 @@ TEST_F(SimulateCli, BadSettingsAreFatalAndWriteNothing) {
       {{"--wind", (dir / "wind.csv").string()}, (dir / "wind.csv").string() + ": cannot open"},
       {{"--schedule", "5:A,1:A"}, "knot times must be finite and increasing (knot 2)"},
       {{"--compressibility", "mach"}, "--compressibility: 'mach' is not none or bluff-body"},
+      {{"--rate-model", "wing"}, "--rate-model: 'wing' is not body or strip"},
       {{"--max-mach", "0"}, "--max-mach: '0' is not a finite number > 0"},
   };
   for (const auto& c : cases) {
@@ -311,6 +312,7 @@ TEST_F(ValidateCli, BadSettingsAreFatalAndWriteNothing) {
       {{"--model", kModel, "--compressibility", "sphere"},
        "--compressibility: 'sphere' is not none or bluff-body"},
       {{"--model", kModel, "--max-mach", "-1"}, "--max-mach: '-1' is not a finite number > 0"},
+      {{"--model", kModel, "--rate-model", "tube"}, "--rate-model: 'tube' is not body or strip"},
       {{"--merge", (dir / "shard.json").string()}, (dir / "shard.json").string() + ": "},
   };
   for (const auto& c : cases) {

@@ -4,6 +4,7 @@
 // divergence threshold, and a configuration schedule flown without a pose schedule.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,50 @@ TEST_F(EnvelopeCli, ValidateReportsTheTimesOutsideTheEnvelope) {
   EXPECT_EQ(v.at("numerics").at("max_mach_limit").get<double>(), 0.1);
   EXPECT_EQ(v.at("numerics").at("compressibility"), "none");
   EXPECT_NE(v.dump().find("above_max_mach"), std::string::npos);
+}
+
+using RateModelCli = EnvelopeCli;
+
+TEST_F(RateModelCli, BodyIsTheDefaultStripTheEstimatesAndAGivenDerivativeOverrides) {
+  TempDir dir("rate-model");
+  const Json body = simulate_summary(dir, "body", {"--output-interval", "1"});
+  const Json& a = body.at("aerodynamics");
+  ASSERT_TRUE(a.contains("body_model")) << a.dump();
+  EXPECT_EQ(a.at("derivative_source").at("Cmq"), "body model (linearised at trim)");
+  EXPECT_EQ(a.at("derivatives_taken_at"), "static trim about the centre of mass");
+  EXPECT_TRUE(a.at("body_model").contains("pitch_potential"));
+  EXPECT_LT(std::abs(a.at("body_model").at("pitch_potential").at("closure").get<double>()), 1e-9);
+  const Json strip =
+      simulate_summary(dir, "strip", {"--output-interval", "1", "--rate-model", "strip"});
+  const Json& s = strip.at("aerodynamics");
+  EXPECT_FALSE(s.contains("body_model"));
+  EXPECT_EQ(s.at("derivative_source").at("Cmq"), "default estimate");
+  // Different damping, the same static trim and nearly the same steady fall.
+  EXPECT_NE(a.at("derivatives").at("Cmq"), s.at("derivatives").at("Cmq"));
+  EXPECT_NEAR(body.at("fall_time_s").get<double>(), strip.at("fall_time_s").get<double>(), 0.5);
+  const Json given = simulate_summary(dir, "given", {"--output-interval", "1", "--Cmq", "-0.05"});
+  EXPECT_EQ(given.at("aerodynamics").at("derivative_source").at("Cmq"), "given");
+  EXPECT_EQ(given.at("aerodynamics").at("derivatives").at("Cmq").get<double>(), -0.05);
+  EXPECT_TRUE(given.at("aerodynamics").contains("body_model"));
+
+  // Validate flies the same, and says which.
+  const fs::path v = dir / "v";
+  const auto r =
+      run_sitfly({"validate", "--model", kModel, "--rate-model", "strip", "-o", v.string()});
+  ASSERT_TRUE(r.status == 0 || r.status == 4) << r.err;
+  const Json vj = Json::parse(read_all(v / "validation.json"));
+  EXPECT_NE(vj.dump().find("\"rate_model\":\"strip\""), std::string::npos);
+}
+
+TEST_F(RateModelCli, PoseScheduleFliesTheEstimatesAndSaysSo) {
+  TempDir dir("rate-model-schedule");
+  cli_test::write_all(dir / "still.toml",
+                      "[[keyframe]]\ntime_s = 0.0\npose = \"sitfly-a\"\n[[keyframe]]\n"
+                      "time_s = 10.0\npose = \"sitfly-a\"\n");
+  const Json s = simulate_summary(
+      dir, "s", {"--output-interval", "1", "--pose-schedule", (dir / "still.toml").string()});
+  EXPECT_TRUE(has_rule(s, "rate_model_strip"));
+  EXPECT_FALSE(s.at("aerodynamics").contains("body_model"));
 }
 
 TEST_F(ScheduleCli, ConfigurationScheduleWithoutAPoseScheduleIsSaid) {

@@ -83,11 +83,107 @@ TEST(BodyAero, RatesAndSideslipAddTheBodysIncrement) {
   const double c2 = std::cos(0.25) * std::cos(0.25);
   const double scale = still.F_B.norm();
   EXPECT_LT((l.F_B - (c2 * R + now.F_B)).norm(), 1e-9 * scale);
+  // Its moment about the air-data point keeps roll and yaw at cos^2 beta; its pitch part
+  // is the potential's, qbar S L (-Cm dx dy + 2 u dy dz, Cm cos^2 beta, -Cm dy dz - 2 u dx dy)
+  // with d the flow direction there, Cm the residual pitch coefficient, u its potential.
+  const Eigen::Vector3d& p = aero.p_RoMrc_B();
+  const Eigen::Vector3d MR0 = still.M_Ro_B - ref.M_Ro_B - p.cross(R0);
+  const double qSL = 0.5 * 1.1 * V * V * aero.area_m2() * 1.7;
+  const double cm = MR0.y() / qSL, u = aero.pitch_potential(a);
+  const Eigen::Vector3d d(std::cos(a) * std::cos(0.25), std::sin(0.25),
+                          std::sin(a) * std::cos(0.25));
+  const Eigen::Vector3d m_U(-cm * d.x() * d.y() + 2 * u * d.y() * d.z(),
+                            cm * (d.x() * d.x() + d.z() * d.z()),
+                            -cm * d.y() * d.z() - 2 * u * d.x() * d.y());
   const Eigen::Vector3d M =
-      c2 * (still.M_Ro_B - ref.M_Ro_B + aero.p_RoMrc_B().cross(R - R0)) + now.M_Ro_B;
+      c2 * Eigen::Vector3d(MR0.x(), 0.0, MR0.z()) + qSL * m_U + p.cross(c2 * R) + now.M_Ro_B;
   EXPECT_LT((l.M_Ro_B - M).norm(), 1e-9 * scale);
+  EXPECT_GT(std::abs(u), 1e-4);                         // the potential's terms are not nothing
   EXPECT_GT((now.F_B - ref.F_B).norm(), 1e-3 * scale);  // the increment is not nothing
   EXPECT_GT((R - R0).norm(), 1e-3 * scale);             // the residual did turn
+}
+
+// Work per qbar S L of the residual moment about the CoM (the loads at rest minus the
+// body's own static loads there) round a closed path d(s) of flow directions, the body
+// turning at w = -d x d' (so that d' = -w x d): W = -integral m . (d x d') ds (midpoint,
+// n steps). And the same for the non-conservative (0, Cm_res cos^2 beta, 0).
+struct LoopWork {
+  double conservative = 0.0, pitch_only = 0.0, scale = 0.0;
+};
+template <class Path>
+LoopWork residual_work(const IdentifiedAero& aero, const Fixture& fx, Path path, int n) {
+  const double V = 45.0, rho = 1.1;
+  const double qSL = 0.5 * rho * V * V * aero.area_m2() * 1.7;
+  const Eigen::Vector3d& c = fx.mass.com_m;
+  LoopWork w;
+  for (int k = 0; k < n; ++k) {
+    const double s0 = static_cast<double>(k) / n, s1 = static_cast<double>(k + 1) / n;
+    const Eigen::Vector3d d0 = path(s0), d1 = path(s1);
+    const Eigen::Vector3d d = (d0 + d1).normalized();
+    const Eigen::Vector3d turn = d.cross(d1 - d0);  // d x d' ds
+    const AirData air = make_air_data(V * d, Eigen::Vector3d::Zero(), rho, 340.0, 0.0);
+    const AeroLoads l = aero.loads(air);
+    const auto B = fx.body->loads(V * d, Eigen::Vector3d::Zero(), rho);
+    const Eigen::Vector3d m = (l.M_Ro_B - B.M_Ro_B - c.cross(l.F_B - B.F_B)) / qSL;
+    const Eigen::Vector3d pitch(0.0, m.y(), 0.0);
+    w.conservative -= m.dot(turn);
+    w.pitch_only -= pitch.dot(turn);
+    w.scale += m.norm() * turn.norm();
+  }
+  return w;
+}
+
+TEST(BodyAero, ResidualMomentDoesNoWorkRoundAClosedPathOfFlowDirections) {
+  // The conservative extension (identified_aero.hpp): the residual moment is d x grad U,
+  // so it does no net work round any loop on the sphere of flow directions; the pitch
+  // part alone (0, Cm cos^2 beta, 0) does. Paths: a cone of 50 deg about the trim flow,
+  // the whole beta = 0 circle (through the unmeasured arc: closes only because the bump
+  // makes U periodic), and a loop out to beta = 80 deg and back across the arc.
+  const Fixture fx;
+  const IdentifiedAero aero(test_model(), fx.options(true, true));
+  const double a_t = aero.derivative_alpha_rad();
+  const Eigen::Vector3d trim(std::cos(a_t), 0.0, std::sin(a_t));
+  const Eigen::Vector3d e1 = Eigen::Vector3d::UnitY(), e2 = trim.cross(e1);
+  auto cone = [&](double s) {
+    const double phi = 2 * kPi * s, h = deg_to_rad(50.0);
+    return Eigen::Vector3d(std::cos(h) * trim +
+                           std::sin(h) * (std::cos(phi) * e1 + std::sin(phi) * e2));
+  };
+  auto circle = [](double s) {
+    return Eigen::Vector3d(std::cos(2 * kPi * s), 0.0, std::sin(2 * kPi * s));
+  };
+  auto lobe = [](double s) {
+    const double alpha = 2 * kPi * s, beta = deg_to_rad(80.0) * std::sin(kPi * s);
+    return Eigen::Vector3d(std::cos(alpha) * std::cos(beta), std::sin(beta),
+                           std::sin(alpha) * std::cos(beta));
+  };
+  const int n = 4000;
+  const LoopWork c = residual_work(aero, fx, cone, n);
+  const LoopWork o = residual_work(aero, fx, circle, n);
+  const LoopWork b = residual_work(aero, fx, lobe, n);
+  // Bounds: the midpoint rule's error, O(n^-2) of the path integral's scale, and the
+  // table's (0.25 deg Hermite of a smooth u): 1e-5 of the scale of each loop.
+  EXPECT_LT(std::abs(c.conservative), 1e-5 * c.scale) << c.conservative << " " << c.scale;
+  EXPECT_LT(std::abs(o.conservative), 1e-5 * o.scale) << o.conservative << " " << o.scale;
+  EXPECT_LT(std::abs(b.conservative), 1e-5 * b.scale) << b.conservative << " " << b.scale;
+  // The pitch part alone is not conservative off beta = 0 (this is what the extension
+  // is for): round the lobe it does work. (Round the cone, symmetric in beta, its work
+  // cancels between the two halves.)
+  EXPECT_GT(std::abs(b.pitch_only), 1e-2 * b.scale) << b.pitch_only;
+  // The bump is what closes the beta = 0 circle (the test model's Cm has a mean).
+  EXPECT_NE(aero.pitch_bump_Cm(), 0.0);
+  // u' = -Cm_res: the potential's slope is the residual pitch coefficient at beta = 0.
+  const double h = 1e-4, V = 45.0, rho = 1.1;
+  const double qSL = 0.5 * rho * V * V * aero.area_m2() * 1.7;
+  for (const double a : {-0.3, 0.1, 0.5, 2.0}) {
+    const Eigen::Vector3d d(std::cos(a), 0.0, std::sin(a));
+    const AeroLoads l = aero.loads(make_air_data(V * d, Eigen::Vector3d::Zero(), rho, 340.0, 0.0));
+    const auto B = fx.body->loads(V * d, Eigen::Vector3d::Zero(), rho);
+    const double cm = (l.M_Ro_B - B.M_Ro_B - fx.mass.com_m.cross(l.F_B - B.F_B)).y() / qSL;
+    EXPECT_NEAR((aero.pitch_potential(a + h) - aero.pitch_potential(a - h)) / (2 * h), -cm,
+                1e-6 + 1e-4 * std::abs(cm))
+        << a;
+  }
 }
 
 TEST(BodyAero, DerivativesAreTakenAtTheTrimAboutTheCentreOfMass) {

@@ -13,9 +13,11 @@
 
 #include "aero/model.hpp"
 #include "atmosphere/atmosphere.hpp"
+#include "atmosphere/wind.hpp"
 #include "body/body.hpp"
 #include "common/units.hpp"
 #include "simulation/identified_aero.hpp"
+#include "simulation/jumper_flight.hpp"
 #include "simulation/simulate.hpp"
 #include "validation/quasi_steady.hpp"
 #include "validation/stability.hpp"
@@ -117,6 +119,115 @@ TEST(BodyDamping, PitchOscillationOfModelAHalvesAsTheLinearisedModelSays) {
             << pitch->time_to_half_s << " s, pitch-only bound " << pitch_only_half_s
             << " s), period " << pitch->period_s << " s, Cmq about the CoM "
             << aero->body_derivatives_about_cm().Cmq << "\n";
+}
+
+}  // namespace
+}  // namespace sitfly::validation
+
+namespace sitfly::validation {
+namespace {
+
+// The crosswind release (issue #14): model A, 70 kg, 1.7 m, released at rest heading
+// north into a steady 10 m/s westerly at 2000 m: beta = -90 deg at t = 0. With the body
+// model (its conservative residual pitch moment, simulation/identified_aero.hpp) the
+// jumper weathervanes into the flow and what is left is the lateral oscillation of the
+// steady fall (roll-yaw, ~0.8 s period), which decays. "Stopped tumbling": |w| below
+// 0.2 rad/s (one turn in 30 s) from then on.
+// Bounds derived from the model, not from the flight. Once the sideslip is quiet (|beta|
+// < 5 deg from t_q on) the motion is the linearised fall's (stability.hpp), so
+//  - the envelope of |w| halves in the time of the linearised lateral oscillation at the
+//    middle altitude of the window (the density varies by +-7 % over it, its decay rate
+//    ~ rho V ~ sqrt(rho) by +-4 %; with the amplitude: 10 %, as for the pitch test);
+//  - |w| is below 0.2 rad/s by t_q + log2(A_q / 0.2) t_half(h_q) (1 + 10 %), A_q the
+//    largest |w| in the first period after t_q, t_half at the altitude of t_q (the
+//    thinnest air of the window: the slowest decay).
+// Both fail with the non-conservative pitch moment (a steady spin of ~12 rad/s).
+TEST(BodyDamping, CrosswindReleaseStopsTumblingAsTheLinearisedFallSays) {
+  const fs::path src(SITFLY_SOURCE_DIR);
+  simulation::JumperFlightSetup js;
+  js.models = {aero::read_model_json(src / "identification" / "sitfly-2010" / "A.json")};
+  js.mass_kg = 70.0;
+  js.stature_m = 1.7;
+  js.pose_directory = src / "data" / "poses";
+  js.rate_model = simulation::RateModel::kBody;
+  js.initial.altitude_m = 2000.0;
+  js.environment.wind = atmosphere::WindProfile(
+      {{0.0, Eigen::Vector3d(0.0, 10.0, 0.0)}, {3000.0, Eigen::Vector3d(0.0, 10.0, 0.0)}});
+  const simulation::JumperFlight flight = simulation::build_jumper_flight(js);
+  simulation::Options op;
+  op.output_interval_s = 0.01;
+  const simulation::Result res = simulation::simulate(flight.scenario, op);
+  ASSERT_EQ(res.status, simulation::Status::kOk) << res.message;
+  const auto& T = res.trajectory;
+  auto w_of = [&](std::size_t i) { return T[i].vel.w_WB_B.norm(); };
+  const double w_stop = 0.2;
+  double t_stop = 0.0, w_max = 0.0, t_q = 0.0;
+  for (std::size_t i = 0; i < T.size(); ++i) {
+    w_max = std::max(w_max, w_of(i));
+    t_stop = w_of(i) > w_stop ? T[i].t_s : t_stop;
+    t_q = std::abs(T[i].air.beta_rad) > deg_to_rad(5.0) ? T[i].t_s : t_q;
+  }
+  ASSERT_GT(w_max, 1.0);  // it did tumble
+  ASSERT_LT(t_q, T.back().t_s - 10.0);
+
+  // The linearised steady fall (calm) at an altitude: its fast lateral oscillation.
+  simulation::JumperFlightSetup calm = js;
+  calm.environment.wind = {};
+  const simulation::JumperFlight still = simulation::build_jumper_flight(calm);
+  FlightCase fc;
+  fc.mass_kg = still.mass.mass_kg;
+  fc.stature_m = 1.7;
+  fc.p_RoBcm_B_m = still.mass.com_m;
+  const QuasiSteadyResult qs =
+      predict_quasi_steady(js.models.front(), fc, atmosphere::Us1976(), {});
+  ASSERT_TRUE(qs.ok) << qs.message;
+  auto lateral_oscillation = [&](double altitude_m) {
+    StabilityOptions so;
+    so.altitude_m = altitude_m;
+    const StabilityResult st = analyse_stability(*still.scenario.dynamics, qs, so);
+    EXPECT_TRUE(st.ok) << st.message;
+    EigenMode mode;
+    for (const auto& m : st.modes) {
+      EXPECT_EQ(m.time_to_double_s, 0.0) << m.kind << " grows at " << altitude_m << " m";
+      if (m.kind == "lateral damped oscillation" && m.im_rad_per_s > mode.im_rad_per_s) {
+        mode = m;
+      }
+    }
+    EXPECT_GT(mode.im_rad_per_s, 1.0) << altitude_m;
+    return mode;
+  };
+  std::size_t iq = 0;
+  while (T[iq].t_s < t_q) {
+    ++iq;
+  }
+  const double h_q = T[iq].altitude_m;
+  const EigenMode at_q = lateral_oscillation(h_q);
+  const EigenMode at_mid = lateral_oscillation(0.5 * h_q);
+
+  // Envelope: peaks of |w| after t_q, log-linear fit.
+  double st_ = 0, sy = 0, stt = 0, sty = 0, n = 0, a_q = 0.0;
+  for (std::size_t i = iq + 1; i + 1 < T.size(); ++i) {
+    if (T[i].t_s <= t_q + at_q.period_s) {
+      a_q = std::max(a_q, w_of(i));
+    }
+    if (w_of(i) >= w_of(i - 1) && w_of(i) >= w_of(i + 1)) {
+      const double t = T[i].t_s, y = std::log(w_of(i));
+      st_ += t, sy += y, stt += t * t, sty += t * y, n += 1;
+    }
+  }
+  ASSERT_GT(n, 10);
+  const double half_s = std::numbers::ln2 / -((n * sty - st_ * sy) / (n * stt - st_ * st_));
+  EXPECT_NEAR(half_s, at_mid.time_to_half_s, 0.10 * at_mid.time_to_half_s);
+  const double bound = t_q + std::log2(a_q / w_stop) * at_q.time_to_half_s * 1.10;
+  EXPECT_LE(t_stop, bound);
+  EXPECT_LT(t_stop, res.summary.fall_time_s);
+  RecordProperty("stop_time_s", std::to_string(t_stop));
+  std::cout << "crosswind release of A: |w| up to " << w_max << " rad/s, below " << w_stop
+            << " rad/s from t = " << t_stop << " s (bound " << bound << " s); |beta| < 5 deg from "
+            << t_q << " s (" << h_q << " m); envelope half time " << half_s << " s (linearised at "
+            << 0.5 * h_q << " m: " << at_mid.time_to_half_s << " s, period " << at_mid.period_s
+            << " s); fall " << res.summary.fall_time_s << " s, drift " << res.summary.drift_m
+            << " m\n";
 }
 
 }  // namespace

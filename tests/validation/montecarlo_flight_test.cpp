@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "validation/validate.hpp"
 
@@ -91,6 +92,53 @@ TEST(MonteCarloFlight, ScaleFactorAndWarmAirActOnTheFallRate) {
   }
   EXPECT_LT(w.fall_time_s, base.fall_time_s);
   EXPECT_GT(s.fall_time_s, base.fall_time_s);
+}
+
+TEST(MonteCarloFlight, DrawsFlyWithTheSetupsDragRiseWithMach) {
+  // From 30 km the jumper passes Mach 0.6 (docs/simulation.md): with the bluff-body
+  // drag rise (K >= 1, > 1 above Mach 0.6) every draw falls slower, hence longer; the
+  // provenance says so, so shards flown with and without it do not merge.
+  FlightSetup high = paper_case();
+  high.drop_altitude_m = 30000.0;
+  MonteCarloOptions o;
+  o.draws = 3;
+  const auto none = run_montecarlo(model_a(), high, o);
+  high.compressibility = simulation::Compressibility::kBluffBody;
+  const auto rise = run_montecarlo(model_a(), high, o);
+  ASSERT_EQ(none.size(), rise.size());
+  for (std::size_t k = 0; k < none.size(); ++k) {
+    ASSERT_TRUE(none[k].metrics.ok && rise[k].metrics.ok) << k;
+    EXPECT_GT(rise[k].metrics.fall_time_s, none[k].metrics.fall_time_s + 0.5) << k;
+  }
+  MonteCarloFlight f;
+  EXPECT_FALSE(montecarlo_flight_json(f).contains("compressibility"));
+  f.compressibility = simulation::Compressibility::kBluffBody;
+  EXPECT_EQ(montecarlo_flight_json(f).at("compressibility"), "bluff-body");
+}
+
+TEST(MonteCarloFlight, NominalDrawFliesAsValidatesLongitudinalFlight) {
+  // The same jumper, aerodynamics (the body model by default) and numerics (RK4 at 2 ms)
+  // as validate's agreement-table flight: the same fall to the event tolerances.
+  ValidateOptions vo;
+  vo.flight = paper_case();
+  const ValidationResult v = validate(model_a(), vo);
+  ASSERT_EQ(v.longitudinal_simulation.status, simulation::Status::kOk);
+  MonteCarloFlight rk4;
+  rk4.numerics.integrator = simulation::Integrator::kRk4;
+  rk4.numerics.step_s = vo.flight.step_s;
+  const JumperDraw nominal = nominal_jumper(model_a(), paper_case());
+  const DrawMetrics m = fly_jumper(nominal, rk4);
+  ASSERT_TRUE(m.ok) << m.message;
+  const auto& s = v.longitudinal_simulation.summary;
+  EXPECT_NEAR(m.fall_time_s, s.fall_time_s, 1e-6);
+  EXPECT_NEAR(m.drift_m, s.drift_m, 1e-4);
+  // And the strip estimates fly differently (so the check above can tell them apart).
+  MonteCarloFlight strip = rk4;
+  strip.rate_model = simulation::RateModel::kStrip;
+  const DrawMetrics k = fly_jumper(nominal, strip);
+  std::cout << "fall " << m.fall_time_s << " vs strip " << k.fall_time_s << ", drift " << m.drift_m
+            << " vs " << k.drift_m << "\n";
+  EXPECT_GT(std::abs(k.drift_m - m.drift_m), 1e-2);
 }
 
 TEST(MonteCarloFlight, JumperInputsWidenTheFitOnlyInterval) {
