@@ -4,8 +4,12 @@
 //
 //  1. The flight: the 6-DOF simulator (the builder of simulate and validate,
 //     simulation/jumper_flight.hpp) from the log's exit altitude, at the aircraft's
-//     ground velocity (the jumper's heading = the aircraft's track), trim attitude for a
-//     vertical fall, through the identified wind (piecewise linear in altitude, ends
+//     ground velocity (the jumper's heading = the aircraft's track), in trim relative to
+//     it (pitched at the static trim alpha about the CoM: a jumper presents to the
+//     relative wind; with the vertical fall's trim attitude instead the flow would start
+//     at alpha ~ -80 deg, a pitch transient of ~30 s that no jumper flies), or the
+//     vertical fall's trim attitude when the aircraft does not move over the ground,
+//     through the identified wind (piecewise linear in altitude, ends
 //     held), in air of the log's density (US 1976 scaled by the log's pressure ratio),
 //     down to the log's deployment altitude. Its vertical speed against altitude beside
 //     the log's and the quasi-steady v_t(h) cos gamma (quasi_steady.hpp) at the same mass.

@@ -2,6 +2,7 @@
 // or refused as its README says) and on bad command lines.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -372,16 +373,24 @@ TEST_F(LogCli, ModelFlownFromTheExitOfARealLogIsHeldAgainstIt) {
 }
 
 TEST_F(LogCli, SimulatedRoundTripHoldsTheModelItWasFlownWith) {
-  // `sitfly simulate` of model A at 70 kg thrown at 40 m/s east, as a noisy FlySight 2
+  // `sitfly simulate` of model A at 70 kg thrown in trim at 40 m/s east, as a noisy FlySight 2
   // track, held against the same model: the ratio is 1 and the matching mass 70 kg within
   // 2 u (the rate over 20 seeds: LogComparison.SimulatedLogGivesRatioOne...).
+  // Thrown in trim (pitched at the static trim alpha relative to the horizontal throw;
+  // log_comparison_test.cpp says why): the trim alpha from a first flight's summary.
   TempDir dir("log-model-sim");
-  ASSERT_EQ(
-      run_sitfly({"simulate", "--model", model_a(), "--altitude", "4000", "--open-altitude", "1000",
-                  "--initial-speed", "40", "--heading", "90", "-o", (dir / "sim").string(),
-                  "--flysight", (dir / "fs").string(), "--gnss-noise-seed", "1"})
-          .status,
-      0);
+  ASSERT_EQ(run_sitfly({"simulate", "--model", model_a(), "--altitude", "1500", "--output-interval",
+                        "1", "-o", (dir / "trim").string()})
+                .status,
+            0);
+  const std::string pitch_deg =
+      fmt::format("{}", read_json(dir / "trim" / "summary.json")["trim_alpha_deg"].get<double>());
+  ASSERT_EQ(run_sitfly({"simulate", "--model", model_a(), "--altitude", "4000", "--open-altitude",
+                        "1000", "--initial-speed", "40", "--heading", "90", "--pitch", pitch_deg,
+                        "-o", (dir / "sim").string(), "--flysight", (dir / "fs").string(),
+                        "--gnss-noise-seed", "1"})
+                .status,
+            0);
   const auto r = run_sitfly({"log", (dir / "fs" / "TRACK.CSV").string(), "-o",
                              (dir / "log").string(), "--mass", "70", "--model", model_a()});
   ASSERT_EQ(r.status, 0) << r.err;

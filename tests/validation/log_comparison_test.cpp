@@ -1,12 +1,13 @@
 // The tunnel model against a logged flight (validation/log_comparison.hpp) where the
 // answer is known: the 6-DOF flight of the bundled model A at 70 kg (4000 m, thrown at
-// 40 m/s east, calm air), written as a FlySight 2 track with seeded GNSS noise, read
+// 40 m/s east in trim, calm air), written as a FlySight 2 track with seeded GNSS noise, read
 // back, analysed and compared with the same model. The flight/tunnel drag-area ratio
 // must be 1 and the matching mass 70 kg within their stated uncertainties.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "aero/model.hpp"
 #include "jumplog/jumplog.hpp"
@@ -29,6 +30,17 @@ std::vector<jumplog::TrackPoint> simulated_track(const aero::Model& model, doubl
   js.initial.v_WRo_W_mps = {0.0, 40.0, 0.0};
   js.initial.psi_rad = M_PI / 2.0;
   js.open_altitude_m = 1000.0;
+  // Thrown in trim: pitched at the static trim alpha about the CoM relative to the
+  // horizontal throw. (With the default pitch, the vertical fall's trim attitude, the
+  // flow starts at alpha = -80 deg, and the body model damps the pitch transient in
+  // ~30 s, most of the fit's window: the constant drag area over it is then that of a
+  // flight off trim, 0.90 of the trim's at seed 1; the ratio is 1 only for a flight at
+  // trim, which is what the claim is about.)
+  {
+    const simulation::JumperFlight untrimmed = simulation::build_jumper_flight(js);
+    const auto& dyn = *untrimmed.scenario.dynamics;
+    js.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
+  }
   const simulation::JumperFlight f = simulation::build_jumper_flight(js);
   simulation::Options o;
   o.step_s = 2e-3;
@@ -99,15 +111,17 @@ TEST(LogComparison, SimulatedLogGivesRatioOneAndTheSimulatedMassOverTwentySeeds)
       continue;
     }
     ++identified;
+    std::cout << "seed " << seed << " ratio " << c.drag_area_ratio << " +- " << c.u_drag_area_ratio
+              << " mass " << *c.matching_mass_kg << " +- " << c.u_matching_mass_kg << "\n";
     ratio_in += std::abs(c.drag_area_ratio - 1.0) <= 2.0 * c.u_drag_area_ratio ? 1 : 0;
     mass_in += std::abs(*c.matching_mass_kg - 70.0) <= 2.0 * c.u_matching_mass_kg ? 1 : 0;
   }
   // 2-u intervals (about 95 %): at least 18 of 20 must hold the truth. Measured (CoM
-  // velocities, the defaults of add_gnss_noise): the lift identified in 20 of 20; the
-  // ratio 0.989-1.041 (mean 1.017, u 0.018-0.021) holds 1 in 19 of 20, the matching mass
-  // 68.3-69.3 kg (u 1.3-1.6 kg) holds 70 kg in 20 of 20. The ratio's +1.7 % and the
-  // mass's -1.3 kg are the exit: the thrown jumper is not at trim for its first seconds,
-  // which the fit's mean drag area over the window includes (docs/jumplog.md).
+  // velocities, the defaults of add_gnss_noise; thrown in trim, body rate model): the
+  // lift identified in 20 of 20; the ratio 0.962-1.020 (mean 0.994, u 0.016-0.018) holds
+  // 1 in 18 of 20, the matching mass 69.5-70.7 kg (u 1.24-1.38 kg) holds 70 kg in 20 of
+  // 20. (At 18 of 20 the ratio sits on the bound: a 95 % interval misses 2 of 20 with
+  // probability 0.19, 3 or more with 0.075.)
   EXPECT_LE(lift_held, 2);
   EXPECT_GE(ratio_in, kSeeds - 2);
   EXPECT_GE(mass_in, kSeeds - 2);
