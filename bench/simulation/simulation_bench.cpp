@@ -3,7 +3,9 @@
 // file named by $SITFLY_BENCH_MODEL) over both Earth models (BM_Rk4Steps6Dof/0: flat,
 // /1: WGS-84 rotating with J2 gravity), and the wall time of the paper's case (70 kg,
 // 1.7 m, at rest at 2000 m, to the ground, 1 ms steps; /0 RK4, /1 Dormand-Prince, /2
-// RK4 over the round Earth).
+// RK4 over the round Earth), and one evaluation of the body's cross-flow loads (the 15
+// elements of the paper's 70 kg, 1.7 m jumper in sitfly-a, 6 strips each: 90 strips;
+// the body rate model makes two per aerodynamic evaluation).
 //
 // Run: build-*/bench/simulation/bench_simulation  (prints steps/s and the case's time)
 #include <cmath>
@@ -13,6 +15,8 @@
 #include <benchmark/benchmark.h>
 
 #include "aero/model.hpp"
+#include "body/body.hpp"
+#include "simulation/body_crossflow.hpp"
 #include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
 
@@ -126,5 +130,21 @@ BENCHMARK(BM_PaperCase)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sitfly::simulation
+
+void BM_BodyCrossflowLoads(benchmark::State& state) {
+  using sitfly::simulation::BodyCrossflow;
+  namespace body = sitfly::body;
+  const body::Jumper jumper = body::make_jumper(70.0, 1.7);
+  const body::Pose pose = body::find_pose("sitfly-a", body::default_pose_directory());
+  const BodyCrossflow b = BodyCrossflow::of_jumper(jumper, pose.angles_rad);
+  Eigen::Vector3d v(12.0, 1.5, 70.0), w(0.2, -0.4, 0.3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(v);
+    const BodyCrossflow::Loads l = b.loads(v, w, 1.1);
+    benchmark::DoNotOptimize(l);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BodyCrossflowLoads);
 
 BENCHMARK_MAIN();

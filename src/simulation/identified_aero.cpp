@@ -314,11 +314,11 @@ IdentifiedAero::Residual IdentifiedAero::residual(double alpha_rad, const aero::
   // is continuous all round, plus a bump A sin(pi f) in the pitch moment (zero at both
   // ends) that makes its mean over the circle zero: the pitch potential U is then
   // periodic (header).
-  const auto [lo, hi] = range_;
+  // The ends' residuals are cached at rho V^2 = 1 (every load is proportional to it).
   const double f = arc_fraction(alpha_rad);
-  const Residual r_hi = measured_residual(hi, coefficients(hi), V, rho);
-  const Residual r_lo = measured_residual(lo, coefficients(lo), V, rho);
-  Residual r{(1.0 - f) * r_hi.DYL + f * r_lo.DYL, (1.0 - f) * r_hi.M_air + f * r_lo.M_air};
+  const double k = rho * V * V;
+  Residual r{k * ((1.0 - f) * end_hi_.DYL + f * end_lo_.DYL),
+             k * ((1.0 - f) * end_hi_.M_air + f * end_lo_.M_air)};
   r.M_air.y() += bump_Cm * 0.5 * rho * V * V * area_m2_ * length_m_ * std::sin(kPi * f);
   return r;
 }
@@ -337,6 +337,8 @@ void IdentifiedAero::tabulate_potential() {
   // h^4/384 |u^(4)| is ~1e-10 for Cm_res of order 1 varying on a scale of 0.1 rad.
   // Residual coefficients do not depend on V and rho (all loads are quadratic in V), so
   // they are taken at V = 50 m/s, rho = 1.225.
+  end_hi_ = measured_residual(range_.second, coefficients(range_.second), 1.0, 1.0);
+  end_lo_ = measured_residual(range_.first, coefficients(range_.first), 1.0, 1.0);
   const double V = 50.0, rho = 1.225;
   const double qSL = 0.5 * rho * V * V * area_m2_ * length_m_;
   const double lo = range_.first;

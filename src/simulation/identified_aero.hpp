@@ -281,6 +281,7 @@ class IdentifiedAero final : public AeroModel {
   /// The pitch potential U(alpha) per qbar S L, periodic in alpha.
   double potential(double alpha_rad) const;
   Table potential_;
+  Residual end_hi_, end_lo_;  // the residual at the range's ends at rho V^2 = 1
   double bump_Cm_ = 0.0;
   double potential_closure_ = 0.0;
 
