@@ -3,7 +3,7 @@
 // (/work/shared/spec/tunnel-campaign-format.md; user documentation: docs/reduction.md).
 //
 // Per run (runs are streamed twice: zero points first, then the data):
-//   1. zeros, linear in time between the start and end zero (steps.hpp zero_at);
+//   1. zeros, linear in time between the start and end zero (zeros.hpp zero_at);
 //   2. loads from the calibration, direct or Newton-iterative, then the capacity check;
 //   3. weight tare: tare-run table interpolated in alpha (and beta), or the analytic
 //      tare from model.mass_kg and model.cg_from_bmc_m;
@@ -32,7 +32,8 @@
 
 #include "campaign/campaign.hpp"
 #include "common/error.hpp"
-#include "reduction/steps.hpp"
+#include "reduction/calibration.hpp"
+#include "reduction/zeros.hpp"
 
 namespace sitfly::reduction {
 

@@ -1,3 +1,3 @@
 sitfly_add_test(reduction
-  SOURCES steps_test.cpp statistics_test.cpp reduce_test.cpp cli_test.cpp
+  SOURCES steps_test.cpp sample_test.cpp statistics_test.cpp reduce_test.cpp cli_test.cpp
   DEPS sitfly_reduction)

@@ -1,0 +1,214 @@
+// Streaming a run file: run_stream.hpp.
+#include "reduction/run_stream.hpp"
+
+#include <limits>
+#include <unordered_set>
+
+#include <fmt/format.h>
+
+#include "reduction/zeros.hpp"
+
+namespace sitfly::reduction {
+
+using campaign::RunSpec;
+
+std::string point_id(const RunSpec& run, long long point) {
+  return fmt::format("{}/{}", run.id, point);
+}
+
+void RunStream::diag(const RunSpec& run, long line, std::string point, std::string rule,
+                     std::string message) {
+  diagnostics_.push_back(
+      Diagnostic{run.file, line, std::move(point), std::move(rule), std::move(message)});
+}
+
+void RunStream::reject_run(const RunSpec& run, RunReport& rep, const std::string& rule,
+                           const std::string& message) {
+  rep.status = RunStatus::kRejected;
+  rep.reason = message;
+  diag(run, 0, run.id, rule, fmt::format("run '{}' rejected: {}", run.id, message));
+}
+
+bool RunStream::read(const RunSpec& run, RunReport& rep,
+                     const std::function<void(PointBlock&)>& on_point) {
+  const auto path = c_.run_path(run);
+  campaign::RunSample s;
+  Diagnostic d;
+  {
+    campaign::RunFileReader zeros_pass(path, run.file, c_.balance.channels);
+    if (!zeros_pass.has_header()) {
+      reject_run(run, rep, "empty_run", "the run file has no header line and no samples");
+      return false;
+    }
+    ZeroPoint current;
+    Vector6d sum = Vector6d::Zero();
+    double time_sum = 0.0;
+    long other_phase = 0;
+    auto flush = [&] {
+      if (current.samples > 0) {
+        current.reading = sum / static_cast<double>(current.samples);
+        current.time_s = time_sum / static_cast<double>(current.samples);
+        rep.zeros.push_back(current);
+      }
+      current = ZeroPoint{};
+      sum.setZero();
+      time_sum = 0.0;
+    };
+    while (const auto st = zeros_pass.next(s, d, campaign::PhaseFilter::kZeroOnly)) {
+      ++rep.samples_read;
+      if (st == campaign::RunFileReader::kRejected) {
+        ++rep.samples_rejected;
+        diagnostics_.push_back(d);
+        continue;
+      }
+      if (current.samples > 0 &&
+          (s.point != current.point || zeros_pass.other_phase_lines() != other_phase)) {
+        flush();
+      }
+      other_phase = zeros_pass.other_phase_lines();
+      if (current.samples == 0) {
+        current.point = s.point;
+        current.first_line = s.line;
+      }
+      ++current.samples;
+      time_sum += s.time_s;
+      sum += Eigen::Map<const Vector6d>(s.raw.data());
+    }
+    flush();
+  }
+
+  campaign::RunFileReader data_pass(path, run.file, c_.balance.channels, /*hash_content=*/true);
+  PointBlock block;
+  bool in_point = false;
+  bool any_data = false;
+  double previous_time = -std::numeric_limits<double>::infinity();
+  std::unordered_set<long long> seen;
+  long other_phase_at_last = 0;  // zero lines skipped when the block's last sample was read
+  const bool direct = c_.balance.form == campaign::CalibrationForm::kDirect;
+  NewtonWarmStart warm;  // iterative form: the last solve's Jacobian serves the next sample
+  auto finish = [&] {
+    if (in_point) {
+      on_point(block);
+    }
+    in_point = false;
+  };
+  while (const auto st = data_pass.next(s, d, campaign::PhaseFilter::kDataOnly)) {
+    ++rep.samples_read;
+    any_data = true;
+    if (st == campaign::RunFileReader::kRejected) {
+      ++rep.samples_rejected;
+      if (d.rule == "truncated_line") {
+        attribute_cut(run, data_pass.cut(),
+                      in_point && data_pass.other_phase_lines() == other_phase_at_last, block, d);
+      } else if (in_point) {
+        ++block.rejected;
+      }
+      diagnostics_.push_back(d);
+      continue;
+    }
+    if (rep.zeros.empty() || rep.zeros.front().first_line > s.line) {
+      reject_run(run, rep, "no_zero",
+                 rep.zeros.empty()
+                     ? std::string("the run has no usable zero point (spec: every run starts "
+                                   "with a zero point)")
+                     : fmt::format("the run does not start with a zero point (data at line "
+                                   "{}, first zero at line {})",
+                                   s.line, rep.zeros.front().first_line));
+      return false;
+    }
+    if (!in_point || s.point != block.point) {
+      finish();
+      block.point = s.point;
+      block.first_line = s.line;
+      block.rejected = 0;
+      block.truncated = false;
+      block.samples.clear();
+      in_point = true;
+      if (!seen.insert(s.point).second) {
+        // Not contiguous: the DAQ wrote this point twice. Reject the later block.
+        block.rejected = PointBlock::kDuplicate;
+      }
+    }
+    block.last_line = s.line;
+    other_phase_at_last = data_pass.other_phase_lines();
+    if (block.rejected == PointBlock::kDuplicate) {
+      continue;
+    }
+    if (!(s.time_s > previous_time)) {
+      ++rep.samples_rejected;
+      ++block.rejected;
+      diag(run, s.line, point_id(run, s.point), "time_not_increasing",
+           fmt::format("time_s {} s does not increase (previous sample {} s)", s.time_s,
+                       previous_time));
+      continue;
+    }
+    previous_time = s.time_s;
+    // Step 1: zero-referenced readings; step 2: loads; capacity check.
+    const Vector6d r = Eigen::Map<const Vector6d>(s.raw.data()) - zero_at(rep.zeros, s.time_s);
+    // Direct calibrations take the check-free hot path (the same loads, without a
+    // result struct and its message string per sample).
+    Vector6d loads;
+    if (direct) {
+      loads = calibrator_.direct(r);
+    } else {
+      const CalibrationResult cal = calibrator_.loads(r, &warm);
+      if (!cal.ok) {
+        ++rep.samples_rejected;
+        ++block.rejected;
+        diag(run, s.line, point_id(run, s.point), "calibration_failed", cal.message);
+        continue;
+      }
+      loads = cal.loads;
+    }
+    if (const auto k = over_capacity(loads, c_.balance.capacity)) {
+      ++rep.samples_rejected;
+      ++block.rejected;
+      diag(run, s.line, point_id(run, s.point), "over_capacity",
+           fmt::format("load {} = {} exceeds the balance capacity {}", load_name(*k), loads[*k],
+                       c_.balance.capacity[*k]));
+      continue;
+    }
+    block.samples.push_back(
+        SampleRecord{s.line, s.time_s, s.alpha_deg, s.beta_deg, s.q_Pa, s.p_Pa, s.T_K, loads});
+  }
+  finish();
+  if (const auto& digest = data_pass.content_sha256()) {
+    rep.file_sha256 = *digest;
+  }
+  if (!any_data) {
+    reject_run(run, rep, "empty_run",
+               rep.zeros.empty() ? "the run file has no samples"
+                                 : "the run has zero points but no data samples");
+    return false;
+  }
+  return true;
+}
+
+/// The run file was cut inside its final line (`d`, rule truncated_line). The cut line
+/// belongs to the data point being read (`block`) when no zero line came after that
+/// point's last sample (`block_is_current`), the cut line does not say it is a zero line,
+/// and its point field, when whole, names the same point: that point is then partial
+/// (flag "truncated"). `d` gets the point and what happens to it.
+void RunStream::attribute_cut(const RunSpec& run, const campaign::RunFileReader::Cut& cut,
+                              bool block_is_current, PointBlock& block, Diagnostic& d) {
+  const bool zero_line = cut.phase && *cut.phase == campaign::Phase::kZero;
+  if (block_is_current && !zero_line && (!cut.point || *cut.point == block.point) &&
+      block.rejected != PointBlock::kDuplicate) {
+    ++block.rejected;
+    block.truncated = true;
+    d.point = point_id(run, block.point);
+    d.message += fmt::format(
+        "; point {} is partial: reduced from the {} samples before the cut, flagged "
+        "'truncated'",
+        block.point, block.samples.size());
+    return;
+  }
+  if (cut.point) {
+    d.point = point_id(run, *cut.point);
+  }
+  d.message += zero_line   ? "; it is a zero line: no data point is partial"
+               : cut.point ? "; no sample of that point precedes the cut: no data point is partial"
+                           : "; it follows a zero line: no data point is partial";
+}
+
+}  // namespace sitfly::reduction
