@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "common/sutherland.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::atmosphere {
@@ -14,8 +15,6 @@ namespace {
 constexpr double kR_JpkmolK = 8314.32;  // R*, J/(kmol K)
 constexpr double kM0_kgpkmol = 28.9644;
 constexpr double kGamma = 1.4;
-constexpr double kSutherlandBeta = 1.458e-6;  // kg/(s m K^0.5)
-constexpr double kSutherlandS_K = 110.4;
 constexpr double kP0_Pa = 101325.0;
 constexpr double kGmr_Kpm = kStandardGravity_mps2 * kM0_kgpkmol / kR_JpkmolK;  // g0 M0 / R*
 
@@ -77,8 +76,7 @@ AirState Us1976::at(double z_m) const {
   s.pressure_Pa = layer_pressure(b, base_pressure_Pa_[i], h);
   s.density_kgm3 = s.pressure_Pa * kM0_kgpkmol / (kR_JpkmolK * s.temperature_K);
   s.speed_of_sound_mps = std::sqrt(kGamma * kR_JpkmolK * s.temperature_K / kM0_kgpkmol);
-  s.dynamic_viscosity_Pas = kSutherlandBeta * s.temperature_K * std::sqrt(s.temperature_K) /
-                            (s.temperature_K + kSutherlandS_K);
+  s.dynamic_viscosity_Pas = sutherland_viscosity_Pas(s.temperature_K);  // eq. 51
   return s;
 }
 

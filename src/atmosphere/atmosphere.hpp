@@ -14,7 +14,8 @@
 //   p = pb exp(-g0 M0 (H - Hb) / (R* Tb))              Lb == 0   (eq. 33b)
 //   rho = p M0 / (R* T)                                          (eq. 42)
 //   a = sqrt(gamma R* T / M0), gamma = 1.4                       (eq. 50)
-//   mu = beta T^1.5 / (T + S), beta = 1.458e-6, S = 110.4 K      (eq. 51, Sutherland)
+//   mu = beta T^1.5 / (T + S), beta = 1.458e-6, S = 110.4 K      (eq. 51, Sutherland:
+//                                          common/sutherland.hpp)
 //
 // Above 80 km the standard's kinetic temperature is T = T_M M/M0 with a molecular weight
 // M that falls by 0.04 % up to 86 km (Table 8); this model returns the molecular-scale
