@@ -1,5 +1,5 @@
 # tests/ mirrors src/: one GoogleTest executable per stage.
-foreach(dir common campaign reduction synth aero identification body atmosphere simulation export
+foreach(dir architecture common campaign reduction synth aero identification body atmosphere simulation export
             validation jumplog report pipeline cli fuzz limits)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -1,0 +1,11 @@
+# ARCHITECTURE.md's include rules, checked on the tree (scripts/check-architecture), and
+# the checker itself against planted violations on a temporary copy of the tree.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Architecture.IncludesAndLinksFollowTheTable
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-architecture
+                 --root ${PROJECT_SOURCE_DIR})
+add_test(NAME Architecture.CheckerCatchesPlantedViolations
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Architecture.IncludesAndLinksFollowTheTable
+                     Architecture.CheckerCatchesPlantedViolations PROPERTIES LABELS architecture)
