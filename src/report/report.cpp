@@ -2,6 +2,8 @@
 #include "report/report.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -20,29 +22,14 @@ std::string esc(const std::string& s) {
   return xml_escape(s);
 }
 
-/// Human-facing number: 4 significant digits (tables), "-" when absent.
-std::string num(const Json& j, const char* key, int digits = 4) {
-  if (!j.is_object() || !j.contains(key) || !j.at(key).is_number()) {
-    return "-";
-  }
-  return format_double(j.at(key).get<double>(), digits);
+/// Human-facing number: 4 significant digits (tables), "-" when not defined (NaN).
+std::string num(double x, int digits = 4) {
+  return std::isnan(x) ? std::string("-") : format_double(x, digits);
 }
 
-std::string str(const Json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key)) {
-    return "-";
-  }
-  const Json& v = j.at(key);
-  if (v.is_string()) {
-    return v.get<std::string>();
-  }
-  if (v.is_boolean()) {
-    return v.get<bool>() ? "yes" : "no";
-  }
-  if (v.is_number()) {
-    return format_double(v.get<double>(), 4);
-  }
-  return v.dump();
+/// A count as the tables show it (4 significant digits, as every number there).
+std::string count(std::int64_t n) {
+  return format_double(static_cast<double>(n), 4);
 }
 
 struct Page {
@@ -186,53 +173,47 @@ void parameters_section(Page& page, const ConfigurationReport& cfg) {
 }
 
 void validation_section(Page& page, const ConfigurationReport& cfg) {
-  const Json& v = *cfg.validation;
-  const Json qs = v.value("quasi_steady", Json::object());
+  const Validation& v = *cfg.validation;
+  const Validation::QuasiSteady& qs = v.quasi_steady;
   page.html += "<h3>Quasi-steady prediction (trim about the centre of mass)</h3>\n";
-  page.html += table(
-      {"trim alpha (deg)", "dCm/dalpha (1/rad)", "Cx", "Cz", "C_R", "L/D", "glide angle (deg)",
-       "fall time at v_t (s)", "drift at v_t (m)", "fall time from rest (s)",
-       "drift from rest (m)"},
-      {{num(qs, "trim_alpha_deg"), num(qs, "dCm_dalpha_per_rad"), num(qs, "Cx"), num(qs, "Cz"),
-        num(qs, "C_R"), num(qs, "lift_to_drag"), num(qs, "glide_angle_deg"), num(qs, "fall_time_s"),
-        num(qs, "drift_m"), num(qs, "point_mass_fall_time_s"), num(qs, "point_mass_drift_m")}});
-  const Json sim = v.value("simulation", Json::object());
-  page.html += "<p>Full 6-DOF (estimated lateral derivatives): fall time " +
-               num(sim, "fall_time_s") + " s, drift " + num(sim, "drift_m") + " m. " +
-               esc(sim.value("lateral_divergence", std::string())) + "</p>\n";
+  page.html +=
+      table({"trim alpha (deg)", "dCm/dalpha (1/rad)", "Cx", "Cz", "C_R", "L/D",
+             "glide angle (deg)", "fall time at v_t (s)", "drift at v_t (m)",
+             "fall time from rest (s)", "drift from rest (m)"},
+            {{num(qs.trim_alpha_deg), num(qs.dCm_dalpha_per_rad), num(qs.Cx), num(qs.Cz),
+              num(qs.C_R), num(qs.lift_to_drag), num(qs.glide_angle_deg), num(qs.fall_time_s),
+              num(qs.drift_m), num(qs.point_mass_fall_time_s), num(qs.point_mass_drift_m)}});
+  const Validation::Simulation& sim = v.simulation;
+  page.html += "<p>Full 6-DOF (estimated lateral derivatives): fall time " + num(sim.fall_time_s) +
+               " s, drift " + num(sim.drift_m) + " m. " + esc(sim.lateral_divergence) + "</p>\n";
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> classes;
-  for (const auto& c : v.value("checks", Json::array())) {
-    const bool pass = c.value("pass", false);
-    rows.push_back({str(c, "name"), str(c, "unit"), num(c, "identified", 5), num(c, "simulated", 5),
-                    num(c, "deviation", 3),
-                    str(c, "tolerance_kind") == "relative"
-                        ? fmt::format("{} %", format_double(100.0 * c.value("tolerance", 0.0), 3))
-                        : num(c, "tolerance", 3) + " " + str(c, "unit"),
-                    pass ? "pass" : "FAIL"});
-    classes.emplace_back(pass ? "pass" : "fail");
+  for (const auto& c : v.checks) {
+    rows.push_back({c.name, c.unit, num(c.identified, 5), num(c.simulated, 5), num(c.deviation, 3),
+                    c.tolerance_kind == "relative"
+                        ? fmt::format("{} %", format_double(100.0 * c.tolerance, 3))
+                        : num(c.tolerance, 3) + " " + c.unit,
+                    c.pass ? "pass" : "FAIL"});
+    classes.emplace_back(c.pass ? "pass" : "fail");
   }
   page.html += fmt::format(
       "<h3>Agreement: identified vs simulated (verdict: <span class=\"{}\">{}"
       "</span>)</h3>\n",
-      v.value("verdict", "") == "pass" ? "pass" : "fail",
-      esc(v.value("verdict", std::string("-"))));
+      v.verdict == "pass" ? "pass" : "fail", esc(v.verdict));
   page.html +=
       table({"check", "unit", "identified", "simulated", "deviation", "tolerance", "verdict"}, rows,
             classes);
-  const Json st = v.value("stability", Json::object());
-  if (!st.empty()) {
-    page.html += "<h3>Stability of the steady fall (linearised 6-DOF)</h3>\n";
-    page.html += "<p>" + esc(st.value("statement", std::string())) + "</p>\n";
-    std::vector<std::vector<std::string>> modes;
-    for (const auto& m : st.value("modes", Json::array())) {
-      modes.push_back({num(m, "re_per_s"), num(m, "im_rad_per_s"), num(m, "period_s"),
-                       num(m, "time_to_half_s"), num(m, "time_to_double_s"), str(m, "kind")});
-    }
-    page.html += table(
-        {"Re (1/s)", "Im (rad/s)", "period (s)", "time to half (s)", "time to double (s)", "mode"},
-        modes);
+  const Validation::Stability& st = v.stability;
+  page.html += "<h3>Stability of the steady fall (linearised 6-DOF)</h3>\n";
+  page.html += "<p>" + esc(st.statement) + "</p>\n";
+  std::vector<std::vector<std::string>> modes;
+  for (const auto& m : st.modes) {
+    modes.push_back({num(m.re_per_s), num(m.im_rad_per_s), num(m.period_s), num(m.time_to_half_s),
+                     num(m.time_to_double_s), m.kind});
   }
+  page.html += table(
+      {"Re (1/s)", "Im (rad/s)", "period (s)", "time to half (s)", "time to double (s)", "mode"},
+      modes);
 }
 
 void trajectory_figures(Page& page, const ConfigurationReport& cfg) {
@@ -279,10 +260,9 @@ void trajectory_figures(Page& page, const ConfigurationReport& cfg) {
     p.line("6-DOF", tr.altitude_m, tr.airspeed_mps, color(0));
     if (cfg.validation) {
       std::vector<double> h, vt;
-      for (const auto& row :
-           cfg.validation->value("quasi_steady", Json::object()).value("table", Json::array())) {
-        h.push_back(row.value("altitude_m", 0.0));
-        vt.push_back(row.value("v_t_mps", 0.0));
+      for (const auto& row : cfg.validation->quasi_steady.table) {
+        h.push_back(row.altitude_m);
+        vt.push_back(row.v_t_mps);
       }
       p.points("quasi-steady v_t(h)", h, vt, {}, color(1));
     }
@@ -292,55 +272,39 @@ void trajectory_figures(Page& page, const ConfigurationReport& cfg) {
   }
 }
 
-/// The metric of `mc` with column `column`, or an empty object.
-const Json& metric_of(const Json& mc, const std::string& column) {
-  static const Json kNone = Json::object();
-  // A reference into mc itself: mc.value(...) would return a temporary copy, and a
-  // reference to one of its elements would dangle once this function returns.
-  const auto metrics = mc.find("metrics");
-  if (metrics == mc.end() || !metrics->is_array()) {
-    return kNone;
-  }
-  for (const auto& m : *metrics) {
-    if (m.value("column", std::string()) == column) {
-      return m;
-    }
-  }
-  return kNone;
-}
-
 void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
-  const Json& mc = *cfg.montecarlo;
-  const std::string inputs = mc.value("inputs", std::string("fit"));
-  page.html += fmt::format("<h3>Monte Carlo ({} draws of {}, seed {})</h3>\n", str(mc, "draws"),
-                           esc(inputs), str(mc, "seed"));
-  if (mc.contains("spreads")) {
-    const Json& s = mc.at("spreads");
+  const MonteCarloSummary& mc = *cfg.montecarlo;
+  const std::string& inputs = mc.inputs;
+  page.html += fmt::format("<h3>Monte Carlo ({} draws of {}, seed {})</h3>\n", count(mc.draws),
+                           esc(inputs), format_double(static_cast<double>(mc.seed), 4));
+  if (mc.spreads) {
+    const MonteCarloSummary::Spreads& s = *mc.spreads;
     page.html += fmt::format(
         "<p>Jumper-level inputs drawn jointly with the fit covariance, one sigma: exit mass {} "
         "kg, stature {} m, each joint angle of the pose {} deg, model-to-full-scale factor on "
         "the coefficients lognormal with sigma(ln f) = {}, temperature offset from US 1976 {} "
         "K; {}. Sources: docs/validation.md.</p>\n",
-        num(s, "mass_kg"), num(s, "stature_m"),
-        num(s.value("joints_deg", Json::object()), "neck_flexion"), num(s, "scale_log"),
-        num(s, "temperature_K"),
+        num(s.mass_kg), num(s.stature_m), num(s.neck_flexion_deg), num(s.scale_log),
+        num(s.temperature_K),
         inputs.find("wind") == std::string::npos
             ? "no wind inputs (calm air)"
             : fmt::format("wind profile scaled (sigma(ln k) = {}) and turned ({} deg)",
-                          num(s, "wind_scale_log"), num(s, "wind_direction_deg")));
+                          num(s.wind_scale_log), num(s.wind_direction_deg)));
   }
   const bool beside = cfg.montecarlo_fit.has_value();
   std::vector<std::vector<std::string>> rows;
-  for (const auto& m : mc.value("metrics", Json::array())) {
-    std::vector<std::string> row = {str(m, "name"), str(m, "unit"), num(m, "mean"),
-                                    num(m, "std"),  num(m, "p2_5"), num(m, "p97_5")};
+  for (const auto& m : mc.metrics) {
+    std::vector<std::string> row = {m.name,     m.unit,      num(m.mean),
+                                    num(m.std), num(m.p2_5), num(m.p97_5)};
     if (beside) {
-      const Json& f = metric_of(*cfg.montecarlo_fit, m.value("column", std::string()));
-      for (const char* k : {"mean", "std", "p2_5", "p97_5"}) {
-        row.push_back(num(f, k));
+      const MonteCarloSummary::Metric* f = cfg.montecarlo_fit->metric(m.column);
+      for (const double MonteCarloSummary::Metric::*k :
+           {&MonteCarloSummary::Metric::mean, &MonteCarloSummary::Metric::std,
+            &MonteCarloSummary::Metric::p2_5, &MonteCarloSummary::Metric::p97_5}) {
+        row.push_back(f != nullptr ? num(f->*k) : "-");
       }
     }
-    row.push_back(str(m, "count"));
+    row.push_back(count(m.count));
     rows.push_back(std::move(row));
   }
   std::vector<std::string> header = {"quantity",       "unit",  "mean",
@@ -349,32 +313,32 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
     page.html += fmt::format(
         "<p>Left: {} ({} draws); right: the tunnel fit's covariance alone ({} draws, same "
         "seed).</p>\n",
-        esc(inputs), str(mc, "draws"), str(*cfg.montecarlo_fit, "draws"));
+        esc(inputs), count(mc.draws), count(cfg.montecarlo_fit->draws));
     for (const char* h : {"fit only: mean", "std. deviation", "2.5 %", "97.5 %"}) {
       header.emplace_back(h);
     }
   }
   header.emplace_back("draws");
   page.html += table(header, rows);
-  if (mc.contains("variance_shares")) {
-    const Json& vs = mc.at("variance_shares");
+  if (mc.variance_shares) {
+    const MonteCarloSummary::VarianceShares& vs = *mc.variance_shares;
     page.html += fmt::format(
         "<p>Share of the variance of each output by input: first-order Sobol index S (the "
         "share the input explains alone; Saltelli et al. 2010 estimator) with its standard "
         "error, and the total index ST (with interactions; Jansen 1999), from samples A, B "
         "and A_B^(i) of {} jumpers ({} more flights).</p>\n",
-        str(vs, "base_draws"), str(vs, "runs"));
+        count(vs.base_draws), count(vs.runs));
     std::vector<std::string> sh = {"quantity"};
     std::vector<std::vector<std::string>> srows;
     bool first = true;
-    for (const auto& m : vs.value("metrics", Json::array())) {
-      std::vector<std::string> row = {str(m, "name")};
-      for (const auto& v : m.value("shares", Json::array())) {
+    for (const auto& m : vs.metrics) {
+      std::vector<std::string> row = {m.name};
+      for (const auto& v : m.shares) {
         if (first) {
-          sh.push_back(v.value("input", std::string()) + ": S (ST)");
+          sh.push_back(v.input + ": S (ST)");
         }
-        row.push_back(fmt::format("{} ± {} ({})", num(v, "first_order", 2),
-                                  num(v, "first_order_se", 1), num(v, "total", 2)));
+        row.push_back(fmt::format("{} ± {} ({})", num(v.first_order, 2), num(v.first_order_se, 1),
+                                  num(v.total, 2)));
       }
       first = false;
       srows.push_back(std::move(row));
@@ -386,8 +350,8 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
   }
   const CsvTable& t = *cfg.montecarlo_draws;
   int k = 0;
-  for (const auto& m : mc.value("metrics", Json::array())) {
-    const std::string column = m.value("column", std::string());
+  for (const auto& m : mc.metrics) {
+    const std::string& column = m.column;
     const auto col = t.column(column);
     if (!col) {
       continue;
@@ -400,52 +364,47 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
     }
     const Histogram h = make_histogram(values, kHistogramBins);
     const std::string id = "fig-" + cfg.id + "-mc-" + column;
-    const std::string label = m.value("name", column) + " (" + m.value("unit", "") + ")";
-    Plot p({.title = "Configuration " + cfg.id + ": " + m.value("name", column),
+    const std::string label = m.name + " (" + m.unit + ")";
+    Plot p({.title = "Configuration " + cfg.id + ": " + m.name,
             .x_label = label,
             .y_label = "draws (-)",
             .id = id});
     p.histogram("draws", h.edges, h.counts, color(k++));
-    if (m.contains("mean")) {
-      p.vline("mean", m.at("mean").get<double>(), color(6), false);
+    if (!std::isnan(m.mean)) {
+      p.vline("mean", m.mean, color(6), false);
     }
-    if (m.contains("p2_5") && m.contains("p97_5")) {
-      p.vline("2.5-97.5 %", m.at("p2_5").get<double>(), color(1));
-      p.vline("", m.at("p97_5").get<double>(), color(1));
+    if (!std::isnan(m.p2_5) && !std::isnan(m.p97_5)) {
+      p.vline("2.5-97.5 %", m.p2_5, color(1));
+      p.vline("", m.p97_5, color(1));
     }
     page.figure(id, p, "Monte Carlo histogram of " + label + ".");
   }
-}
-
-/// A number of a JSON object, NaN when absent or null.
-double number_of(const Json& j, const char* key) {
-  return j.is_object() && j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>()
-                                                                   : std::nan("");
 }
 
 /// The page of one jump log (`sitfly log` outputs, docs/jumplog.md): vertical speed vs
 /// altitude (the log, the tunnel model flown from its exit, the quasi-steady speed), drag
 /// area vs time, the ground track with the identified wind, and the tables of jump.json.
 void log_section(Page& page, const LogReport& log, int k) {
-  const Json& j = log.jump;
+  const JumpSummary& j = log.jump;
   const std::string id = fmt::format("log-{}", k);
   page.html += fmt::format("<h2 id=\"{}\">Jump log {}</h2>\n", id, esc(log.dir));
-  page.html += "<p>" + esc(str(j.value("log", Json::object()), "file")) + ": " +
-               esc(str(j, "statement")) + "</p>\n";
-  if (!j.value("jump", false)) {
+  page.html += "<p>" + esc(j.log_file) + ": " + esc(j.statement) + "</p>\n";
+  if (!j.jump) {
     page.html += "<p>No jump in this log: no figures.</p>\n";
     return;
   }
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<std::string>> events;
-  for (const char* e : {"exit", "deployment", "landing"}) {
-    events.push_back({e, num(j.value(e, Json()), "t_s", 5), num(j.value(e, Json()), "altitude_m")});
+  for (const auto& [e, ev] : {std::pair{"exit", &j.exit}, std::pair{"deployment", &j.deployment},
+                              std::pair{"landing", &j.landing}}) {
+    events.push_back({e, num(*ev ? (*ev)->t_s : kNaN, 5), num(*ev ? (*ev)->altitude_m : kNaN)});
   }
   page.html += table({"event", "t (s)", "altitude hMSL (m)"}, events);
-  const double t_exit = number_of(j["exit"], "t_s");
-  const double t_deploy = number_of(j["deployment"], "t_s");
-  const double t_land = number_of(j.value("landing", Json()), "t_s");
-  const Json fit = j.value("identified", Json());
-  const Json cmp = j.value("comparison", Json());
+  const double t_exit = j.exit ? j.exit->t_s : kNaN;
+  const double t_deploy = j.deployment ? j.deployment->t_s : kNaN;
+  const double t_land = j.landing ? j.landing->t_s : kNaN;
+  const std::optional<JumpSummary::Identified>& fit = j.identified;
+  const std::optional<JumpSummary::Comparison>& cmp = j.comparison;
   const std::string id_v = "fig-" + id + "-vertical-speed";
   const std::string id_d = "fig-" + id + "-drag-area";
   const std::string id_g = "fig-" + id + "-ground-track";
@@ -463,12 +422,12 @@ void log_section(Page& page, const LogReport& log, int k) {
       }
     }
     v.line("log", col[1], col[0], color(0));
-    v.line(fmt::format("tunnel model {}, 6-DOF from the exit at {} kg", str(cmp, "configuration"),
-                       num(cmp, "mass_kg")),
+    v.line(fmt::format("tunnel model {}, 6-DOF from the exit at {} kg",
+                       cmp ? cmp->configuration : std::string("-"), num(cmp ? cmp->mass_kg : kNaN)),
            col[2], col[0], color(1));
     v.line("quasi-steady v_t cos gamma", col[3], col[0], color(2), true);
-    if (cmp.is_object() && cmp.value("matching_mass_kg", Json()).is_number()) {
-      v.line(fmt::format("6-DOF at the matching mass {} kg", num(cmp, "matching_mass_kg")), col[4],
+    if (cmp && !std::isnan(cmp->matching_mass_kg)) {
+      v.line(fmt::format("6-DOF at the matching mass {} kg", num(cmp->matching_mass_kg)), col[4],
              col[0], color(3));
     }
   } else {
@@ -491,8 +450,8 @@ void log_section(Page& page, const LogReport& log, int k) {
 
   // Drag area vs time over the freefall.
   const std::string unit = log.per_kg ? "m^2/kg" : "m^2";
-  const double cd_fit = number_of(fit, log.per_kg ? "drag_area_per_kg_m2pkg" : "drag_area_m2");
-  const double u_fit = number_of(fit, log.per_kg ? "u_drag_area_per_kg_m2pkg" : "u_drag_area_m2");
+  const double cd_fit = fit ? fit->drag_area : kNaN;
+  const double u_fit = fit ? fit->u_drag_area : kNaN;
   Plot::Options dopt{
       .title = "Drag area vs time",
       .x_label = "time since the log's first row t (s)",
@@ -513,20 +472,19 @@ void log_section(Page& page, const LogReport& log, int k) {
   }
   d.line("per sample (smoothed accelerations)", t, cd, color(0));
   if (std::isfinite(cd_fit)) {
-    const std::vector<double> span = {number_of(fit, "t_start_s"), number_of(fit, "t_end_s")};
+    const std::vector<double> span = {fit->t_start_s, fit->t_end_s};
     d.band("", span, {cd_fit - u_fit, cd_fit - u_fit}, {cd_fit + u_fit, cd_fit + u_fit}, color(1));
     d.line("identified (fit window, 1-sigma band)", span, {cd_fit, cd_fit}, color(1));
   }
-  if (cmp.is_object() && !log.per_kg) {
-    const double tunnel = number_of(cmp.value("tunnel", Json()), "drag_area_m2");
+  if (cmp && !log.per_kg) {
+    const double tunnel = cmp->tunnel_drag_area_m2;
     d.line("tunnel Cx S at trim", {t_exit, t_deploy}, {tunnel, tunnel}, color(2), true);
   }
   page.figure(
       id_d, d,
       "Drag area vs time in freefall: per sample from the smoothed GNSS accelerations, "
       "the output-error fit's mean over its window with its 1-sigma band" +
-          std::string(cmp.is_object() && !log.per_kg ? ", and the tunnel model's drag area at trim."
-                                                     : "."));
+          std::string(cmp && !log.per_kg ? ", and the tunnel model's drag area at trim." : "."));
 
   // Ground track from the exit with the identified wind at its knots.
   Plot g({.title = "Ground track and wind",
@@ -547,8 +505,8 @@ void log_section(Page& page, const LogReport& log, int k) {
   g.line("under canopy", ce, cn, color(4));
   constexpr double kWindArrow_s = 10.0;  // each wind vector drawn as 10 s of drift
   std::vector<double> we, wn;
-  for (const auto& knot : fit.is_object() ? fit.value("wind", Json::array()) : Json::array()) {
-    const double h = knot.value("altitude_m", 0.0);
+  for (const auto& knot : fit ? fit->wind : std::vector<JumpSummary::WindKnot>{}) {
+    const double h = knot.altitude_m;
     std::size_t best = log.t_s.size();
     for (std::size_t i = 0; i < log.t_s.size(); ++i) {
       if (log.usable[i] && log.t_s[i] >= t_exit && log.t_s[i] <= t_deploy &&
@@ -561,11 +519,9 @@ void log_section(Page& page, const LogReport& log, int k) {
       continue;
     }
     we.insert(we.end(),
-              {log.east_m[best], log.east_m[best] + kWindArrow_s * knot.value("east_mps", 0.0),
-               std::nan("")});
+              {log.east_m[best], log.east_m[best] + kWindArrow_s * knot.east_mps, std::nan("")});
     wn.insert(wn.end(),
-              {log.north_m[best], log.north_m[best] + kWindArrow_s * knot.value("north_mps", 0.0),
-               std::nan("")});
+              {log.north_m[best], log.north_m[best] + kWindArrow_s * knot.north_mps, std::nan("")});
   }
   if (!we.empty()) {
     g.line("identified wind at its knots (10 s of drift)", we, wn, color(5));
@@ -575,28 +531,27 @@ void log_section(Page& page, const LogReport& log, int k) {
               "the identified wind at each knot drawn from the track point at its altitude as "
               "the drift of 10 s.");
 
-  if (fit.is_object()) {
+  if (fit) {
     page.html +=
         table({"identified", "value", "u"},
               {{"drag area (" + unit + ")", format_double(cd_fit, 4), format_double(u_fit, 2)},
-               {"sea-level terminal speed (m/s)", num(fit, "sea_level_terminal_speed_mps"), ""},
-               {"chi2/dof", num(fit, "chi2_per_dof"), ""},
-               {"residual check", str(fit, "residual_check"), ""}});
+               {"sea-level terminal speed (m/s)", num(fit->sea_level_terminal_speed_mps), ""},
+               {"chi2/dof", num(fit->chi2_per_dof), ""},
+               {"residual check", fit->residual_check, ""}});
   }
-  if (cmp.is_object()) {
-    const Json sv = cmp.value("steady_sea_level_vertical_speed", Json());
+  if (cmp) {
     page.html += table({"tunnel model vs flight", "value", "u"},
-                       {{"flight/tunnel drag-area ratio", num(cmp, "drag_area_ratio"),
-                         num(cmp, "u_drag_area_ratio", 2)},
-                        {"steady sea-level vertical speed, flight (m/s)", num(sv, "flight_mps"),
-                         num(sv, "u_flight_mps", 2)},
-                        {"steady sea-level vertical speed, tunnel (m/s)", num(sv, "tunnel_mps"),
-                         num(sv, "u_tunnel_mps", 2)},
-                        {"exit mass that matches (kg)", num(cmp, "matching_mass_kg"),
-                         num(cmp, "u_matching_mass_kg", 2)},
+                       {{"flight/tunnel drag-area ratio", num(cmp->drag_area_ratio),
+                         num(cmp->u_drag_area_ratio, 2)},
+                        {"steady sea-level vertical speed, flight (m/s)", num(cmp->flight_mps),
+                         num(cmp->u_flight_mps, 2)},
+                        {"steady sea-level vertical speed, tunnel (m/s)", num(cmp->tunnel_mps),
+                         num(cmp->u_tunnel_mps, 2)},
+                        {"exit mass that matches (kg)", num(cmp->matching_mass_kg),
+                         num(cmp->u_matching_mass_kg, 2)},
                         {"6-DOF vs log, vertical speed rms (m/s)",
-                         num(cmp, "rms_vertical_speed_difference_mps"), ""}});
-    page.html += "<p>" + esc(str(cmp, "statement")) + "</p>\n";
+                         num(cmp->rms_vertical_speed_difference_mps), ""}});
+    page.html += "<p>" + esc(cmp->statement) + "</p>\n";
   }
 }
 

@@ -32,6 +32,7 @@
 #include "aero/model.hpp"
 #include "common/csv_table.hpp"
 #include "common/json.hpp"
+#include "report/inputs.hpp"
 
 namespace sitfly::report {
 
@@ -54,21 +55,21 @@ struct ConfigurationReport {
   std::string pose;
   std::optional<aero::Model> model;
   std::vector<ReducedPoint> points;
-  std::optional<Json> validation;            ///< validation.json (docs/validation.md)
-  std::optional<Trajectory> trajectory;      ///< the 6-DOF run of the validation
-  std::optional<Json> montecarlo;            ///< montecarlo.json (summary)
-  std::optional<CsvTable> montecarlo_draws;  ///< montecarlo.csv (one row per draw)
-  std::optional<Json> montecarlo_fit;        ///< montecarlo-fit.json (the fit alone), if any
+  std::optional<Validation> validation;             ///< validation.json (docs/validation.md)
+  std::optional<Trajectory> trajectory;             ///< the 6-DOF run of the validation
+  std::optional<MonteCarloSummary> montecarlo;      ///< montecarlo.json (summary)
+  std::optional<CsvTable> montecarlo_draws;         ///< montecarlo.csv (one row per draw)
+  std::optional<MonteCarloSummary> montecarlo_fit;  ///< montecarlo-fit.json (the fit alone)
 };
 
 /// The outputs of one `sitfly log` run (docs/jumplog.md): its page of the report.
 struct LogReport {
-  std::string dir;  ///< the directory as given (the section's title)
-  Json jump;        ///< jump.json
+  std::string dir;   ///< the directory as given (the section's title)
+  JumpSummary jump;  ///< jump.json
   /// jump.csv columns the figures use (NaN where a field is empty: not defined).
   std::vector<double> t_s, altitude_m, v_down_mps, drag_area_m2, north_m, east_m;
   std::vector<bool> usable;  ///< the flags column is empty
-  bool per_kg = false;       ///< no mass: drag_area_m2 holds CdS/m (m^2/kg)
+  bool per_kg = false;       ///< no mass: drag_area_m2 holds CdS/m (m^2/kg) (jump.per_kg)
   /// comparison.csv (with --model): altitude_m, log, simulated, quasi-steady, matched.
   std::vector<std::vector<double>> comparison;
 };
@@ -85,7 +86,8 @@ struct ReportData {
 };
 
 /// Where the report's inputs are. Missing optional files leave sections out (the page
-/// says so); a file that exists but cannot be read throws sitfly::Error.
+/// says so); a file that exists but cannot be read, or lacks a key its format writes,
+/// throws sitfly::Error naming the file and the key (typed reads: inputs.hpp).
 struct ReportInputs {
   std::filesystem::path coefficients_csv;  ///< reduce's coefficients.csv (may be empty)
   std::filesystem::path reduction_json;    ///< reduce's reduction.json (may be empty)

@@ -16,13 +16,11 @@ namespace sitfly::report {
 namespace fs = std::filesystem;
 namespace {
 
-Json read_json(const fs::path& path) {
-  const std::string text = read_text_file(path);
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw Error(fmt::format("{}: not valid JSON ({})", path.string(), e.what()));
-  }
+/// `path` parsed and read by `from_json` (inputs.hpp), which names `path` in its errors.
+template <class From>
+auto read_typed(const fs::path& path, From from_json) {
+  const Json j = read_json_file(path.string());
+  return from_json(JsonField(j, path.string()));
 }
 
 double field(const CsvTable& t, const CsvRow& row, std::size_t col) {
@@ -87,14 +85,15 @@ LogReport read_log(const fs::path& dir, Json& inputs, const fs::path& base) {
   if (!fs::is_regular_file(json)) {
     throw Error(fmt::format("{}: not a `sitfly log` output directory: no jump.json", dir.string()));
   }
-  r.jump = read_json(json);
-  if (!r.jump.is_object() || r.jump.value("format", std::string()) != "sitfly-jump/1") {
+  const Json j = read_json_file(json.string());
+  if (!j.is_object() || !j.contains("format") || j.at("format") != "sitfly-jump/1") {
     throw Error(fmt::format("{}: not a sitfly-jump/1 file (key 'format')", json.string()));
   }
   note_input(inputs, json, base);
-  const CsvTable t = read_csv_file(dir / "jump.csv");
+  const CsvTable t = read_csv_file(dir / "jump.csv");  // a directory without it: said first
   note_input(inputs, dir / "jump.csv", base);
-  r.per_kg = !r.jump.contains("mass_kg") || !r.jump.at("mass_kg").is_number();
+  r.jump = jump_from_json(JsonField(j, json.string()));
+  r.per_kg = r.jump.per_kg;
   const std::size_t cols[6] = {
       t.require_column("t_s"),
       t.require_column("altitude_m"),
@@ -155,19 +154,15 @@ ReportData load_report_data(const ReportInputs& in) {
   Json inputs = Json::object();
   std::vector<ConfigurationReport> configurations;
   if (!in.reduction_json.empty()) {
-    const Json r = read_json(in.reduction_json);
+    const CampaignBlock c = read_typed(in.reduction_json, campaign_block_from_json);
     note_input(inputs, in.reduction_json, in.provenance_base);
-    if (!r.contains("campaign") || !r.at("campaign").is_object()) {
-      throw Error(in.reduction_json.string() + ": missing key 'campaign'");
-    }
-    const Json& c = r.at("campaign");
-    data.campaign = c.value("name", std::string());
-    data.description = c.value("description", std::string());
-    for (const auto& cfg : c.value("configurations", Json::array())) {
+    data.campaign = c.name;
+    data.description = c.description;
+    for (const auto& cfg : c.configurations) {
       ConfigurationReport cr;
-      cr.id = cfg.value("id", std::string());
-      cr.description = cfg.value("description", std::string());
-      cr.pose = cfg.value("pose", std::string());
+      cr.id = cfg.id;
+      cr.description = cfg.description;
+      cr.pose = cfg.pose;
       configurations.push_back(std::move(cr));
     }
   }
@@ -213,7 +208,7 @@ ReportData load_report_data(const ReportInputs& in) {
     }
     const fs::path dir = in.validation_dir / cfg.id;
     if (fs::exists(dir / "validation.json")) {
-      cfg.validation = read_json(dir / "validation.json");
+      cfg.validation = read_typed(dir / "validation.json", validation_from_json);
       note_input(inputs, dir / "validation.json", in.provenance_base);
     }
     if (fs::exists(dir / "trajectory.csv")) {
@@ -221,7 +216,7 @@ ReportData load_report_data(const ReportInputs& in) {
       note_input(inputs, dir / "trajectory.csv", in.provenance_base);
     }
     if (fs::exists(dir / "montecarlo.json")) {
-      cfg.montecarlo = read_json(dir / "montecarlo.json");
+      cfg.montecarlo = read_typed(dir / "montecarlo.json", montecarlo_from_json);
       note_input(inputs, dir / "montecarlo.json", in.provenance_base);
     }
     if (fs::exists(dir / "montecarlo.csv")) {
@@ -229,7 +224,7 @@ ReportData load_report_data(const ReportInputs& in) {
       note_input(inputs, dir / "montecarlo.csv", in.provenance_base);
     }
     if (fs::exists(dir / "montecarlo-fit.json")) {
-      cfg.montecarlo_fit = read_json(dir / "montecarlo-fit.json");
+      cfg.montecarlo_fit = read_typed(dir / "montecarlo-fit.json", montecarlo_from_json);
       note_input(inputs, dir / "montecarlo-fit.json", in.provenance_base);
     }
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -147,6 +148,36 @@ aero::CoefficientModel polynomial(std::vector<double> p, double sigma) {
   return c;
 }
 
+// Whole files as the stages write them (every key the report reads).
+const Json kValidationJson = Json::parse(R"({"verdict": "fail",
+    "quasi_steady": {"trim_alpha_deg": 2.29, "dCm_dalpha_per_rad": -0.4, "Cx": 0.08, "Cz": 0.01,
+      "C_R": 0.081, "lift_to_drag": 0.12, "glide_angle_deg": 6.8, "fall_time_s": 31.0,
+      "drift_m": 320.0, "point_mass_fall_time_s": 33.0, "point_mass_drift_m": 330.0, "table": [
+      {"altitude_m": 1000, "v_t_mps": 71.5}, {"altitude_m": 500, "v_t_mps": 69.8}]},
+    "simulation": {"fall_time_s": 31.2, "drift_m": 420.0, "lateral_divergence": "none"},
+    "checks": [{"name": "speed at 1000 m", "unit": "m/s", "identified": 71.5, "simulated": 71.6,
+                "deviation": 0.0014, "tolerance": 0.02, "tolerance_kind": "relative", "pass": true},
+               {"name": "drift", "unit": "m", "identified": 320, "simulated": 420,
+                "deviation": 0.31, "tolerance": 0.1, "tolerance_kind": "relative", "pass": false}],
+    "stability": {"statement": "stable", "modes": [{"re_per_s": -0.5, "im_rad_per_s": 2.0,
+                  "period_s": 3.14, "time_to_half_s": 1.39, "time_to_double_s": null,
+                  "kind": "longitudinal damped oscillation"}]}})");
+
+const Json kMonteCarloJson = Json::parse(R"({"draws": 4, "seed": 20100101, "inputs": "fit",
+    "metrics": [{"name": "fall time", "column": "fall_time_s", "unit": "s", "count": 4,
+                 "mean": 31.5, "std": 1.2, "p2_5": 30.1, "p97_5": 32.9}]})");
+
+const Json kReductionJson = Json::parse(R"({"campaign": {"name": "t", "description": "d",
+    "configurations": [{"id": "A", "description": "sit", "pose": "sitfly-a"}]}})");
+
+const Json kJumpJson = Json::parse(R"({"format": "sitfly-jump/1", "log": {"file": "TRACK.CSV"},
+    "jump": true, "statement": "a jump", "mass_kg": 80,
+    "exit": {"t_s": 10, "altitude_m": 4000}, "deployment": {"t_s": 60, "altitude_m": 1000},
+    "landing": null,
+    "identified": {"t_start_s": 20, "t_end_s": 50, "drag_area_m2": 0.3, "u_drag_area_m2": 0.01,
+      "sea_level_terminal_speed_mps": 60, "chi2_per_dof": 1.1, "residual_check": "white",
+      "wind": [{"altitude_m": 3000, "north_mps": 1, "east_mps": 2}]}})");
+
 ReportData sample_data() {
   ReportData d;
   d.campaign = "test-campaign";
@@ -170,16 +201,7 @@ ReportData sample_data() {
     d.configurations.push_back(std::move(c));
   }
   auto& a = d.configurations[0];
-  a.validation = Json::parse(R"({"verdict": "fail",
-    "quasi_steady": {"trim_alpha_deg": 2.29, "C_R": 0.081, "table": [
-      {"altitude_m": 1000, "v_t_mps": 71.5}, {"altitude_m": 500, "v_t_mps": 69.8}]},
-    "checks": [{"name": "speed at 1000 m", "unit": "m/s", "identified": 71.5, "simulated": 71.6,
-                "deviation": 0.0014, "tolerance": 0.02, "tolerance_kind": "relative", "pass": true},
-               {"name": "drift", "unit": "m", "identified": 320, "simulated": 420,
-                "deviation": 0.31, "tolerance": 0.1, "tolerance_kind": "relative", "pass": false}],
-    "stability": {"statement": "stable", "modes": [{"re_per_s": -0.5, "im_rad_per_s": 2.0,
-                  "period_s": 3.14, "time_to_half_s": 1.39, "time_to_double_s": 0,
-                  "kind": "longitudinal damped oscillation"}]}})");
+  a.validation = validation_from_json(JsonField(kValidationJson, "validation.json"));
   Trajectory t;
   for (int i = 0; i <= 30; ++i) {
     t.t_s.push_back(i);
@@ -193,9 +215,7 @@ ReportData sample_data() {
     t.airspeed_mps.push_back(std::min(60.0, 9.8 * i));
   }
   a.trajectory = t;
-  a.montecarlo = Json::parse(R"({"draws": 4, "seed": 7, "metrics": [
-    {"name": "fall time", "column": "fall_time_s", "unit": "s", "count": 4, "mean": 31.5,
-     "std": 1.2, "p2_5": 30.1, "p97_5": 32.9}]})");
+  a.montecarlo = montecarlo_from_json(JsonField(kMonteCarloJson, "montecarlo.json"));
   a.montecarlo_draws = parse_csv("draw,fall_time_s\n0,30\n1,31\n2,32\n3,33\n", "montecarlo.csv");
   return d;
 }
@@ -294,6 +314,101 @@ TEST(Report, BadReductionJsonNamesTheFile) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The report's inputs written to a temporary tree: reduction.json, validation/A/ with
+// validation.json and montecarlo.json, and a `sitfly log` directory with jump.json.
+struct InputTree {
+  std::filesystem::path root = std::filesystem::temp_directory_path() / "sitfly-report-typed";
+  Json reduction = kReductionJson, validation = kValidationJson, montecarlo = kMonteCarloJson,
+       jump = kJumpJson;
+
+  ReportInputs write() const {
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root / "validation" / "A");
+    std::filesystem::create_directories(root / "log");
+    std::ofstream(root / "reduction.json") << reduction.dump();
+    std::ofstream(root / "validation" / "A" / "validation.json") << validation.dump();
+    std::ofstream(root / "validation" / "A" / "montecarlo.json") << montecarlo.dump();
+    std::ofstream(root / "log" / "jump.json") << jump.dump();
+    std::ofstream(root / "log" / "jump.csv")
+        << "t_s,altitude_m,v_down_mps,drag_area_m2,north_m,east_m,flags\n"
+           "10,4000,10,0.3,0,0,\n30,3000,55,0.3,100,50,\n60,1000,56,0.3,200,90,\n";
+    ReportInputs in;
+    in.reduction_json = root / "reduction.json";
+    in.validation_dir = root / "validation";
+    in.log_dirs = {root / "log"};
+    return in;
+  }
+};
+
+/// The message of the Error that loading `in` throws ("" when none).
+std::string load_error(const ReportInputs& in) {
+  try {
+    (void)load_report_data(in);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TypedReads, TheWholeFilesAreRead) {
+  const InputTree tree;
+  const ReportData d = load_report_data(tree.write());
+  ASSERT_EQ(d.configurations.size(), 1u);
+  const ConfigurationReport& a = d.configurations[0];
+  EXPECT_EQ(a.pose, "sitfly-a");
+  ASSERT_TRUE(a.validation && a.montecarlo);
+  EXPECT_EQ(a.validation->quasi_steady.C_R, 0.081);
+  EXPECT_TRUE(std::isnan(a.validation->stability.modes[0].time_to_double_s));  // null
+  EXPECT_EQ(a.montecarlo->seed, 20100101u);
+  ASSERT_EQ(d.logs.size(), 1u);
+  EXPECT_EQ(d.logs[0].jump.identified->wind[0].east_mps, 2.0);
+  EXPECT_FALSE(d.logs[0].jump.landing);
+  EXPECT_FALSE(d.logs[0].per_kg);
+}
+
+TEST(TypedReads, AFileWithARequiredKeyRemovedIsRefusedNamingFileAndKey) {
+  struct Case {
+    Json InputTree::*file;
+    const char* pointer;  // the key removed
+    const char* file_name;
+    const char* key;  // as the message names it
+  };
+  const Case cases[] = {
+      {&InputTree::validation, "/verdict", "validation.json", "verdict"},
+      {&InputTree::validation, "/quasi_steady/C_R", "validation.json", "quasi_steady.C_R"},
+      {&InputTree::validation, "/quasi_steady/table/1/altitude_m", "validation.json",
+       "quasi_steady.table[1].altitude_m"},
+      {&InputTree::validation, "/checks/0/pass", "validation.json", "checks[0].pass"},
+      {&InputTree::validation, "/stability", "validation.json", "stability"},
+      {&InputTree::montecarlo, "/seed", "montecarlo.json", "seed"},
+      {&InputTree::montecarlo, "/metrics/0/p97_5", "montecarlo.json", "metrics[0].p97_5"},
+      {&InputTree::reduction, "/campaign/configurations/0/pose", "reduction.json",
+       "campaign.configurations[0].pose"},
+      {&InputTree::jump, "/identified/t_start_s", "jump.json", "identified.t_start_s"},
+      {&InputTree::jump, "/landing", "jump.json", "landing"},
+      {&InputTree::jump, "/mass_kg", "jump.json", "mass_kg"},
+  };
+  for (const Case& c : cases) {
+    InputTree tree;
+    (tree.*c.file)
+        .at(Json::json_pointer(c.pointer).parent_pointer())
+        .erase(Json::json_pointer(c.pointer).back());
+    const std::string message = load_error(tree.write());
+    EXPECT_NE(message.find(std::string(c.file_name) + ": missing key '" + c.key + "'"),
+              std::string::npos)
+        << c.pointer << ": " << message;
+  }
+}
+
+TEST(TypedReads, AValueOfTheWrongTypeIsRefusedNamingTheKey) {
+  InputTree tree;
+  tree.validation["quasi_steady"]["table"][0]["v_t_mps"] = "fast";
+  const std::string message = load_error(tree.write());
+  EXPECT_NE(message.find("validation.json: key 'quasi_steady.table[0].v_t_mps' is not a number"),
+            std::string::npos)
+      << message;
 }
 
 }  // namespace

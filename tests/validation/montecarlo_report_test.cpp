@@ -14,7 +14,8 @@ TEST(MonteCarloReport, ShowsTheJumperIntervalTheSharesAndTheFitBeside) {
   d.campaign = "t";
   ConfigurationReport c;
   c.id = "A";
-  c.montecarlo = Json::parse(R"({"draws": 400, "seed": 7, "inputs": "fit,mass,scale",
+  c.montecarlo = montecarlo_from_json(
+      JsonField(Json::parse(R"({"draws": 400, "seed": 7, "inputs": "fit,mass,scale",
     "spreads": {"mass_kg": 1.5, "stature_m": 0.01, "joints_deg": {"neck_flexion": 5},
                 "scale_log": 0.08, "temperature_K": 8, "wind_scale_log": 0.25,
                 "wind_direction_deg": 20},
@@ -24,9 +25,14 @@ TEST(MonteCarloReport, ShowsTheJumperIntervalTheSharesAndTheFitBeside) {
       {"name": "speed at 1000 m", "column": "speed_1000m_mps", "rows": 200, "variance": 9.6,
        "shares": [{"input": "fit", "first_order": 0.001, "first_order_se": 0.002, "total": 0.0},
                   {"input": "scale", "first_order": 0.87, "first_order_se": 0.11,
-                   "total": 0.96}]}]}})");
-  c.montecarlo_fit = Json::parse(R"({"draws": 200, "metrics": [{"column": "speed_1000m_mps",
-    "mean": 72.16, "std": 0.09, "p2_5": 71.98, "p97_5": 72.34}]})");
+                   "total": 0.96}]}]}})"),
+                "montecarlo.json"));
+  c.montecarlo_fit = montecarlo_from_json(JsonField(
+      Json::parse(
+          R"({"draws": 200, "seed": 7, "inputs": "fit", "metrics": [{"name": "speed at 1000 m",
+    "column": "speed_1000m_mps", "unit": "m/s", "count": 200, "mean": 72.16, "std": 0.09,
+    "p2_5": 71.98, "p97_5": 72.34}]})"),
+      "montecarlo-fit.json"));
   d.configurations.push_back(c);
   const std::string html = render_report(d).html;
   EXPECT_NE(html.find("Monte Carlo (400 draws of fit,mass,scale, seed 7)"), std::string::npos);

@@ -1,0 +1,272 @@
+// Typed reads of the report's JSON inputs: inputs.hpp.
+#include "report/inputs.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/csv_table.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+
+namespace sitfly::report {
+
+void JsonField::fail(std::string_view what) const {
+  throw Error(fmt::format("{}: key '{}' {}", file_, path_.empty() ? "(top level)" : path_, what));
+}
+
+JsonField JsonField::at(std::string_view key) const {
+  const std::string path = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  if (!j_->is_object()) {
+    fail("is not an object");
+  }
+  const auto it = j_->find(key);
+  if (it == j_->end()) {
+    throw Error(fmt::format("{}: missing key '{}'", file_, path));
+  }
+  return JsonField(*it, file_, path);
+}
+
+std::optional<JsonField> JsonField::find(std::string_view key) const {
+  if (!j_->is_object()) {
+    fail("is not an object");
+  }
+  if (!j_->contains(key)) {
+    return std::nullopt;
+  }
+  return at(key);
+}
+
+std::vector<JsonField> JsonField::elements() const {
+  if (!j_->is_array()) {
+    fail("is not an array");
+  }
+  std::vector<JsonField> out;
+  for (std::size_t i = 0; i < j_->size(); ++i) {
+    out.emplace_back((*j_)[i], file_, fmt::format("{}[{}]", path_, i));
+  }
+  return out;
+}
+
+double JsonField::number() const {
+  if (!j_->is_number()) {
+    fail("is not a number");
+  }
+  return j_->get<double>();
+}
+
+double JsonField::number_or_nan() const {
+  return j_->is_null() ? std::numeric_limits<double>::quiet_NaN() : number();
+}
+
+std::int64_t JsonField::integer() const {
+  if (!j_->is_number_integer()) {
+    fail("is not an integer");
+  }
+  return j_->get<std::int64_t>();
+}
+
+std::uint64_t JsonField::unsigned_integer() const {
+  if (!j_->is_number_unsigned()) {
+    fail("is not a non-negative integer");
+  }
+  return j_->get<std::uint64_t>();
+}
+
+std::string JsonField::string() const {
+  if (!j_->is_string()) {
+    fail("is not a string");
+  }
+  return j_->get<std::string>();
+}
+
+bool JsonField::boolean() const {
+  if (!j_->is_boolean()) {
+    fail("is not true or false");
+  }
+  return j_->get<bool>();
+}
+
+std::string JsonField::text() const {
+  if (j_->is_string()) {
+    return j_->get<std::string>();
+  }
+  if (j_->is_boolean()) {
+    return j_->get<bool>() ? "yes" : "no";
+  }
+  if (j_->is_number()) {
+    return format_double(j_->get<double>(), 4);
+  }
+  return j_->dump();
+}
+
+CampaignBlock campaign_block_from_json(const JsonField& reduction_json) {
+  const JsonField c = reduction_json.at("campaign");
+  CampaignBlock b;
+  b.name = c.at("name").string();
+  b.description = c.at("description").string();
+  for (const auto& cfg : c.at("configurations").elements()) {
+    b.configurations.push_back(
+        {cfg.at("id").string(), cfg.at("description").string(), cfg.at("pose").string()});
+  }
+  return b;
+}
+
+Validation validation_from_json(const JsonField& j) {
+  Validation v;
+  v.verdict = j.at("verdict").string();
+  const JsonField qs = j.at("quasi_steady");
+  auto& q = v.quasi_steady;
+  for (const auto& [key, out] : std::initializer_list<std::pair<const char*, double*>>{
+           {"trim_alpha_deg", &q.trim_alpha_deg},
+           {"dCm_dalpha_per_rad", &q.dCm_dalpha_per_rad},
+           {"Cx", &q.Cx},
+           {"Cz", &q.Cz},
+           {"C_R", &q.C_R},
+           {"lift_to_drag", &q.lift_to_drag},
+           {"glide_angle_deg", &q.glide_angle_deg},
+           {"fall_time_s", &q.fall_time_s},
+           {"drift_m", &q.drift_m},
+           {"point_mass_fall_time_s", &q.point_mass_fall_time_s},
+           {"point_mass_drift_m", &q.point_mass_drift_m}}) {
+    *out = qs.at(key).number_or_nan();
+  }
+  for (const auto& row : qs.at("table").elements()) {
+    q.table.push_back({row.at("altitude_m").number(), row.at("v_t_mps").number()});
+  }
+  const JsonField sim = j.at("simulation");
+  v.simulation = {sim.at("fall_time_s").number_or_nan(), sim.at("drift_m").number_or_nan(),
+                  sim.at("lateral_divergence").string()};
+  for (const auto& c : j.at("checks").elements()) {
+    v.checks.push_back({c.at("name").string(), c.at("unit").string(),
+                        c.at("tolerance_kind").string(), c.at("identified").number_or_nan(),
+                        c.at("simulated").number_or_nan(), c.at("deviation").number_or_nan(),
+                        c.at("tolerance").number(), c.at("pass").boolean()});
+  }
+  const JsonField st = j.at("stability");
+  v.stability.statement = st.at("statement").string();
+  for (const auto& m : st.at("modes").elements()) {
+    v.stability.modes.push_back(
+        {m.at("re_per_s").number_or_nan(), m.at("im_rad_per_s").number_or_nan(),
+         m.at("period_s").number_or_nan(), m.at("time_to_half_s").number_or_nan(),
+         m.at("time_to_double_s").number_or_nan(), m.at("kind").string()});
+  }
+  return v;
+}
+
+MonteCarloSummary montecarlo_from_json(const JsonField& j) {
+  MonteCarloSummary s;
+  s.draws = j.at("draws").integer();
+  s.seed = j.at("seed").unsigned_integer();
+  s.inputs = j.at("inputs").string();
+  if (const auto sp = j.find("spreads")) {
+    s.spreads = MonteCarloSummary::Spreads{sp->at("mass_kg").number(),
+                                           sp->at("stature_m").number(),
+                                           sp->at("joints_deg").at("neck_flexion").number(),
+                                           sp->at("scale_log").number(),
+                                           sp->at("temperature_K").number(),
+                                           sp->at("wind_scale_log").number(),
+                                           sp->at("wind_direction_deg").number()};
+  }
+  for (const auto& m : j.at("metrics").elements()) {
+    s.metrics.push_back({m.at("name").string(), m.at("column").string(), m.at("unit").string(),
+                         m.at("count").integer(), m.at("mean").number_or_nan(),
+                         m.at("std").number_or_nan(), m.at("p2_5").number_or_nan(),
+                         m.at("p97_5").number_or_nan()});
+  }
+  if (const auto vs = j.find("variance_shares")) {
+    MonteCarloSummary::VarianceShares v{
+        vs->at("base_draws").integer(), vs->at("runs").integer(), {}};
+    for (const auto& m : vs->at("metrics").elements()) {
+      MonteCarloSummary::ShareMetric sm{m.at("name").string(), {}};
+      for (const auto& sh : m.at("shares").elements()) {
+        sm.shares.push_back({sh.at("input").string(), sh.at("first_order").number_or_nan(),
+                             sh.at("first_order_se").number_or_nan(),
+                             sh.at("total").number_or_nan()});
+      }
+      v.metrics.push_back(std::move(sm));
+    }
+    s.variance_shares = std::move(v);
+  }
+  return s;
+}
+
+const MonteCarloSummary::Metric* MonteCarloSummary::metric(const std::string& column) const {
+  for (const auto& m : metrics) {
+    if (m.column == column) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+namespace {
+
+std::optional<JumpSummary::Event> event(const JsonField& e) {
+  if (e.is_null()) {
+    return std::nullopt;
+  }
+  return JumpSummary::Event{e.at("t_s").number_or_nan(), e.at("altitude_m").number_or_nan()};
+}
+
+}  // namespace
+
+JumpSummary jump_from_json(const JsonField& j) {
+  JumpSummary s;
+  s.log_file = j.at("log").at("file").string();
+  s.statement = j.at("statement").string();
+  s.jump = j.at("jump").boolean();
+  s.per_kg = j.at("mass_kg").is_null();
+  if (!s.per_kg) {
+    (void)j.at("mass_kg").number();
+  }
+  s.exit = event(j.at("exit"));
+  s.deployment = event(j.at("deployment"));
+  s.landing = event(j.at("landing"));
+  const JsonField id = j.at("identified");
+  if (!id.is_null()) {
+    JumpSummary::Identified f;
+    f.t_start_s = id.at("t_start_s").number();
+    f.t_end_s = id.at("t_end_s").number();
+    f.drag_area = id.at(s.per_kg ? "drag_area_per_kg_m2pkg" : "drag_area_m2").number_or_nan();
+    f.u_drag_area = id.at(s.per_kg ? "u_drag_area_per_kg_m2pkg" : "u_drag_area_m2").number_or_nan();
+    f.sea_level_terminal_speed_mps = id.at("sea_level_terminal_speed_mps").number_or_nan();
+    f.chi2_per_dof = id.at("chi2_per_dof").number_or_nan();
+    f.residual_check = id.at("residual_check").text();
+    for (const auto& k : id.at("wind").elements()) {
+      f.wind.push_back(
+          {k.at("altitude_m").number(), k.at("north_mps").number(), k.at("east_mps").number()});
+    }
+    s.identified = std::move(f);
+  }
+  if (const auto c = j.find("comparison"); c && !c->is_null()) {
+    const JsonField sv = c->at("steady_sea_level_vertical_speed");
+    s.comparison =
+        JumpSummary::Comparison{c->at("configuration").string(),
+                                c->at("mass_kg").number(),
+                                c->at("matching_mass_kg").number_or_nan(),
+                                c->at("u_matching_mass_kg").number_or_nan(),
+                                c->at("tunnel").at("drag_area_m2").number_or_nan(),
+                                c->at("drag_area_ratio").number_or_nan(),
+                                c->at("u_drag_area_ratio").number_or_nan(),
+                                sv.at("flight_mps").number_or_nan(),
+                                sv.at("u_flight_mps").number_or_nan(),
+                                sv.at("tunnel_mps").number_or_nan(),
+                                sv.at("u_tunnel_mps").number_or_nan(),
+                                c->at("rms_vertical_speed_difference_mps").number_or_nan(),
+                                c->at("statement").string()};
+  }
+  return s;
+}
+
+Json read_json_file(const std::string& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw Error(fmt::format("{}: not valid JSON ({})", path, e.what()));
+  }
+}
+
+}  // namespace sitfly::report
