@@ -276,7 +276,7 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
   const MonteCarloSummary& mc = *cfg.montecarlo;
   const std::string& inputs = mc.inputs;
   page.html += fmt::format("<h3>Monte Carlo ({} draws of {}, seed {})</h3>\n", count(mc.draws),
-                           esc(inputs), format_double(static_cast<double>(mc.seed), 4));
+                           esc(inputs), mc.seed);  // the seed exactly
   if (mc.spreads) {
     const MonteCarloSummary::Spreads& s = *mc.spreads;
     page.html += fmt::format(

@@ -411,5 +411,10 @@ TEST(TypedReads, AValueOfTheWrongTypeIsRefusedNamingTheKey) {
       << message;
 }
 
+TEST(Report, TheMonteCarloSeedIsPrintedExactly) {
+  const std::string html = render_report(sample_data()).html;
+  EXPECT_NE(html.find("Monte Carlo (4 draws of fit, seed 20100101)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sitfly::report
