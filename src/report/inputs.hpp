@@ -83,7 +83,8 @@ struct Validation {
     bool pass;
   };
   struct Mode {
-    double re_per_s, im_rad_per_s, period_s, time_to_half_s, time_to_double_s;
+    /// validation.json keys re_per_s, im_rad_per_s (NOTATION.md: im_radps in code), ...
+    double re_per_s, im_radps, period_s, time_to_half_s, time_to_double_s;
     std::string kind;
   };
   struct Stability {

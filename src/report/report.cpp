@@ -208,7 +208,7 @@ void validation_section(Page& page, const ConfigurationReport& cfg) {
   page.html += "<p>" + esc(st.statement) + "</p>\n";
   std::vector<std::vector<std::string>> modes;
   for (const auto& m : st.modes) {
-    modes.push_back({num(m.re_per_s), num(m.im_rad_per_s), num(m.period_s), num(m.time_to_half_s),
+    modes.push_back({num(m.re_per_s), num(m.im_radps), num(m.period_s), num(m.time_to_half_s),
                      num(m.time_to_double_s), m.kind});
   }
   page.html += table(
