@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "aero/table.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
@@ -203,10 +204,11 @@ std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOp
 }
 
 std::string export_jsbsim(const aero::Model& model, const ExportOptions& options) {
-  const double scale = model.reference.full_scale_length_m / model.reference.length_m;
-  const double s_full_m2 = model.reference.area_m2 * scale * scale;
-  const double l_full_m = model.reference.full_scale_length_m;
-  const Eigen::Vector3d mrc_full_m = model.reference.mrc_in_body_m * scale;
+  const aero::FullScale full = aero::full_scale(model.reference, model.reference.full_scale_length_m);
+  const double scale = full.L_over_h;
+  const double s_full_m2 = full.area_m2;
+  const double l_full_m = full.length_m;
+  const Eigen::Vector3d& mrc_full_m = full.p_RoMrc_B_m;
   const auto [lo, hi] = model.alpha_range_rad();
   std::string x = "<?xml version=\"1.0\"?>\n";
   x += "<!--\n";

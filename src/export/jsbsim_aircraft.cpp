@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
@@ -104,11 +105,11 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
                             fd(o.drop_altitude_m), fd(o.ground_altitude_m)));
   }
 
-  // Full scale (docs/NOTATION.md): lengths scale by L/h, S_full = S (L/h)^2.
+  // Full scale (aero/full_scale.hpp): lengths scale by L/h, S_full = S (L/h)^2.
   const double L = jumper.stature_m;
-  const double scale = L / ref.length_m;
-  const double S_full_m2 = ref.area_m2 * scale * scale;
-  const Eigen::Vector3d p_RoMrc_B = ref.mrc_in_body_m * scale;
+  const aero::FullScale full = aero::full_scale(ref, L);
+  const double S_full_m2 = full.area_m2;
+  const Eigen::Vector3d& p_RoMrc_B = full.p_RoMrc_B_m;
 
   // Mass balance from the body model (paper eqs. 2-4).
   a.mass = body::mass_properties(jumper, pose);

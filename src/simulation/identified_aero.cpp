@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
@@ -88,16 +89,16 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     throw Error(fmt::format("{}: the jumper's stature must be positive (got {} m)", label(model_),
                             options_.stature_m));
   }
-  const double scale = options_.stature_m / ref.length_m;  // L/h
-  area_m2_ = std::isnan(options_.reference_area_m2) ? ref.area_m2 * scale * scale
-                                                    : options_.reference_area_m2;
+  const aero::FullScale full = aero::full_scale(ref, options_.stature_m);
+  area_m2_ =
+      std::isnan(options_.reference_area_m2) ? full.area_m2 : options_.reference_area_m2;
   length_m_ =
-      std::isnan(options_.reference_length_m) ? options_.stature_m : options_.reference_length_m;
+      std::isnan(options_.reference_length_m) ? full.length_m : options_.reference_length_m;
   if (!(area_m2_ > 0.0) || !(length_m_ > 0.0)) {
     throw Error(
         fmt::format("{}: full-scale reference area and length must be positive", label(model_)));
   }
-  p_RoMrc_B_ = ref.mrc_in_body_m * scale;
+  p_RoMrc_B_ = full.p_RoMrc_B_m;
   p_RoAir_B_ = p_RoMrc_B_;
   range_ = model_.alpha_range_rad();
   derivative_alpha_rad_ =
@@ -474,7 +475,7 @@ Json IdentifiedAero::describe() const {
            {"configuration", model_.configuration},
            {"pose", model_.pose},
            {"stature_m", options_.stature_m},
-           {"scale_L_over_h", options_.stature_m / model_.reference.length_m},
+           {"scale_L_over_h", aero::full_scale(model_.reference, options_.stature_m).L_over_h},
            {"reference_area_m2", area_m2_},
            {"reference_length_m", length_m_},
            {"p_RoMrc_B_m", to_json_array(p_RoMrc_B_)},

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "common/bisection.hpp"
 #include "common/units.hpp"
 
@@ -52,9 +53,9 @@ QuasiSteadyResult predict_quasi_steady(const aero::Model& model, const FlightCas
     return r;
   }
   const double L = flight.stature_m;
-  const double scale = L / model.reference.length_m;  // docs/NOTATION.md: lengths scale by L/h
-  r.area_m2 = model.reference.area_m2 * scale * scale;
-  r.p_RoMrc_B_m = model.reference.mrc_in_body_m * scale;
+  const aero::FullScale full = aero::full_scale(model.reference, L);
+  r.area_m2 = full.area_m2;
+  r.p_RoMrc_B_m = full.p_RoMrc_B_m;
   const Eigen::Vector3d r_GP = r.p_RoMrc_B_m - flight.p_RoBcm_B_m;
   const auto cm_g = [&](double a) { return pitching_moment_about_com(model, r_GP, L, a); };
 
