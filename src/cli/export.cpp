@@ -2,8 +2,8 @@
 // `sitfly export MODEL_JSON --format jsbsim-aircraft -o DIR [body options]`
 // (src/export/jsbsim_aircraft.hpp, docs/jsbsim.md). The body options are those of
 // `sitfly simulate` (same names, same defaults); the aircraft flies the derivatives, the
-// lateral-at-zero-beta decisions and the initial trim pitch the simulator would use, taken
-// from the simulation library (IdentifiedAero, static_trim_alpha_rad).
+// lateral-at-zero-beta decisions (aero/lateral.hpp, exporting::simulator_aero_options) and
+// the initial trim pitch the simulator would use (simulation::static_trim_alpha_rad).
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -99,23 +99,19 @@ int run_export(const Args& args) {
                                                      : body::find_pose(pose_name, pose_dir);
   ac.pose_source = looks_like_file(pose_name) ? pose_name : "data/poses/" + pose_name + ".toml";
 
-  // What the simulator would fly: derivatives, lateral decisions, the initial trim pitch.
-  simulation::IdentifiedAero::Options aopt;
-  aopt.stature_m = height_m;
-  aopt.lateral_at_zero_beta = parse_lateral_at_zero_beta(lateral_arg);
-  const simulation::IdentifiedAero flown(model, aopt);
-  const simulation::Derivatives& d = flown.derivatives();
-  ac.aero.derivatives = {d.Cy_beta, d.Cl_beta, d.Cn_beta, d.Clp, d.Clr, d.Cmq, d.Cnp, d.Cnr};
-  // A lateral coefficient set to zero by the decision reads exactly 0 from coefficients();
-  // one kept reads its (tabulated) value.
-  const aero::Coefficients at_trim = flown.coefficients(flown.derivative_alpha_rad());
-  ac.aero.table_Cy = at_trim.Cy != 0.0;
-  ac.aero.table_Cl = at_trim.Cl != 0.0;
-  ac.aero.table_Cn = at_trim.Cn != 0.0;
+  // What the simulator would fly: derivatives and lateral decisions (aero/lateral.hpp,
+  // through the export library), and the initial trim pitch, the simulator's own static
+  // trim about the CoM of the model as it flies it.
+  const aero::LateralAtZeroBeta lateral = parse_lateral_at_zero_beta(lateral_arg);
+  ac.aero = exporting::simulator_aero_options(model, lateral);
   body::MassState ms;
   ms.properties = body::mass_properties(jumper, pose);
   if (std::isnan(pitch_deg)) {
-    const double trim = simulation::static_trim_alpha_rad(flown, ms);
+    simulation::IdentifiedAero::Options aopt;
+    aopt.stature_m = height_m;
+    aopt.lateral_at_zero_beta = lateral;
+    const double trim =
+        simulation::static_trim_alpha_rad(simulation::IdentifiedAero(model, aopt), ms);
     ac.theta_rad = (std::isnan(trim) ? 0.0 : trim) - 0.5 * kPi;  // simulate.hpp's default
   } else {
     ac.theta_rad = deg_to_rad(pitch_deg);

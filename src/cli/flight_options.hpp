@@ -10,7 +10,7 @@
 
 #include "body/body.hpp"
 #include "common/error.hpp"
-#include "simulation/identified_aero.hpp"
+#include "aero/lateral.hpp"
 
 namespace sitfly::cli {
 
@@ -33,9 +33,8 @@ inline body::Jumper make_jumper_from_options(double mass_kg, double height_m,
   return body::make_jumper(mass_kg, height_m, jumper_options_from_names(table_name, rig_kg));
 }
 
-inline simulation::IdentifiedAero::Options::LateralAtZeroBeta parse_lateral_at_zero_beta(
-    const std::string& name) {
-  using Lateral = simulation::IdentifiedAero::Options::LateralAtZeroBeta;
+inline aero::LateralAtZeroBeta parse_lateral_at_zero_beta(const std::string& name) {
+  using Lateral = aero::LateralAtZeroBeta;
   if (name == "auto") {
     return Lateral::kAuto;
   }

@@ -92,6 +92,16 @@ std::string export_json(const aero::Model& model, const ExportOptions& options) 
   return dump_json(j);
 }
 
+JsbsimAeroOptions simulator_aero_options(const aero::Model& model, aero::LateralAtZeroBeta rule) {
+  const double alpha_rad = aero::default_derivative_alpha_rad(model);
+  JsbsimAeroOptions o;
+  o.derivatives = aero::default_derivatives(model, alpha_rad);
+  o.table_Cy = aero::lateral_decision(model, Coefficient::Cy, alpha_rad, rule).use;
+  o.table_Cl = aero::lateral_decision(model, Coefficient::Cl, alpha_rad, rule).use;
+  o.table_Cn = aero::lateral_decision(model, Coefficient::Cn, alpha_rad, rule).use;
+  return o;
+}
+
 std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOptions& options,
                                         const JsbsimAeroOptions& extra, const std::string& indent) {
   const aero::ModelTable t = aero::tabulate(model, options.step_deg);
@@ -128,7 +138,7 @@ std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOp
                                        xml_escape(model.configuration))});
       }
     }
-    // Sideslip and rate derivatives (simulation/identified_aero.hpp): beta in rad, rates
+    // Sideslip and rate derivatives (aero/lateral.hpp): beta in rad, rates
     // made dimensionless by L/(2V) = aero/ci2vel (chord = L).
     const auto derivative = [&](const char* nm, double v, std::vector<std::string> f,
                                 const char* what) {

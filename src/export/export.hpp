@@ -32,6 +32,7 @@
 #include <string>
 #include <string_view>
 
+#include "aero/lateral.hpp"
 #include "aero/model.hpp"
 
 namespace sitfly::exporting {
@@ -46,11 +47,8 @@ struct ExportOptions {
 
 /// Sideslip and rate derivatives written beside the identified tables, per radian, rates
 /// made dimensionless by L/(2V) (JSBSim's aero/ci2vel with chord = L), as the simulator
-/// flies them (simulation/identified_aero.hpp). A zero derivative is not written.
-struct JsbsimDerivatives {
-  double Cy_beta = 0, Cl_beta = 0, Cn_beta = 0;
-  double Clp = 0, Clr = 0, Cmq = 0, Cnp = 0, Cnr = 0;
-};
+/// flies them (aero/lateral.hpp). A zero derivative is not written.
+using JsbsimDerivatives = aero::Derivatives;
 
 /// What the JSBSim <aerodynamics> element flies besides the identified tables.
 struct JsbsimAeroOptions {
@@ -59,6 +57,11 @@ struct JsbsimAeroOptions {
   /// the simulator's --lateral-zero-beta decision for a symmetric jumper).
   bool table_Cy = true, table_Cl = true, table_Cn = true;
 };
+
+/// What the simulator flies without a body model (simulation/identified_aero.hpp), from
+/// aero/lateral.hpp: the default derivatives at aero::default_derivative_alpha_rad and
+/// the lateral tables that `rule` keeps there (kAuto: where |C| > 3 u).
+JsbsimAeroOptions simulator_aero_options(const aero::Model& model, aero::LateralAtZeroBeta rule);
 
 /// The <aerodynamics> element, every line prefixed by `indent`: one <axis> per
 /// coefficient (DRAG, SIDE, LIFT, ROLL, PITCH, YAW, in that order) holding the

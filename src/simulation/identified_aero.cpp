@@ -8,7 +8,6 @@
 
 #include "aero/full_scale.hpp"
 #include "common/error.hpp"
-#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
 
@@ -21,12 +20,6 @@ std::string label(const aero::Model& m) {
   return fmt::format("model {}/{}", m.campaign, m.configuration);
 }
 
-// Body z-force coefficient of the wind-axis drag and lift at beta = 0: Z = -D sin a - L cos a.
-double body_z_coefficient(const aero::Model& m, double a) {
-  return -m.value(aero::Coefficient::Cx, a) * std::sin(a) -
-         m.value(aero::Coefficient::Cz, a) * std::cos(a);
-}
-
 Json derivatives_json(const Derivatives& d) {
   return Json{{"Cy_beta", d.Cy_beta}, {"Cl_beta", d.Cl_beta}, {"Cn_beta", d.Cn_beta},
               {"Clp", d.Clp},         {"Clr", d.Clr},         {"Cmq", d.Cmq},
@@ -34,33 +27,6 @@ Json derivatives_json(const Derivatives& d) {
 }
 
 }  // namespace
-
-Derivatives IdentifiedAero::default_derivatives(const aero::Model& model, double alpha_rad,
-                                                double pitch_extent_over_L, double span_over_L) {
-  const auto [lo, hi] = model.alpha_range_rad();
-  const double da = 1e-4;
-  const double a1 = std::max(lo, alpha_rad - da);
-  const double a2 = std::min(hi, alpha_rad + da);
-  Derivatives d;
-  if (!(a2 > a1)) {
-    return d;
-  }
-  const double dCZb = (body_z_coefficient(model, a2) - body_z_coefficient(model, a1)) / (a2 - a1);
-  const double dCm =
-      (model.value(aero::Coefficient::Cm, a2) - model.value(aero::Coefficient::Cm, a1)) / (a2 - a1);
-  // Axisymmetric analogy (header): sideslip ~ incidence after a 90 deg roll about x.
-  d.Cy_beta = dCZb + model.value(aero::Coefficient::Cx, alpha_rad);
-  d.Cn_beta = -dCm;
-  d.Cl_beta = 0.0;
-  // Strip estimate (header): Cmq = Cnr = -CN_a (l/L)^2 / 6, Clp = -CN_a (b/L)^2 / 6.
-  const double cn_a = std::abs(dCZb);
-  d.Cmq = -cn_a * pitch_extent_over_L * pitch_extent_over_L / 6.0;
-  d.Cnr = d.Cmq;
-  d.Clp = -cn_a * span_over_L * span_over_L / 6.0;
-  d.Clr = 0.0;
-  d.Cnp = 0.0;
-  return d;
-}
 
 std::string_view name(RateModel m) {
   return m == RateModel::kBody ? "body" : "strip";
@@ -101,39 +67,22 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
   p_RoMrc_B_ = full.p_RoMrc_B_m;
   p_RoAir_B_ = p_RoMrc_B_;
   range_ = model_.alpha_range_rad();
-  derivative_alpha_rad_ =
-      model_.trim.found ? model_.trim.alpha_rad : 0.5 * (range_.first + range_.second);
+  derivative_alpha_rad_ = aero::default_derivative_alpha_rad(model_);
   const auto legacy_default = [&](double alpha_rad) {
-    return default_derivatives(model_, alpha_rad, options_.pitch_extent_over_L,
-                               options_.span_over_L);
+    return aero::default_derivatives(model_, alpha_rad, options_.pitch_extent_over_L,
+                                     options_.span_over_L);
   };
   {
-    using L = Options::LateralAtZeroBeta;
+    // The lateral-at-zero-beta rule (aero/lateral.hpp), one decision per coefficient.
     const std::pair<aero::Coefficient, bool*> lateral[] = {{aero::Coefficient::Cy, &use_cy_},
                                                            {aero::Coefficient::Cl, &use_cl_},
                                                            {aero::Coefficient::Cn, &use_cn_}};
     for (const auto& [c, use] : lateral) {
-      const std::string key(aero::name(c));
-      if (!model_.has(c)) {
-        *use = false;
-        lateral_decisions_[key] = "not identified: 0";
-        continue;
-      }
-      const double v = model_.value(c, derivative_alpha_rad_);
-      const double u = model_.standard_uncertainty(c, derivative_alpha_rad_);
-      if (options_.lateral_at_zero_beta == L::kIdentified) {
-        *use = true;
-        lateral_decisions_[key] = "identified";
-      } else if (options_.lateral_at_zero_beta == L::kZero) {
-        *use = false;
-        lateral_decisions_[key] = "zero (symmetric jumper)";
-      } else {
-        const double k = options_.lateral_significance_sigma;
-        *use = std::abs(v) > k * u;
-        lateral_decisions_[key] = fmt::format(
-            "{}: |{}| {} {} u = {} at the trim alpha", *use ? "identified" : "zero",
-            format_double(v, 4), *use ? ">" : "<=", format_double(k), format_double(k * u, 4));
-      }
+      const aero::LateralDecision d =
+          aero::lateral_decision(model_, c, derivative_alpha_rad_, options_.lateral_at_zero_beta,
+                                 options_.lateral_significance_sigma);
+      *use = d.use;
+      lateral_decisions_[std::string(aero::name(c))] = d.reason;
     }
   }
   if (options_.table_step_deg > 0.0) {

@@ -82,44 +82,19 @@
 // - body) x (beta, p^, q^ or r^) is added linearly, so the linearisation is the given value and the
 // body's nonlinear remainder stays.
 //
-// Without a body (Options::body null; tests and model-only uses), the linear estimates
-// below. The tunnel sweeps alpha at beta = 0, so the lateral static derivatives are
-// parameters. Default estimate ("axisymmetric analogy", documented in docs/simulation.md): rolling
-// the body 90 deg about its long axis x turns sideslip into incidence, body y into z and
-// the z-moment into minus the y-moment, so at the trim alpha_t
+// Without a body (Options::body null; tests and model-only uses), the linear default
+// estimates of aero/lateral.hpp (aero::default_derivatives: the "axisymmetric analogy"
+// for the static lateral derivatives, the "strip" estimate for the damping ones, with
+// Options::pitch_extent_over_L and span_over_L). Any NaN in Options means "use the body's
+// (or the default) estimate"; derivatives() tells what was used. Where they are taken: at
+// the static trim about the centre of mass (Options::p_RoCm_B_m, simulate.hpp's
+// static_trim_alpha_rad), else at the model's recorded trim (about the MRC;
+// aero::default_derivative_alpha_rad).
 //
-//   Cy_beta = dCZb/dalpha + Cx,   CZb = -Cx sin a - Cz cos a  (body z force coefficient;
-//                                 "+ Cx" turns the body y force into the wind-axis
-//                                 side force: Side = Y + D beta to first order)
-//   Cn_beta = -dCm/dalpha         (about the MRC; > 0 when pitch is statically stable)
-//   Cl_beta = 0                   (no dihedral analogue for a body rolled about x)
-//
-// Damping derivatives, default "strip" estimate: a rate q about the MRC changes the
-// incidence of a strip at x by q x / V; with the body normal-force slope CN_a =
-// |dCZb/dalpha| spread evenly over an extent l along x (l = 0.6 L for the folded
-// sit-fly body), M = -qbar S CN_a (q/V) l^2/12, i.e.
-//
-//   Cmq = Cnr = -CN_a (l/L)^2 / 6,   Clp = -CN_a (b/L)^2 / 6 (span b = 0.5 L),
-//   Clr = Cnp = 0
-//
-// (Etkin & Reid, "Dynamics of Flight", 3rd ed., sec. 5.7 for the strip argument). Any
-// NaN in Options means "use the body's (or the default) estimate"; derivatives() tells
-// what was used. Where they are taken: at the static trim about the centre of mass
-// (Options::p_RoCm_B_m, simulate.hpp's static_trim_alpha_rad), else at the model's
-// recorded trim (about the MRC).
-//
-// Lateral coefficients at beta = 0: the identified Cy(alpha), Cl(alpha), Cn(alpha) of a
-// nominally symmetric jumper are asymmetry plus noise. Options::lateral_at_zero_beta:
-// kIdentified flies them as identified; kZero sets them to 0 (symmetric jumper); kAuto
-// (default) keeps a coefficient only if it is significant at the trim alpha,
-// |C(alpha_t)| > k u(alpha_t) with u the 1-sigma band of the fitted mean
-// (Model::standard_uncertainty) and k = Options::lateral_significance_sigma = 3, else
-// sets it to 0 - one decision per coefficient for the whole flight, listed in
-// describe(). k = 3, not 2: three configurations x three coefficients are nine tests,
-// and at 2 sigma a symmetric jumper would get at least one spurious asymmetry in ~37 %
-// of campaigns (at 3 sigma in ~2.4 %). (A roll moment of Cl = 5e-5 spins the jumper
-// about the vertical at ~0.6 rad/s against the weak estimated roll damping, which
-// averages the lift out and kills the drift: such a value must be measured, not noise.)
+// Lateral coefficients at beta = 0: Options::lateral_at_zero_beta applies the rule of
+// aero/lateral.hpp (aero::lateral_decision: kAuto keeps Cy, Cl, Cn only where |C| > k u
+// at the trim alpha, k = Options::lateral_significance_sigma = 3) - one decision per
+// coefficient for the whole flight, listed in describe().
 //
 // Speed: by default each coefficient is tabulated once, at construction, every
 // Options::table_step_deg (0.1 deg) over its own identified range with its slope (central
@@ -149,6 +124,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aero/lateral.hpp"
 #include "aero/model.hpp"
 #include "common/units.hpp"
 #include "simulation/aero_loads.hpp"
@@ -169,10 +145,7 @@ std::string_view name(RateModel m);  ///< "body", "strip"
 std::optional<RateModel> rate_model_from_name(std::string_view name);
 
 /// Lateral static and damping derivatives, per radian (rates dimensionless by L/(2V)).
-struct Derivatives {
-  double Cy_beta = 0, Cl_beta = 0, Cn_beta = 0;
-  double Clp = 0, Clr = 0, Cmq = 0, Cnp = 0, Cnr = 0;
-};
+using Derivatives = aero::Derivatives;
 
 class IdentifiedAero final : public AeroModel {
  public:
@@ -186,12 +159,12 @@ class IdentifiedAero final : public AeroModel {
         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-    double pitch_extent_over_L = 0.6;  ///< l/L of the strip estimate
-    double span_over_L = 0.5;          ///< b/L of the strip estimate
-    double table_step_deg = 0.1;       ///< Hermite table spacing; 0: exact Model::evaluate
-    enum class LateralAtZeroBeta { kAuto, kIdentified, kZero };
+    double pitch_extent_over_L = aero::kStripPitchExtentOverL;  ///< l/L of the strip estimate
+    double span_over_L = aero::kStripSpanOverL;                 ///< b/L of the strip estimate
+    double table_step_deg = 0.1;  ///< Hermite table spacing; 0: exact Model::evaluate
+    using LateralAtZeroBeta = aero::LateralAtZeroBeta;
     LateralAtZeroBeta lateral_at_zero_beta = LateralAtZeroBeta::kAuto;
-    double lateral_significance_sigma = 3.0;  ///< k of the kAuto rule
+    double lateral_significance_sigma = aero::kLateralSignificanceSigma;  ///< k of the kAuto rule
     /// The jumper's body for the rate and sideslip increments (header, "Body model");
     /// null: the linear strip and axisymmetric estimates above.
     std::shared_ptr<const BodyCrossflow> body;
@@ -213,9 +186,6 @@ class IdentifiedAero final : public AeroModel {
 
   const aero::Model& model() const { return model_; }
   const Derivatives& derivatives() const { return derivatives_; }
-  /// The default estimate of the lateral and damping derivatives for `model`.
-  static Derivatives default_derivatives(const aero::Model& model, double alpha_rad,
-                                         double pitch_extent_over_L, double span_over_L);
   double area_m2() const { return area_m2_; }
   double length_m() const { return length_m_; }
   const Eigen::Vector3d& p_RoMrc_B() const { return p_RoMrc_B_; }
