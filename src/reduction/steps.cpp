@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "common/tunnel_axes.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::reduction {
@@ -329,15 +330,7 @@ Vector6d analytic_weight_tare(double mass_kg, const Eigen::Vector3d& cg_from_bmc
 // ---- Step 5 ---------------------------------------------------------------------------
 
 Eigen::Matrix3d rotation_body_from_tunnel(double alpha_rad, double beta_rad) {
-  const double ca = std::cos(alpha_rad);
-  const double sa = std::sin(alpha_rad);
-  const double cb = std::cos(beta_rad);
-  const double sb = std::sin(beta_rad);
-  Eigen::Matrix3d R;
-  R << ca * cb, -ca * sb, -sa,  //
-      sb, cb, 0.0,              //
-      sa * cb, -sa * sb, ca;
-  return R;
+  return body_from_tunnel(alpha_rad, beta_rad);  // common/tunnel_axes.hpp
 }
 
 // ---- Steps 6-8 ------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/tunnel_axes.hpp"
 #include "common/units.hpp"
 
 namespace sitfly::simulation {
@@ -35,14 +36,10 @@ std::pair<double, double> AeroModel::beta_range_rad() const {
 
 Eigen::Vector3d wind_to_body(double drag_N, double side_N, double lift_N, double alpha_rad,
                              double beta_rad) {
-  const double ca = std::cos(alpha_rad);
-  const double sa = std::sin(alpha_rad);
-  const double cb = std::cos(beta_rad);
-  const double sb = std::sin(beta_rad);
-  const Eigen::Vector3d x_w(ca * cb, sb, sa * cb);
-  const Eigen::Vector3d y_w(-ca * sb, cb, -sa * sb);
-  const Eigen::Vector3d z_w(-sa, 0.0, ca);
-  return -drag_N * x_w + side_N * y_w - lift_N * z_w;
+  // The wind axes x_w, y_w, z_w in body components are the columns of R_BT (the wind
+  // plays the tunnel's role; common/tunnel_axes.hpp).
+  const Eigen::Matrix3d R_BW = body_from_tunnel(alpha_rad, beta_rad);
+  return -drag_N * R_BW.col(0) + side_N * R_BW.col(1) - lift_N * R_BW.col(2);
 }
 
 AeroLoads QuadraticDragAero::loads(const AirData& air) const {

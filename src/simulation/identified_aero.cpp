@@ -8,6 +8,7 @@
 
 #include "aero/full_scale.hpp"
 #include "common/error.hpp"
+#include "common/tunnel_axes.hpp"
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
 
@@ -175,9 +176,9 @@ Derivatives IdentifiedAero::linearise_body(const Eigen::Vector3d& p_air,
     Eigen::Vector3d M;
   };
   auto flown = [&](double beta, const Eigen::Vector3d& w_hat) {
-    const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(beta), sb = std::sin(beta);
-    const Eigen::Vector3d v_ref = V * Eigen::Vector3d(ca * cb, sb, sa * cb);
-    const Eigen::Vector3d y_w(-ca * sb, cb, -sa * sb);  // aero_loads.hpp
+    const Eigen::Matrix3d R_BW = body_from_tunnel(a, beta);  // common/tunnel_axes.hpp
+    const Eigen::Vector3d v_ref = V * R_BW.col(0);
+    const Eigen::Vector3d y_w = R_BW.col(1);
     const Eigen::Vector3d w = w_hat * rate;
     const AeroLoads l = loads(make_air_data(v_ref - w.cross(p_air), w, rho, 340.0, 0.0));
     return Out{l.F_B.dot(y_w), l.M_Ro_B - p_ref.cross(l.F_B)};

@@ -63,20 +63,6 @@ Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wal
   return u;
 }
 
-Eigen::Matrix3d body_from_tunnel(double alpha_rad, double beta_rad) {
-  // Wind-to-body matrix (flight mechanics, e.g. Stevens & Lewis, Aircraft Control and
-  // Simulation, eq. 2.3-2): columns are the wind axes in body components.
-  const double ca = std::cos(alpha_rad);
-  const double sa = std::sin(alpha_rad);
-  const double cb = std::cos(beta_rad);
-  const double sb = std::sin(beta_rad);
-  Eigen::Matrix3d m;
-  m << ca * cb, -ca * sb, -sa,  //
-      sb, cb, 0.0,              //
-      sa * cb, -sa * sb, ca;
-  return m;
-}
-
 Vector6d aero_loads_body(const Coefficients& uncorrected, double q_Pa, double alpha_flow_rad,
                          double beta_rad, const ModelSpec& model) {
   const double qS = q_Pa * model.reference_area_m2;

@@ -11,12 +11,14 @@
 // The virtual tunnel walks the chain backwards (corrected_alpha, uncorrect, then the
 // load functions below), so that a reduction that follows the spec recovers the truth
 // exactly in the absence of noise. Angles in radians, loads in N and N*m, ordered
-// X, Y, Z, L, M, N. C_BT (body_from_tunnel) is the wind-to-body matrix of flight
-// mechanics: its first column is the spec's v_air_B / V = (cos a cos b, sin b, sin a cos b).
+// X, Y, Z, L, M, N. C_BT (body_from_tunnel, common/tunnel_axes.hpp) is the wind-to-body
+// matrix of flight mechanics: its first column is the spec's v_air_B / V =
+// (cos a cos b, sin b, sin a cos b).
 #pragma once
 
 #include <Eigen/Core>
 
+#include "common/tunnel_axes.hpp"
 #include "synth/spec.hpp"
 
 namespace sitfly::synth {
@@ -38,9 +40,6 @@ double corrected_alpha(const TruthModel& truth, double alpha_flow_rad, double k_
 /// Cx_qc = Cx - k Cz^2, then Cx_u solves Cx_u = Cx_qc (1 + eps_sb + w Cx_u)^2 (Newton),
 /// and every C_u = C_qc (1 + eps_sb + w Cx_u)^2.
 Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wall);
-
-/// C_BT: body components from tunnel (= wind) components for attitude alpha, beta.
-Eigen::Matrix3d body_from_tunnel(double alpha_rad, double beta_rad);
 
 /// Aerodynamic loads about the balance moment centre in body axes from uncorrected
 /// coefficients: wind-axis D, Side, Lift at the flow angle (inverse of the spec's
