@@ -1,14 +1,18 @@
 // JSON for sitfly's outputs and models (nlohmann::json, ordered keys so files read in
-// the order they were written), with Eigen vector/matrix conversions.
+// the order they were written), with Eigen vector/matrix conversions, the one form of a
+// non-finite number (null) and of a Diagnostic.
 //
 // Matrices are written as arrays of rows. dump_json() gives the byte-stable text every
 // output uses: 2-space indent, trailing newline.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
 
 namespace sitfly {
 
@@ -31,6 +35,21 @@ Json to_json_array(const Eigen::MatrixBase<Derived>& m) {
     out.push_back(row);
   }
   return out;
+}
+
+/// JSON has no NaN or infinity: a finite number, else null (no NaN reaches an output).
+inline Json number_or_null(double x) {
+  return std::isfinite(x) ? Json(x) : Json(nullptr);
+}
+/// The inverse of number_or_null: null reads back as NaN.
+inline double number_or_nan(const Json& j) {
+  return j.is_null() ? std::nan("") : j.get<double>();
+}
+
+/// A Diagnostic (common/error.hpp) as the logs write it: file, line, point, rule, message.
+inline Json diagnostic_json(const Diagnostic& d) {
+  return Json{{"file", d.file}, {"line", d.line}, {"point", d.point}, {"rule", d.rule},
+              {"message", d.message}};
 }
 
 /// 2-space indented text with a trailing newline.

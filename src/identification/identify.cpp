@@ -21,15 +21,10 @@ std::size_t index_of(Coefficient c) {
   return static_cast<std::size_t>(c);
 }
 
-/// A finite number, or null (no NaN or inf ever reaches an output).
-Json num(double x) {
-  return std::isfinite(x) ? Json(x) : Json(nullptr);
-}
-
 Json vector_json(const Eigen::VectorXd& v) {
   Json out = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) {
-    out.push_back(num(v[i]));
+    out.push_back(number_or_null(v[i]));
   }
   return out;
 }
@@ -56,10 +51,10 @@ std::string_view status_name(Candidate::Status s) {
 
 Json residual_json(const ResidualTests& t) {
   Json j;
-  j["durbin_watson"] = num(t.durbin_watson);
+  j["durbin_watson"] = number_or_null(t.durbin_watson);
   j["runs"] = t.runs;
-  j["runs_expected"] = num(t.runs_expected);
-  j["runs_z"] = num(t.runs_z);
+  j["runs_expected"] = number_or_null(t.runs_expected);
+  j["runs_z"] = number_or_null(t.runs_z);
   j["n_positive"] = t.n_positive;
   j["n_negative"] = t.n_negative;
   j["inadequate"] = t.inadequate;
@@ -80,18 +75,18 @@ Json selection_log(const SelectionResult& sel) {
       e["scores_of"] = "Cx+Cz";
     }
     if (cand.status == Candidate::Status::kAccepted) {
-      e["chi2"] = num(cand.fit.chi2);
-      e["reduced_chi2"] = num(cand.fit.reduced_chi2);
+      e["chi2"] = number_or_null(cand.fit.chi2);
+      e["reduced_chi2"] = number_or_null(cand.fit.reduced_chi2);
       if (cand.scores.cv_ok) {  // else the reason says which fold failed
-        e["cv"] = num(cand.scores.cv);
-        e["cv_se"] = num(cand.scores.cv_se);
+        e["cv"] = number_or_null(cand.scores.cv);
+        e["cv_se"] = number_or_null(cand.scores.cv_se);
       }
-      e["aicc"] = num(cand.scores.aicc);
-      e["bic"] = num(cand.scores.bic);
-      e["pse"] = num(cand.scores.pse);
-      e["condition_number"] = num(cand.fit.condition_number);
-      e["durbin_watson"] = num(cand.residuals.durbin_watson);
-      e["runs_z"] = num(cand.residuals.runs_z);
+      e["aicc"] = number_or_null(cand.scores.aicc);
+      e["bic"] = number_or_null(cand.scores.bic);
+      e["pse"] = number_or_null(cand.scores.pse);
+      e["condition_number"] = number_or_null(cand.fit.condition_number);
+      e["durbin_watson"] = number_or_null(cand.residuals.durbin_watson);
+      e["runs_z"] = number_or_null(cand.residuals.runs_z);
       e["residuals_inadequate"] = cand.residuals.inadequate;
     }
     log.push_back(std::move(e));
@@ -125,12 +120,12 @@ Json fit_json(Coefficient c, const Candidate& chosen, const SelectionResult& sel
   }
   j["ceres_termination"] = f.termination;
   j["ceres_iterations"] = f.iterations;
-  j["chi2"] = num(f.chi2);
+  j["chi2"] = number_or_null(f.chi2);
   j["dof"] = f.dof;
-  j["reduced_chi2"] = num(f.reduced_chi2);
-  j["rms_residual"] = num(std::sqrt(f.residuals.squaredNorm() / std::max(1, f.n)));
+  j["reduced_chi2"] = number_or_null(f.reduced_chi2);
+  j["rms_residual"] = number_or_null(std::sqrt(f.residuals.squaredNorm() / std::max(1, f.n)));
   j["covariance_scaled"] = f.covariance_scaled;
-  j["covariance_scale"] = num(f.scale);
+  j["covariance_scale"] = number_or_null(f.scale);
   j["covariance_note"] =
       f.covariance_scaled ? fmt::format(
                                 "stated u too small for the residuals: covariance scaled by "
@@ -140,7 +135,7 @@ Json fit_json(Coefficient c, const Candidate& chosen, const SelectionResult& sel
                                 "stated u consistent with the residuals (chi2/dof = {:.4g} <= 1): "
                                 "covariance from the stated u",
                                 f.reduced_chi2);
-  j["condition_number"] = num(f.condition_number);
+  j["condition_number"] = number_or_null(f.condition_number);
   Json held = Json::array();
   const auto names = aero::structure_parameter_names(chosen.structure, c);
   for (const int k : f.held) {
@@ -153,7 +148,7 @@ Json fit_json(Coefficient c, const Candidate& chosen, const SelectionResult& sel
         "|alpha| < 90 deg; held at 0 without loss of generality (zero variance)";
   }
   j["standard_errors"] = vector_json(se);
-  j["ci95_t"] = num(t);
+  j["ci95_t"] = number_or_null(t);
   j["ci95_low"] = vector_json(f.parameters - t * se);
   j["ci95_high"] = vector_json(f.parameters + t * se);
   j["correlation"] = matrix_json(corr);

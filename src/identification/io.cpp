@@ -18,16 +18,6 @@ namespace {
 
 using aero::Coefficient;
 
-Json diagnostic_json(const Diagnostic& d) {
-  Json j;
-  j["file"] = d.file;
-  j["line"] = d.line;
-  j["point"] = d.point;
-  j["rule"] = d.rule;
-  j["message"] = d.message;
-  return j;
-}
-
 [[noreturn]] void key_error(const std::filesystem::path& path, const std::string& key,
                             const std::string& rule) {
   throw Error(fmt::format("{}: key '{}': {}", path.string(), key, rule));

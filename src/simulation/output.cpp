@@ -8,14 +8,6 @@
 #include "common/units.hpp"
 
 namespace sitfly::simulation {
-namespace {
-
-// JSON numbers must be finite: NaN (e.g. no trim found) is written as null.
-Json number(double v) {
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
-}  // namespace
 
 std::string trajectory_csv_header() {
   return "t_s,north_m,east_m,altitude_m,U,V,W,P,Q,R,phi_deg,theta_deg,psi_deg,alpha_deg,"
@@ -143,9 +135,9 @@ Json summary_json(const Result& result, const Scenario& scenario, const Options&
                          {"alpha_deg", row.alpha_deg}});
   }
   j["speed_at"] = table;
-  j["trim_alpha_deg"] = number(s.trim_alpha_deg);
-  j["initial_pitch_deg"] = number(s.initial_pitch_deg);
-  j["mean_alpha_last_5s_deg"] = number(s.mean_alpha_last_5s_deg);
+  j["trim_alpha_deg"] = number_or_null(s.trim_alpha_deg);
+  j["initial_pitch_deg"] = number_or_null(s.initial_pitch_deg);
+  j["mean_alpha_last_5s_deg"] = number_or_null(s.mean_alpha_last_5s_deg);
   j["time_outside_alpha_range_s"] = s.time_outside_alpha_range_s;
   const auto [lo, hi] = scenario.dynamics->aero().alpha_range_rad();
   j["alpha_range_deg"] = Json::array({rad_to_deg(lo), rad_to_deg(hi)});
@@ -155,11 +147,11 @@ Json summary_json(const Result& result, const Scenario& scenario, const Options&
   j["time_above_max_mach_s"] = s.time_above_max_mach_s;
   j["max_mach_limit"] = options.max_mach;
   j["lateral_divergence"] = Json{{"detected", s.lateral.detected},
-                                 {"t_s", number(s.lateral.t_s)},
+                                 {"t_s", number_or_null(s.lateral.t_s)},
                                  {"cause", std::string(name(s.lateral.cause))},
                                  {"growth_detected", s.lateral.growth_detected},
-                                 {"growth_t_s", number(s.lateral.growth_t_s)},
-                                 {"settled_t_s", number(s.lateral.settled_t_s)},
+                                 {"growth_t_s", number_or_null(s.lateral.growth_t_s)},
+                                 {"settled_t_s", number_or_null(s.lateral.settled_t_s)},
                                  {"max_abs_beta_deg", s.lateral.max_abs_beta_deg},
                                  {"threshold_deg", s.lateral.threshold_deg},
                                  {"statement", s.lateral.statement}};

@@ -295,7 +295,6 @@ std::string comparison_csv(const LogComparison& c) {
 }
 
 Json comparison_json(const LogComparison& c) {
-  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
   const auto flight = [&](const simulation::Result& r) {
     return Json{{"status", std::string(simulation::name(r.status))},
                 {"end_event", r.end_event},
@@ -341,7 +340,7 @@ Json comparison_json(const LogComparison& c) {
   j["log_freefall_time_s"] = c.log_freefall_time_s;
   j["simulated"] = flight(c.simulated);
   j["matched"] = c.matched ? flight(*c.matched) : Json(nullptr);
-  j["rms_vertical_speed_difference_mps"] = number(c.rms_vertical_speed_difference_mps);
+  j["rms_vertical_speed_difference_mps"] = number_or_null(c.rms_vertical_speed_difference_mps);
   j["table"] = "comparison.csv";
   j["statement"] = c.statement;
   return j;

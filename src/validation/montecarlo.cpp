@@ -32,14 +32,6 @@ std::string speed_column(double altitude_m) {
   return "speed_" + format_double(altitude_m) + "m_mps";
 }
 
-/// JSON has no NaN: non-finite numbers are written as null and read back as NaN.
-Json number_or_null(double x) {
-  return std::isfinite(x) ? Json(x) : Json(nullptr);
-}
-double number_from(const Json& j) {
-  return j.is_null() ? std::nan("") : j.get<double>();
-}
-
 Json draw_to_json(const DrawResult& d) {
   Json j;
   j["draw"] = d.index;
@@ -449,13 +441,13 @@ std::vector<DrawResult> merge_shards(const std::vector<std::filesystem::path>& f
         d.metrics.ok = r.at("ok").get<bool>();
         d.metrics.message = r.at("message").get<std::string>();
         for (const auto& v : r.at("speeds_mps")) {
-          d.metrics.speed_at_altitude_mps.push_back(number_from(v));
+          d.metrics.speed_at_altitude_mps.push_back(number_or_nan(v));
         }
-        d.metrics.fall_time_s = number_from(r.at("fall_time_s"));
-        d.metrics.drift_m = number_from(r.at("drift_m"));
+        d.metrics.fall_time_s = number_or_nan(r.at("fall_time_s"));
+        d.metrics.drift_m = number_or_nan(r.at("drift_m"));
         if (r.contains("inputs")) {
           for (const auto& v : r.at("inputs")) {
-            d.inputs.push_back(number_from(v));
+            d.inputs.push_back(number_or_nan(v));
           }
         }
         if (!seen.insert(d.index).second) {

@@ -19,13 +19,6 @@ constexpr const char* kSweepFormat = "sitfly-sweep/1";
 constexpr const char* kSweepShardFormat = "sitfly-sweep-shard/1";
 constexpr long kMaxValues = 100000;
 
-Json number_or_null(double x) {
-  return std::isfinite(x) ? Json(x) : Json(nullptr);
-}
-double number_from(const Json& j) {
-  return j.is_null() ? std::nan("") : j.get<double>();
-}
-
 Json point_json(const SweepPoint& p) {
   Json speeds = Json::array();
   for (const double v : p.nominal.speed_at_altitude_mps) {
@@ -64,10 +57,10 @@ SweepPoint point_from_json(const Json& j, const std::vector<double>& altitudes_m
   p.nominal.ok = j.at("ok").get<bool>();
   p.nominal.message = j.at("message").get<std::string>();
   for (const auto& v : j.at("speeds_mps")) {
-    p.nominal.speed_at_altitude_mps.push_back(number_from(v));
+    p.nominal.speed_at_altitude_mps.push_back(number_or_nan(v));
   }
-  p.nominal.fall_time_s = number_from(j.at("fall_time_s"));
-  p.nominal.drift_m = number_from(j.at("drift_m"));
+  p.nominal.fall_time_s = number_or_nan(j.at("fall_time_s"));
+  p.nominal.drift_m = number_or_nan(j.at("drift_m"));
   if (j.contains("montecarlo")) {
     const auto defs = metric_definitions(altitudes_m);
     std::size_t i = 0;
@@ -80,10 +73,10 @@ SweepPoint point_from_json(const Json& j, const std::vector<double>& altitudes_m
       }
       ++i;
       s.count = m.at("count").get<long>();
-      s.mean = number_from(m.at("mean"));
-      s.std = number_from(m.at("std"));
-      s.p2_5 = number_from(m.at("p2_5"));
-      s.p97_5 = number_from(m.at("p97_5"));
+      s.mean = number_or_nan(m.at("mean"));
+      s.std = number_or_nan(m.at("std"));
+      s.p2_5 = number_or_nan(m.at("p2_5"));
+      s.p97_5 = number_or_nan(m.at("p97_5"));
       p.montecarlo.push_back(std::move(s));
     }
   }

@@ -13,18 +13,13 @@
 namespace sitfly::validation {
 namespace {
 
-/// JSON has no NaN: non-finite numbers become null.
-Json number(double x) {
-  return std::isfinite(x) ? Json(x) : Json(nullptr);
-}
-
 Json check_json(const Check& c) {
   Json j;
   j["name"] = c.name;
   j["unit"] = c.unit;
-  j["identified"] = number(c.identified);
-  j["simulated"] = number(c.simulated);
-  j["deviation"] = number(c.deviation);
+  j["identified"] = number_or_null(c.identified);
+  j["simulated"] = number_or_null(c.simulated);
+  j["deviation"] = number_or_null(c.deviation);
   j["tolerance"] = c.tolerance;
   j["tolerance_kind"] = c.tolerance_kind;
   j["pass"] = c.pass;
@@ -111,7 +106,7 @@ Json simulation_json(const simulation::Result& r) {
           {"fall_time_s", s.fall_time_s},
           {"drift_m", s.drift_m},
           {"max_speed_mps", s.max_speed_mps},
-          {"mean_alpha_last_5s_deg", number(s.mean_alpha_last_5s_deg)},
+          {"mean_alpha_last_5s_deg", number_or_null(s.mean_alpha_last_5s_deg)},
           {"time_outside_alpha_range_s", s.time_outside_alpha_range_s},
           {"time_outside_beta_range_s", s.time_outside_beta_range_s},
           {"time_above_max_mach_s", s.time_above_max_mach_s},
@@ -152,11 +147,7 @@ Json validation_json(const aero::Model& model, const ValidationResult& r, const 
   j["stability"] = stability_json(r.stability);
   Json diagnostics = Json::array();
   for (const auto& d : r.diagnostics) {
-    diagnostics.push_back({{"file", d.file},
-                           {"line", d.line},
-                           {"point", d.point},
-                           {"rule", d.rule},
-                           {"message", d.message}});
+    diagnostics.push_back(diagnostic_json(d));
   }
   j["diagnostics"] = diagnostics;
   j["provenance"] = provenance;
