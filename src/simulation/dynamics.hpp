@@ -72,6 +72,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "atmosphere/wind.hpp"
 #include "body/mass_properties.hpp"
+#include "common/units.hpp"
 #include "simulation/aero_loads.hpp"
 #include "simulation/earth.hpp"
 
@@ -184,7 +185,7 @@ struct Environment {
   std::shared_ptr<const atmosphere::Atmosphere> atmosphere;  ///< null -> US 1976
   atmosphere::WindProfile wind;                              ///< empty -> calm, NED
   GravityModel gravity = GravityModel::kInverseSquare;
-  double constant_gravity_mps2 = 9.80665;
+  double constant_gravity_mps2 = kStandardGravity_mps2;
   EarthModel earth = EarthModel::kFlat;
   /// Geodetic position of the drop point. Round Earth: where the flight starts
   /// (InitialConditions::altitude_m above the ellipsoid); flat Earth: the origin of W,
