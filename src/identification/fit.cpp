@@ -9,6 +9,8 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "common/student_t.hpp"
+
 namespace sitfly::identification {
 namespace {
 
@@ -160,24 +162,9 @@ std::string_view loss_name(Loss loss) {
 }
 
 double t_quantile_975(int dof) {
-  // Exact values for small dof (any statistics table), then A&S 26.7.5.
-  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
-                                      2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
-                                      2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-                                      2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
-  const double z = 1.959963984540054;
-  if (dof <= 0) {
-    return z;
-  }
-  if (dof <= 30) {
-    return kTable[dof - 1];
-  }
-  const double v = dof;
-  const double z3 = z * z * z;
-  const double z5 = z3 * z * z;
-  const double z7 = z5 * z * z;
-  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
-         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
+  // dof <= 0: known variance, the normal quantile (common/student_t.hpp solves both).
+  return student_t_coverage_factor(dof > 0 ? static_cast<double>(dof) : kInfiniteDegreesOfFreedom,
+                                   0.95);
 }
 
 Eigen::VectorXd predict(const Structure& structure, Coefficient c,

@@ -110,8 +110,8 @@ FitResult fit_structure(const aero::Structure& structure, aero::Coefficient c, c
 Eigen::VectorXd predict(const aero::Structure& structure, aero::Coefficient c,
                         const Eigen::VectorXd& parameters, const FitData& data);
 
-/// Two-sided 95 % quantile of Student's t with `dof` degrees of freedom (1.96 for
-/// dof <= 0 meaning "known variance"), Abramowitz & Stegun 26.7.5 expansion.
+/// Two-sided 95 % quantile of Student's t with `dof` degrees of freedom (the normal
+/// 1.959964 for dof <= 0 meaning "known variance"): common/student_t.hpp's solve.
 double t_quantile_975(int dof);
 
 }  // namespace sitfly::identification

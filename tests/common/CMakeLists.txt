@@ -1,1 +1,1 @@
-sitfly_add_test(common SOURCES common_test.cpp bisection_test.cpp tunnel_axes_test.cpp DEPS sitfly_common)
+sitfly_add_test(common SOURCES common_test.cpp bisection_test.cpp student_t_test.cpp tunnel_axes_test.cpp DEPS sitfly_common)

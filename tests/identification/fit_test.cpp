@@ -121,10 +121,14 @@ TEST(Fit, RobustLossResistsOneOutlier) {
 }
 
 TEST(Fit, TQuantile) {
-  EXPECT_DOUBLE_EQ(t_quantile_975(0), 1.959963984540054);
-  EXPECT_DOUBLE_EQ(t_quantile_975(10), 2.228);
-  EXPECT_NEAR(t_quantile_975(60), 2.000, 1e-3);
-  EXPECT_NEAR(t_quantile_975(120), 1.980, 1e-3);
+  // Tables of the t distribution (e.g. Abramowitz & Stegun table 26.10): t(0.975, nu).
+  EXPECT_NEAR(t_quantile_975(0), 1.959963984540054, 1e-14);
+  EXPECT_NEAR(t_quantile_975(-3), 1.959963984540054, 1e-14);
+  EXPECT_NEAR(t_quantile_975(5), 2.5705818356, 1e-9);
+  EXPECT_NEAR(t_quantile_975(10), 2.2281388520, 1e-9);
+  EXPECT_NEAR(t_quantile_975(12), 2.1788128297, 1e-9);
+  EXPECT_NEAR(t_quantile_975(60), 2.0002978220, 1e-9);
+  EXPECT_NEAR(t_quantile_975(120), 1.9799304050, 1e-9);
 }
 
 }  // namespace
