@@ -47,10 +47,11 @@ std::vector<Point> campaign_points() {
         p.configuration = id;
         p.run = id + "-" + std::to_string(r + 1);
         p.alpha_rad = a;
-        for (std::size_t k = 0; k < 6; ++k) {
-          p.has[k] = true;
-          p.u[k] = u[k];
-          p.value[k] = truth[k] + u[k] * normal(rng);
+        for (const auto c : sitfly::kAllCoefficients) {
+          const std::size_t k = sitfly::index(c);
+          p.has[c] = true;
+          p.u[c] = u[k];
+          p.value[c] = truth[k] + u[k] * normal(rng);
         }
         pts.push_back(p);
       }

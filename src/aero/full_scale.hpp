@@ -16,9 +16,9 @@
 namespace sitfly::aero {
 
 struct FullScale {
-  double L_over_h = 0.0;  ///< length scale L/h
-  double area_m2 = 0.0;   ///< S_full = S (L/h)^2
-  double length_m = 0.0;  ///< L, the full-scale reference length
+  double L_over_h = 0.0;                                  ///< length scale L/h
+  double area_m2 = 0.0;                                   ///< S_full = S (L/h)^2
+  double length_m = 0.0;                                  ///< L, the full-scale reference length
   Eigen::Vector3d p_RoMrc_B_m = Eigen::Vector3d::Zero();  ///< mrc_in_body_m L/h
 };
 

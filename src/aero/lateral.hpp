@@ -87,7 +87,6 @@ bool lateral_significant(double value, double u, double k);
 /// The rule (header) for coefficient `c` of `model` at `alpha_rad` (the trim). A
 /// coefficient the model does not hold is never used.
 LateralDecision lateral_decision(const Model& model, Coefficient c, double alpha_rad,
-                                 LateralAtZeroBeta rule,
-                                 double k = kLateralSignificanceSigma);
+                                 LateralAtZeroBeta rule, double k = kLateralSignificanceSigma);
 
 }  // namespace sitfly::aero

@@ -10,33 +10,6 @@
 
 namespace sitfly::aero {
 
-std::string_view name(Coefficient c) {
-  switch (c) {
-    case Coefficient::Cx:
-      return "Cx";
-    case Coefficient::Cy:
-      return "Cy";
-    case Coefficient::Cz:
-      return "Cz";
-    case Coefficient::Cl:
-      return "Cl";
-    case Coefficient::Cm:
-      return "Cm";
-    case Coefficient::Cn:
-      return "Cn";
-  }
-  return "?";
-}
-
-std::optional<Coefficient> coefficient_from_name(std::string_view text) {
-  for (const auto c : kAllCoefficients) {
-    if (name(c) == text) {
-      return c;
-    }
-  }
-  return std::nullopt;
-}
-
 std::string Structure::label() const {
   switch (kind) {
     case StructureKind::kFourier:

@@ -51,17 +51,17 @@
 
 #include <Eigen/Core>
 
+#include "common/coefficients.hpp"
 #include "common/json.hpp"
 
 namespace sitfly::aero {
 
-enum class Coefficient { Cx, Cy, Cz, Cl, Cm, Cn };
-inline constexpr std::array<Coefficient, 6> kAllCoefficients = {Coefficient::Cx, Coefficient::Cy,
-                                                                Coefficient::Cz, Coefficient::Cl,
-                                                                Coefficient::Cm, Coefficient::Cn};
-
-std::string_view name(Coefficient c);
-std::optional<Coefficient> coefficient_from_name(std::string_view name);
+// The six coefficients, their names and PerCoefficient<T>: common/coefficients.hpp.
+using sitfly::Coefficient;
+using sitfly::coefficient_from_name;
+using sitfly::kAllCoefficients;
+using sitfly::name;
+using sitfly::PerCoefficient;
 
 /// The family of a coefficient's model. The exact basis of each is documented at
 /// evaluate_structure() and in docs/formats.md.

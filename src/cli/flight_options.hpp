@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "aero/lateral.hpp"
 #include "body/body.hpp"
 #include "common/error.hpp"
-#include "aero/lateral.hpp"
 
 namespace sitfly::cli {
 

@@ -48,7 +48,10 @@ inline double number_or_nan(const Json& j) {
 
 /// A Diagnostic (common/error.hpp) as the logs write it: file, line, point, rule, message.
 inline Json diagnostic_json(const Diagnostic& d) {
-  return Json{{"file", d.file}, {"line", d.line}, {"point", d.point}, {"rule", d.rule},
+  return Json{{"file", d.file},
+              {"line", d.line},
+              {"point", d.point},
+              {"rule", d.rule},
               {"message", d.message}};
 }
 

@@ -214,7 +214,8 @@ std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOp
 }
 
 std::string export_jsbsim(const aero::Model& model, const ExportOptions& options) {
-  const aero::FullScale full = aero::full_scale(model.reference, model.reference.full_scale_length_m);
+  const aero::FullScale full =
+      aero::full_scale(model.reference, model.reference.full_scale_length_m);
   const double scale = full.L_over_h;
   const double s_full_m2 = full.area_m2;
   const double l_full_m = full.length_m;

@@ -17,10 +17,6 @@ namespace {
 using aero::Coefficient;
 using aero::Structure;
 
-std::size_t index_of(Coefficient c) {
-  return static_cast<std::size_t>(c);
-}
-
 Json vector_json(const Eigen::VectorXd& v) {
   Json out = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) {
@@ -176,27 +172,26 @@ std::optional<CoefficientData> usable_points(const std::string& configuration, C
                                              const std::vector<const Point*>& mine,
                                              const std::vector<std::string>& runs,
                                              std::vector<Diagnostic>* diagnostics) {
-  const std::size_t ci = index_of(c);
   std::vector<const Point*> use;
   bool present = false;
   for (const Point* p : mine) {
-    if (!p->has[ci]) {
+    if (!p->has[c]) {
       continue;
     }
     present = true;
-    if (!std::isfinite(p->value[ci]) || !std::isfinite(p->alpha_rad)) {
+    if (!std::isfinite(p->value[c]) || !std::isfinite(p->alpha_rad)) {
       diagnostics->push_back({"", p->line, point_id(*p), "non_finite_value",
                               fmt::format("{}: value is not a finite number; point "
                                           "left out of the {} fit",
                                           aero::name(c), aero::name(c))});
       continue;
     }
-    if (!(p->u[ci] > 0.0) || !std::isfinite(p->u[ci])) {
+    if (!(p->u[c] > 0.0) || !std::isfinite(p->u[c])) {
       diagnostics->push_back(
           {"", p->line, point_id(*p), "unusable_uncertainty",
            fmt::format("u_{} = {} is not a positive finite number (weight 1/u^2 unusable); "
                        "point left out of the {} fit",
-                       aero::name(c), p->u[ci], aero::name(c))});
+                       aero::name(c), p->u[c], aero::name(c))});
       continue;
     }
     use.push_back(p);
@@ -221,8 +216,8 @@ std::optional<CoefficientData> usable_points(const std::string& configuration, C
   for (Eigen::Index i = 0; i < n; ++i) {
     const Point& p = *use[static_cast<std::size_t>(i)];
     out.data.alpha_rad[i] = p.alpha_rad;
-    out.data.y[i] = p.value[ci];
-    out.data.u[i] = p.u[ci];
+    out.data.y[i] = p.value[c];
+    out.data.u[i] = p.u[c];
     out.run_of[static_cast<std::size_t>(i)] =
         static_cast<int>(std::lower_bound(runs.begin(), runs.end(), p.run) - runs.begin());
   }

@@ -48,17 +48,17 @@
 
 namespace sitfly::identification {
 
-/// One reduced point (a row of coefficients.csv). `has[i]` says whether coefficient
-/// kAllCoefficients[i] has a value and an uncertainty on this row.
+/// One reduced point (a row of coefficients.csv). `has[c]` says whether coefficient c
+/// has a value and an uncertainty on this row.
 struct Point {
   std::string configuration;
   std::string run;
   std::string point;  ///< point id within the run (may be empty)
   long line = 0;      ///< line in the source file (0 when synthetic)
   double alpha_rad = 0.0;
-  std::array<double, 6> value{};
-  std::array<double, 6> u{};
-  std::array<bool, 6> has{};
+  PerCoefficient<double> value{};
+  PerCoefficient<double> u{};
+  PerCoefficient<bool> has{};
 };
 
 /// What identify passes on from reduction.json's "campaign" block (contract 2).

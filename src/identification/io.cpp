@@ -40,21 +40,20 @@ PointTable parse_coefficients_csv(std::string_view text, const std::string& sour
   const std::size_t c_run = t.require_column("run");
   const std::size_t c_alpha = t.require_column("alpha_deg");
   const auto c_point = t.column("point");
-  std::array<std::optional<std::size_t>, 6> value_col;
-  std::array<std::optional<std::size_t>, 6> u_col;
+  PerCoefficient<std::optional<std::size_t>> value_col;
+  PerCoefficient<std::optional<std::size_t>> u_col;
   for (const auto c : aero::kAllCoefficients) {
-    const auto i = static_cast<std::size_t>(c);
     const std::string nm(aero::name(c));
     const bool required = c == Coefficient::Cx || c == Coefficient::Cz || c == Coefficient::Cm;
     if (required) {
-      value_col[i] = t.require_column(nm);
-      u_col[i] = t.require_column("u_" + nm);
+      value_col[c] = t.require_column(nm);
+      u_col[c] = t.require_column("u_" + nm);
     } else {
-      value_col[i] = t.column(nm);
-      u_col[i] = t.column("u_" + nm);
-      if (value_col[i].has_value() != u_col[i].has_value()) {
+      value_col[c] = t.column(nm);
+      u_col[c] = t.column("u_" + nm);
+      if (value_col[c].has_value() != u_col[c].has_value()) {
         throw Error(fmt::format("{}: column '{}' needs its uncertainty column 'u_{}'", source,
-                                value_col[i] ? nm : "u_" + nm, nm));
+                                value_col[c] ? nm : "u_" + nm, nm));
       }
     }
   }
@@ -79,23 +78,22 @@ PointTable parse_coefficients_csv(std::string_view text, const std::string& sour
     }
     p.alpha_rad = deg_to_rad(*alpha);
     for (const auto c : aero::kAllCoefficients) {
-      const auto i = static_cast<std::size_t>(c);
-      if (!value_col[i]) {
+      if (!value_col[c]) {
         continue;
       }
-      const auto v = parse_double(row.fields[*value_col[i]]);
-      const auto u = parse_double(row.fields[*u_col[i]]);
+      const auto v = parse_double(row.fields[*value_col[c]]);
+      const auto u = parse_double(row.fields[*u_col[c]]);
       if (!v || !u) {
         out.diagnostics.push_back(
             {source, row.line, id, "not_a_number",
              fmt::format("{} '{}' / u_{} '{}' is not a number; point left out of the {} fit",
-                         aero::name(c), row.fields[*value_col[i]], aero::name(c),
-                         row.fields[*u_col[i]], aero::name(c))});
+                         aero::name(c), row.fields[*value_col[c]], aero::name(c),
+                         row.fields[*u_col[c]], aero::name(c))});
         continue;
       }
-      p.value[i] = *v;
-      p.u[i] = *u;
-      p.has[i] = true;
+      p.value[c] = *v;
+      p.u[c] = *u;
+      p.has[c] = true;
     }
     if (std::find(out.configurations.begin(), out.configurations.end(), p.configuration) ==
         out.configurations.end()) {

@@ -57,10 +57,8 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
                             options_.stature_m));
   }
   const aero::FullScale full = aero::full_scale(ref, options_.stature_m);
-  area_m2_ =
-      std::isnan(options_.reference_area_m2) ? full.area_m2 : options_.reference_area_m2;
-  length_m_ =
-      std::isnan(options_.reference_length_m) ? full.length_m : options_.reference_length_m;
+  area_m2_ = std::isnan(options_.reference_area_m2) ? full.area_m2 : options_.reference_area_m2;
+  length_m_ = std::isnan(options_.reference_length_m) ? full.length_m : options_.reference_length_m;
   if (!(area_m2_ > 0.0) || !(length_m_ > 0.0)) {
     throw Error(
         fmt::format("{}: full-scale reference area and length must be positive", label(model_)));
@@ -88,13 +86,12 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
   }
   if (options_.table_step_deg > 0.0) {
     tabulated_ = true;
-    for (std::size_t i = 0; i < aero::kAllCoefficients.size(); ++i) {
-      const aero::Coefficient c = aero::kAllCoefficients[i];
+    for (const aero::Coefficient c : aero::kAllCoefficients) {
       const auto it = model_.coefficients.find(c);
       if (it == model_.coefficients.end()) {
         continue;
       }
-      Table& t = tables_[i];
+      Table& t = tables_[c];
       const double lo = it->second.alpha_min_rad, hi = it->second.alpha_max_rad;
       t.lo = lo;
       t.cells =
@@ -228,12 +225,13 @@ aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
     c.Cn = use_cn_ ? c.Cn : 0.0;
     return c;
   }
-  c.Cx = tables_[0].at(alpha_rad);
-  c.Cy = use_cy_ ? tables_[1].at(alpha_rad) : 0.0;
-  c.Cz = tables_[2].at(alpha_rad);
-  c.Cl = use_cl_ ? tables_[3].at(alpha_rad) : 0.0;
-  c.Cm = tables_[4].at(alpha_rad);
-  c.Cn = use_cn_ ? tables_[5].at(alpha_rad) : 0.0;
+  using aero::Coefficient;
+  c.Cx = tables_[Coefficient::Cx].at(alpha_rad);
+  c.Cy = use_cy_ ? tables_[Coefficient::Cy].at(alpha_rad) : 0.0;
+  c.Cz = tables_[Coefficient::Cz].at(alpha_rad);
+  c.Cl = use_cl_ ? tables_[Coefficient::Cl].at(alpha_rad) : 0.0;
+  c.Cm = tables_[Coefficient::Cm].at(alpha_rad);
+  c.Cn = use_cn_ ? tables_[Coefficient::Cn].at(alpha_rad) : 0.0;
   c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
   return c;
 }

@@ -221,14 +221,14 @@ class IdentifiedAero final : public AeroModel {
   Eigen::Vector3d p_RoMrc_B_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_RoAir_B_ = Eigen::Vector3d::Zero();  // where the air data are taken
   std::pair<double, double> range_{0.0, 0.0};
-  // Hermite tables, one per coefficient (Cx, Cy, Cz, Cl, Cm, Cn); empty = not identified.
+  // Hermite tables, one per coefficient; empty = not identified.
   struct Table {
     double lo = 0.0, step = 0.0;
     int cells = 0;
     std::vector<double> value, slope;  // at lo + k step, k = 0..cells
     double at(double alpha_rad) const;
   };
-  std::array<Table, 6> tables_;
+  PerCoefficient<Table> tables_;
   bool tabulated_ = false;
   bool use_cy_ = true, use_cl_ = true, use_cn_ = true;  // lateral coefficients at beta = 0
   Json lateral_decisions_ = Json::object();

@@ -341,8 +341,8 @@ void read_noise(const Section& s, NoiseSpec& n) {
   if (const auto* t = s.subtable("wake_std"); t != nullptr) {
     const Section w = s.child(*t, "wake_std");
     w.allow({"Cx", "Cy", "Cz", "Cl", "Cm", "Cn"});
-    for (int i = 0; i < 6; ++i) {
-      n.wake_std[i] = w.non_negative(kCoefficientNames[static_cast<std::size_t>(i)], 0.0);
+    for (const Coefficient k : kAllCoefficients) {
+      n.wake_std[index(k)] = w.non_negative(name(k), 0.0);
     }
   }
   n.wake_time_s = s.positive("wake_time_s", n.wake_time_s);
@@ -402,11 +402,11 @@ void read_configuration(const Section& s, ConfigurationSpec& c) {
   }
   const Section truth = section_of(s, "truth");
   truth.allow({"Cx", "Cy", "Cz", "Cl", "Cm", "Cn"});
-  for (std::size_t i = 0; i < 6; ++i) {
-    const Section series = section_of(truth, kCoefficientNames[i]);
+  for (const Coefficient k : kAllCoefficients) {
+    const Section series = section_of(truth, name(k));
     series.allow({"cos", "sin"});
-    c.truth.series[i].cos = series.numbers("cos");
-    c.truth.series[i].sin = series.numbers("sin");
+    c.truth.series[k].cos = series.numbers("cos");
+    c.truth.series[k].sin = series.numbers("sin");
   }
 }
 

@@ -101,8 +101,8 @@ class RunWriter {
           wake[i] = wake_[static_cast<std::size_t>(i)].next(rng_);
         }
         const double alpha_flow = alpha_set_rad + deg_to_rad(spec.facility.upflow_deg);
-        const double alpha =
-            corrected_alpha(config_.truth, alpha_flow, ctx_.wall.k_lift, wake[kCz]);
+        const double alpha = corrected_alpha(config_.truth, alpha_flow, ctx_.wall.k_lift,
+                                             wake[index(Coefficient::Cz)]);
         const Coefficients corrected = config_.truth.evaluate(alpha) + wake;
         const Coefficients uncorrected = uncorrect(corrected, ctx_.wall);
         loads += to_balance_axes(

@@ -30,16 +30,16 @@ double FourierSeries::derivative(double alpha_rad) const {
 
 Coefficients TruthModel::evaluate(double alpha_rad) const {
   Coefficients c;
-  for (int i = 0; i < 6; ++i) {
-    c[i] = series[static_cast<std::size_t>(i)].value(alpha_rad);
+  for (const Coefficient k : kAllCoefficients) {
+    c[index(k)] = series[k].value(alpha_rad);
   }
   return c;
 }
 
 Coefficients TruthModel::derivative(double alpha_rad) const {
   Coefficients c;
-  for (int i = 0; i < 6; ++i) {
-    c[i] = series[static_cast<std::size_t>(i)].derivative(alpha_rad);
+  for (const Coefficient k : kAllCoefficients) {
+    c[index(k)] = series[k].derivative(alpha_rad);
   }
   return c;
 }

@@ -16,7 +16,7 @@
 //
 // Usage:
 //   const TruthModel& t = spec.configuration("A").truth;
-//   const Coefficients c = t.evaluate(deg_to_rad(8.0));   // c[kCm] ~ 0 at trim
+//   const Coefficients c = t.evaluate(deg_to_rad(8.0));   // c[index(Coefficient::Cm)] ~ 0 at trim
 #pragma once
 
 #include <array>
@@ -25,15 +25,13 @@
 
 #include <Eigen/Core>
 
+#include "common/coefficients.hpp"
+
 namespace sitfly::synth {
 
-/// The six coefficients in the spec's order Cx, Cy, Cz, Cl, Cm, Cn (dimensionless).
+/// The six coefficients in the spec's order Cx, Cy, Cz, Cl, Cm, Cn (dimensionless), a
+/// vector for the tunnel's arithmetic: c[index(Coefficient::Cm)] (common/coefficients.hpp).
 using Coefficients = Eigen::Matrix<double, 6, 1>;
-
-/// Indices into Coefficients.
-enum CoefficientIndex : int { kCx = 0, kCy = 1, kCz = 2, kCl = 3, kCm = 4, kCn = 5 };
-inline constexpr std::array<std::string_view, 6> kCoefficientNames = {"Cx", "Cy", "Cz",
-                                                                      "Cl", "Cm", "Cn"};
 
 /// a_0 + sum_k (a_k cos k alpha + b_k sin k alpha), alpha in radians.
 struct FourierSeries {
@@ -47,7 +45,7 @@ struct FourierSeries {
 
 /// One configuration's truth: a FourierSeries per coefficient.
 struct TruthModel {
-  std::array<FourierSeries, 6> series;
+  PerCoefficient<FourierSeries> series;
 
   /// The six coefficients at the corrected flow angle alpha (radians).
   Coefficients evaluate(double alpha_rad) const;

@@ -24,7 +24,7 @@ WallCorrections wall_corrections(const FacilitySpec& facility, const ModelSpec& 
 }
 
 double corrected_alpha(const TruthModel& truth, double alpha_flow_rad, double k_lift, double dCz) {
-  const auto& cz = truth.series[kCz];
+  const auto& cz = truth.series[Coefficient::Cz];
   double alpha = alpha_flow_rad;
   for (int iteration = 0; iteration < 50; ++iteration) {
     const double f = alpha - alpha_flow_rad - k_lift * (cz.value(alpha) + dCz);
@@ -41,9 +41,11 @@ double corrected_alpha(const TruthModel& truth, double alpha_flow_rad, double k_
 Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wall) {
   Coefficients qc = corrected;
   // Undo Cx = Cx_qc + k Cz^2 (spec step 8; Cz itself is not changed by that step).
-  qc[kCx] = corrected[kCx] - wall.k_lift * corrected[kCz] * corrected[kCz];
+  qc[index(Coefficient::Cx)] =
+      corrected[index(Coefficient::Cx)] -
+      wall.k_lift * corrected[index(Coefficient::Cz)] * corrected[index(Coefficient::Cz)];
   // Solve x = c (1 + e + w x)^2 for x = Cx_u by Newton from x = c (1 + e)^2.
-  const double c = qc[kCx];
+  const double c = qc[index(Coefficient::Cx)];
   const double e = wall.eps_sb;
   const double w = wall.wake_per_Cx;
   double x = c * (1.0 + e) * (1.0 + e);
@@ -59,7 +61,7 @@ Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wal
   }
   const double g = 1.0 + e + w * x;
   Coefficients u = qc * (g * g);  // C_u = C_qc q_c / q
-  u[kCx] = x;
+  u[index(Coefficient::Cx)] = x;
   return u;
 }
 
@@ -69,10 +71,13 @@ Vector6d aero_loads_body(const Coefficients& uncorrected, double q_Pa, double al
   const double qSh = qS * model.reference_length_m;
   // The spec's D = -c1.F, Side = c2.F, Lift = -c3.F with c_i the columns of C_BT, so
   // F_B = C_BT (-D, Side, -Lift).
-  const Eigen::Vector3d wind(-uncorrected[kCx] * qS, uncorrected[kCy] * qS, -uncorrected[kCz] * qS);
+  const Eigen::Vector3d wind(-uncorrected[index(Coefficient::Cx)] * qS,
+                             uncorrected[index(Coefficient::Cy)] * qS,
+                             -uncorrected[index(Coefficient::Cz)] * qS);
   const Eigen::Vector3d force_B = body_from_tunnel(alpha_flow_rad, beta_rad) * wind;
-  const Eigen::Vector3d moment_mrc_B(uncorrected[kCl] * qSh, uncorrected[kCm] * qSh,
-                                     uncorrected[kCn] * qSh);
+  const Eigen::Vector3d moment_mrc_B(uncorrected[index(Coefficient::Cl)] * qSh,
+                                     uncorrected[index(Coefficient::Cm)] * qSh,
+                                     uncorrected[index(Coefficient::Cn)] * qSh);
   // Inverse of spec step 5: M_mrc = M_bmc - d x F.
   const Eigen::Vector3d moment_bmc_B = moment_mrc_B + model.mrc_from_bmc_m.cross(force_B);
   Vector6d loads;

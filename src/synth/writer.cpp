@@ -193,9 +193,9 @@ std::string synth_json(const Spec& spec, std::uint64_t seed, const Calibration& 
   Json configurations = Json::array();
   for (const auto& c : spec.configurations) {
     Json series;
-    for (std::size_t i = 0; i < 6; ++i) {
-      series[std::string(kCoefficientNames[i])] = {{"cos", c.truth.series[i].cos},
-                                                   {"sin", c.truth.series[i].sin}};
+    for (const Coefficient k : kAllCoefficients) {
+      series[std::string(name(k))] = {{"cos", c.truth.series[k].cos},
+                                      {"sin", c.truth.series[k].sin}};
     }
     configurations.push_back({{"id", c.id}, {"truth", series}});
   }

@@ -58,8 +58,8 @@ TEST(LateralRule, SignificantOnlyAboveThreeBands) {
 
 TEST(LateralRule, DecidesEachCoefficientAtTheTrim) {
   Model m = test_model();
-  m.coefficients[Coefficient::Cl] = constant(5e-5, 2e-5);  // 2.5 u: dropped
-  m.coefficients[Coefficient::Cn] = constant(2e-3, 1e-4);  // 20 u: kept
+  m.coefficients[Coefficient::Cl] = constant(5e-5, 2e-5);    // 2.5 u: dropped
+  m.coefficients[Coefficient::Cn] = constant(2e-3, 1e-4);    // 20 u: kept
   m.coefficients[Coefficient::Cy] = constant(3.3e-3, 1e-3);  // 3.3 u: kept
   const double a = default_derivative_alpha_rad(m);
   EXPECT_EQ(a, 0.1);

@@ -25,8 +25,7 @@ TEST(StudentT, ClosedFormsAndTheNormalLimit) {
   // nu = 1 (Cauchy): k = tan(pi p / 2); nu = 2: k = p sqrt(2 / (1 - p^2)).
   for (const double p : {0.5, 0.9, 0.95, 0.99}) {
     EXPECT_NEAR(student_t_coverage_factor(1.0, p), std::tan(M_PI * p / 2.0), 1e-10) << p;
-    EXPECT_NEAR(student_t_coverage_factor(2.0, p), p * std::sqrt(2.0 / (1.0 - p * p)), 1e-11)
-        << p;
+    EXPECT_NEAR(student_t_coverage_factor(2.0, p), p * std::sqrt(2.0 / (1.0 - p * p)), 1e-11) << p;
   }
   EXPECT_NEAR(student_t_coverage_factor(kInfiniteDegreesOfFreedom), 1.959963984540054, 1e-14);
   // Decreasing in nu towards the normal quantile.

@@ -2,8 +2,8 @@
 // spec's matrix at a hand angle.
 #include <cmath>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "common/tunnel_axes.hpp"
 #include "common/units.hpp"

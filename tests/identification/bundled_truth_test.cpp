@@ -114,7 +114,6 @@ std::map<std::string, std::string> rule_failures(const PointTable& table,
     EXPECT_EQ(grid.coefficients.size(), 6U) << id << ": every coefficient is identified";
     EXPECT_GT(grid.alpha_deg.size(), 60U) << id;
     for (const auto c : grid.coefficients) {
-      const auto k = static_cast<std::size_t>(c);
       int inside = 0;
       double sum_within2 = 0.0;
       double p_eff = 0.0;
@@ -137,8 +136,8 @@ std::map<std::string, std::string> rule_failures(const PointTable& table,
       double sum_w = 0.0;
       int n = 0;
       for (const auto& p : points) {
-        if (p.has[k] && p.u[k] > 0.0) {
-          sum_w += 1.0 / (p.u[k] * p.u[k]);
+        if (p.has[c] && p.u[c] > 0.0) {
+          sum_w += 1.0 / (p.u[c] * p.u[c]);
           ++n;
         }
       }

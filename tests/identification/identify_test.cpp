@@ -283,8 +283,8 @@ TEST(Identify, AllZeroWeights) {
 TEST(Identify, BadPointsBecomeDiagnostics) {
   testing::Normal noise(8);
   auto pts = testing::make_points("A", truth_of(0), kU, testing::sweep_rad(-30, 40, 15), 1, noise);
-  pts[3].u[static_cast<std::size_t>(Coefficient::Cm)] = -1.0;
-  pts[4].value[static_cast<std::size_t>(Coefficient::Cm)] = std::nan("");
+  pts[3].u[Coefficient::Cm] = -1.0;
+  pts[4].value[Coefficient::Cm] = std::nan("");
   const auto r = identify_configuration("A", pts, campaign(), IdentifyOptions{});
   ASSERT_EQ(r.diagnostics.size() >= 2, true);
   EXPECT_EQ(r.diagnostics[0].rule, "unusable_uncertainty");
@@ -310,7 +310,7 @@ TEST(Identify, RobustLossAtConfigurationLevel) {
   robust.selection.fit.loss = Loss::kHuber;
   robust.selection.fit.loss_scale = 1.5;
   const auto clean = identify_configuration("A", pts, campaign(), plain);
-  pts[10].value[static_cast<std::size_t>(Coefficient::Cm)] += 0.3;  // 100 sigma
+  pts[10].value[Coefficient::Cm] += 0.3;  // 100 sigma
   const auto p = identify_configuration("A", pts, campaign(), plain);
   const auto h = identify_configuration("A", pts, campaign(), robust);
   const auto& p0 = clean.model.coefficients.at(Coefficient::Cm).parameters;

@@ -70,9 +70,9 @@ inline std::vector<Point> make_points(const std::string& configuration, const Tr
       p.alpha_rad = alpha_rad[i];
       for (const auto c : aero::kAllCoefficients) {
         const auto k = static_cast<std::size_t>(c);
-        p.has[k] = has[k];
-        p.u[k] = u[k];
-        p.value[k] = truth(c, alpha_rad[i]) + u[k] * noise();
+        p.has[c] = has[k];
+        p.u[c] = u[k];
+        p.value[c] = truth(c, alpha_rad[i]) + u[k] * noise();
       }
       pts.push_back(p);
     }

@@ -155,14 +155,17 @@ void expect_oracle_recovers_truth(const Spec& spec, const std::string& name) {
   for (const auto& p : points) {
     const Coefficients t = spec.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg));
     for (int k = 0; k < 6; ++k) {
-      EXPECT_NEAR(p.C[k], t[k], 2e-6) << name << " " << p.run << "/" << p.point << " "
-                                      << kCoefficientNames[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(p.C[k], t[k], 2e-6)
+          << name << " " << p.run << "/" << p.point << " "
+          << sitfly::name(kAllCoefficients[static_cast<std::size_t>(k)]);
     }
     // Flow angle: set + upflow + k Cz (1e-9 deg: angles are exact in the files).
     const double k_lift = spec.facility.lift_interference_delta * spec.model.reference_area_m2 /
                           spec.facility.section_area_m2();
-    EXPECT_NEAR(p.alpha_deg,
-                p.alpha_set_deg + spec.facility.upflow_deg + rad_to_deg(k_lift * t[kCz]), 1e-6);
+    EXPECT_NEAR(
+        p.alpha_deg,
+        p.alpha_set_deg + spec.facility.upflow_deg + rad_to_deg(k_lift * t[index(Coefficient::Cz)]),
+        1e-6);
   }
 }
 
@@ -207,7 +210,7 @@ TEST(Synthesize, NoisyOracleMeansScatterAsTheWakeNoisePredicts) {
   // of N stationary AR(1) samples: sigma^2/N [(1+phi)/(1-phi) - 2 phi (1-phi^N)/(N (1-phi)^2)],
   // phi = exp(-dt/tau) (Box & Jenkins; the sum of the autocovariances).
   Spec s = noise_free(read_spec(kRoundTrip));
-  s.noise.wake_std[kCx] = 0.003;
+  s.noise.wake_std[index(Coefficient::Cx)] = 0.003;
   s.noise.wake_time_s = 0.04;
   s.runs.erase(s.runs.begin() + 2);
   const fs::path dir = scratch("oracle-noisy");
@@ -215,7 +218,9 @@ TEST(Synthesize, NoisyOracleMeansScatterAsTheWakeNoisePredicts) {
   const auto points = testing::oracle_reduce(s, dir);
   double sum2 = 0.0;
   for (const auto& p : points) {
-    const double e = p.C[kCx] - s.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg))[kCx];
+    const double e =
+        p.C[index(Coefficient::Cx)] -
+        s.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg))[index(Coefficient::Cx)];
     sum2 += e * e;
   }
   const double rms = std::sqrt(sum2 / static_cast<double>(points.size()));

@@ -184,12 +184,12 @@ std::vector<OraclePoint> oracle_reduce(const Spec& spec, const std::filesystem::
         double eps = 0.0;  // step 8
         if (f.closed) {
           eps = f.solid_blockage_factor * m.volume_m3 / std::pow(C, 1.5) +
-                (f.maskell_theta / 2.0) * c[kCx] * S / C;
+                (f.maskell_theta / 2.0) * c[index(Coefficient::Cx)] * S / C;
         }
         c /= (1.0 + eps) * (1.0 + eps);
         const double k = f.lift_interference_delta * S / C;
-        const double alpha = a + k * c[kCz];
-        c[kCx] += k * c[kCz] * c[kCz];
+        const double alpha = a + k * c[index(Coefficient::Cz)];
+        c[index(Coefficient::Cx)] += k * c[index(Coefficient::Cz)] * c[index(Coefficient::Cz)];
         o.C += c;  // step 9 (means only)
         o.alpha_deg += rad_to_deg(alpha);
         ++o.n;

@@ -147,7 +147,7 @@ void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name,
     const Coefficients c = truth.evaluate(deg_to_rad(alpha_deg));
     ++cov.points;
     for (std::size_t k = 0; k < 6; ++k) {
-      const std::string n(kCoefficientNames[k]);
+      const std::string n(sitfly::name(kAllCoefficients[k]));
       const double value = parse_double(row.fields[t.require_column(n)]).value();
       const double u = parse_double(row.fields[t.require_column("u_" + n)]).value();
       const double U95 = parse_double(row.fields[t.require_column("U95_" + n)]).value();
@@ -166,10 +166,12 @@ void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name,
     const double rms_e = std::sqrt(cov.sum_e2[k] / cov.points);
     const double rms_u = std::sqrt(cov.sum_u2[k] / cov.points);
     fmt::print("{} {}: |e| <= 2u {:.3f}, |e| <= U95 {:.3f}, rms u / rms e {:.2f}\n", name,
-               kCoefficientNames[k], rate_2u, rate_U95, rms_u / rms_e);
+               sitfly::name(kAllCoefficients[k]), rate_2u, rate_U95, rms_u / rms_e);
     EXPECT_GE(v.rule == Rule::kTwoU ? rate_2u : rate_U95, 0.9)
-        << name << " " << kCoefficientNames[k] << ": rms error " << rms_e << ", rms u " << rms_u;
-    EXPECT_LE(rms_u, 3.0 * rms_e) << name << " " << kCoefficientNames[k] << ": rms error " << rms_e;
+        << name << " " << sitfly::name(kAllCoefficients[k]) << ": rms error " << rms_e << ", rms u "
+        << rms_u;
+    EXPECT_LE(rms_u, 3.0 * rms_e) << name << " " << sitfly::name(kAllCoefficients[k])
+                                  << ": rms error " << rms_e;
   }
 }
 

@@ -47,11 +47,12 @@ TEST(WallCorrections, OpenSectionHasOnlyLiftInterference) {
 
 TEST(CorrectedAlpha, SolvesTheLiftInterferenceEquation) {
   TruthModel t;
-  t.series[kCz] = {{0.003}, {0.6, 0.0, -0.05}};  // a steep lift curve makes it non-trivial
+  t.series[Coefficient::Cz] = {{0.003},
+                               {0.6, 0.0, -0.05}};  // a steep lift curve makes it non-trivial
   const double k = 0.03;
   for (const double ag : {-0.5, 0.0, 0.2, 0.7}) {
     const double a = corrected_alpha(t, ag, k, 0.001);
-    EXPECT_NEAR(a, ag + k * (t.series[kCz].value(a) + 0.001), 1e-15);
+    EXPECT_NEAR(a, ag + k * (t.series[Coefficient::Cz].value(a) + 0.001), 1e-15);
   }
 }
 
@@ -59,11 +60,12 @@ TEST(CorrectedAlpha, SolvesTheLiftInterferenceEquation) {
 Coefficients correct(const Coefficients& u, const FacilitySpec& f, const ModelSpec& m) {
   const double C = f.section_area_m2();
   const double eps_sb = f.solid_blockage_factor * m.volume_m3 / std::pow(C, 1.5);
-  const double eps_wb = (f.maskell_theta / 2.0) * u[kCx] * m.reference_area_m2 / C;
+  const double eps_wb =
+      (f.maskell_theta / 2.0) * u[index(Coefficient::Cx)] * m.reference_area_m2 / C;
   const double qc_over_q = std::pow(1.0 + eps_sb + eps_wb, 2);
   Coefficients c = u / qc_over_q;
   const double k = f.lift_interference_delta * m.reference_area_m2 / C;
-  c[kCx] += k * c[kCz] * c[kCz];
+  c[index(Coefficient::Cx)] += k * c[index(Coefficient::Cz)] * c[index(Coefficient::Cz)];
   return c;
 }
 
@@ -73,7 +75,8 @@ TEST(Uncorrect, IsTheExactInverseOfStep8) {
   Coefficients truth;
   truth << 0.085, 0.001, 0.02, -0.0004, 0.012, 0.0003;
   const Coefficients u = uncorrect(truth, wall_corrections(f, m));
-  EXPECT_GT(u[kCx], truth[kCx] * 1.02);  // blockage is visible: a few percent
+  EXPECT_GT(u[index(Coefficient::Cx)],
+            truth[index(Coefficient::Cx)] * 1.02);  // blockage is visible: a few percent
   const Coefficients back = correct(u, f, m);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(back[i], truth[i], 1e-16) << i;
@@ -108,15 +111,15 @@ TEST(AeroLoads, SpecFormulasAndMomentTransferRecoverTheCoefficients) {
       -X * std::cos(a) * std::sin(b) + Y * std::cos(b) - Z * std::sin(a) * std::sin(b);
   const double lift = X * std::sin(a) - Z * std::cos(a);
   const double qS = q * m.reference_area_m2;
-  EXPECT_NEAR(D / qS, u[kCx], 1e-15);
-  EXPECT_NEAR(side / qS, u[kCy], 1e-15);
-  EXPECT_NEAR(lift / qS, u[kCz], 1e-15);
+  EXPECT_NEAR(D / qS, u[index(Coefficient::Cx)], 1e-15);
+  EXPECT_NEAR(side / qS, u[index(Coefficient::Cy)], 1e-15);
+  EXPECT_NEAR(lift / qS, u[index(Coefficient::Cz)], 1e-15);
   // Spec step 5: M_mrc = M_bmc - d x F.
   const Eigen::Vector3d M_mrc = F.tail<3>() - m.mrc_from_bmc_m.cross(Eigen::Vector3d(F.head<3>()));
   const double qSh = qS * m.reference_length_m;
-  EXPECT_NEAR(M_mrc[0] / qSh, u[kCl], 1e-15);
-  EXPECT_NEAR(M_mrc[1] / qSh, u[kCm], 1e-15);
-  EXPECT_NEAR(M_mrc[2] / qSh, u[kCn], 1e-15);
+  EXPECT_NEAR(M_mrc[0] / qSh, u[index(Coefficient::Cl)], 1e-15);
+  EXPECT_NEAR(M_mrc[1] / qSh, u[index(Coefficient::Cm)], 1e-15);
+  EXPECT_NEAR(M_mrc[2] / qSh, u[index(Coefficient::Cn)], 1e-15);
 }
 
 TEST(BalanceAxes, TunnelBalanceRotatesBackWithTheAttitude) {
