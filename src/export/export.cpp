@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "aero/table.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
@@ -91,6 +92,16 @@ std::string export_json(const aero::Model& model, const ExportOptions& options) 
   return dump_json(j);
 }
 
+JsbsimAeroOptions simulator_aero_options(const aero::Model& model, aero::LateralAtZeroBeta rule) {
+  const double alpha_rad = aero::default_derivative_alpha_rad(model);
+  JsbsimAeroOptions o;
+  o.derivatives = aero::default_derivatives(model, alpha_rad);
+  o.table_Cy = aero::lateral_decision(model, Coefficient::Cy, alpha_rad, rule).use;
+  o.table_Cl = aero::lateral_decision(model, Coefficient::Cl, alpha_rad, rule).use;
+  o.table_Cn = aero::lateral_decision(model, Coefficient::Cn, alpha_rad, rule).use;
+  return o;
+}
+
 std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOptions& options,
                                         const JsbsimAeroOptions& extra, const std::string& indent) {
   const aero::ModelTable t = aero::tabulate(model, options.step_deg);
@@ -127,7 +138,7 @@ std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOp
                                        xml_escape(model.configuration))});
       }
     }
-    // Sideslip and rate derivatives (simulation/identified_aero.hpp): beta in rad, rates
+    // Sideslip and rate derivatives (aero/lateral.hpp): beta in rad, rates
     // made dimensionless by L/(2V) = aero/ci2vel (chord = L).
     const auto derivative = [&](const char* nm, double v, std::vector<std::string> f,
                                 const char* what) {
@@ -203,10 +214,12 @@ std::string jsbsim_aerodynamics_element(const aero::Model& model, const ExportOp
 }
 
 std::string export_jsbsim(const aero::Model& model, const ExportOptions& options) {
-  const double scale = model.reference.full_scale_length_m / model.reference.length_m;
-  const double s_full_m2 = model.reference.area_m2 * scale * scale;
-  const double l_full_m = model.reference.full_scale_length_m;
-  const Eigen::Vector3d mrc_full_m = model.reference.mrc_in_body_m * scale;
+  const aero::FullScale full =
+      aero::full_scale(model.reference, model.reference.full_scale_length_m);
+  const double scale = full.L_over_h;
+  const double s_full_m2 = full.area_m2;
+  const double l_full_m = full.length_m;
+  const Eigen::Vector3d& mrc_full_m = full.p_RoMrc_B_m;
   const auto [lo, hi] = model.alpha_range_rad();
   std::string x = "<?xml version=\"1.0\"?>\n";
   x += "<!--\n";

@@ -1,20 +1,12 @@
 // Spec step 5: transfer.hpp.
 #include "reduction/transfer.hpp"
 
-#include <cmath>
+#include "common/tunnel_axes.hpp"
 
 namespace sitfly::reduction {
 
 Eigen::Matrix3d rotation_body_from_tunnel(double alpha_rad, double beta_rad) {
-  const double ca = std::cos(alpha_rad);
-  const double sa = std::sin(alpha_rad);
-  const double cb = std::cos(beta_rad);
-  const double sb = std::sin(beta_rad);
-  Eigen::Matrix3d R;
-  R << ca * cb, -ca * sb, -sa,  //
-      sb, cb, 0.0,              //
-      sa * cb, -sa * sb, ca;
-  return R;
+  return body_from_tunnel(alpha_rad, beta_rad);  // common/tunnel_axes.hpp
 }
 
 }  // namespace sitfly::reduction

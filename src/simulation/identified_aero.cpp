@@ -6,8 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "aero/full_scale.hpp"
 #include "common/error.hpp"
-#include "common/number_format.hpp"
+#include "common/tunnel_axes.hpp"
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
 
@@ -20,12 +21,6 @@ std::string label(const aero::Model& m) {
   return fmt::format("model {}/{}", m.campaign, m.configuration);
 }
 
-// Body z-force coefficient of the wind-axis drag and lift at beta = 0: Z = -D sin a - L cos a.
-double body_z_coefficient(const aero::Model& m, double a) {
-  return -m.value(aero::Coefficient::Cx, a) * std::sin(a) -
-         m.value(aero::Coefficient::Cz, a) * std::cos(a);
-}
-
 Json derivatives_json(const Derivatives& d) {
   return Json{{"Cy_beta", d.Cy_beta}, {"Cl_beta", d.Cl_beta}, {"Cn_beta", d.Cn_beta},
               {"Clp", d.Clp},         {"Clr", d.Clr},         {"Cmq", d.Cmq},
@@ -33,33 +28,6 @@ Json derivatives_json(const Derivatives& d) {
 }
 
 }  // namespace
-
-Derivatives IdentifiedAero::default_derivatives(const aero::Model& model, double alpha_rad,
-                                                double pitch_extent_over_L, double span_over_L) {
-  const auto [lo, hi] = model.alpha_range_rad();
-  const double da = 1e-4;
-  const double a1 = std::max(lo, alpha_rad - da);
-  const double a2 = std::min(hi, alpha_rad + da);
-  Derivatives d;
-  if (!(a2 > a1)) {
-    return d;
-  }
-  const double dCZb = (body_z_coefficient(model, a2) - body_z_coefficient(model, a1)) / (a2 - a1);
-  const double dCm =
-      (model.value(aero::Coefficient::Cm, a2) - model.value(aero::Coefficient::Cm, a1)) / (a2 - a1);
-  // Axisymmetric analogy (header): sideslip ~ incidence after a 90 deg roll about x.
-  d.Cy_beta = dCZb + model.value(aero::Coefficient::Cx, alpha_rad);
-  d.Cn_beta = -dCm;
-  d.Cl_beta = 0.0;
-  // Strip estimate (header): Cmq = Cnr = -CN_a (l/L)^2 / 6, Clp = -CN_a (b/L)^2 / 6.
-  const double cn_a = std::abs(dCZb);
-  d.Cmq = -cn_a * pitch_extent_over_L * pitch_extent_over_L / 6.0;
-  d.Cnr = d.Cmq;
-  d.Clp = -cn_a * span_over_L * span_over_L / 6.0;
-  d.Clr = 0.0;
-  d.Cnp = 0.0;
-  return d;
-}
 
 std::string_view name(RateModel m) {
   return m == RateModel::kBody ? "body" : "strip";
@@ -88,62 +56,42 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     throw Error(fmt::format("{}: the jumper's stature must be positive (got {} m)", label(model_),
                             options_.stature_m));
   }
-  const double scale = options_.stature_m / ref.length_m;  // L/h
-  area_m2_ = std::isnan(options_.reference_area_m2) ? ref.area_m2 * scale * scale
-                                                    : options_.reference_area_m2;
-  length_m_ =
-      std::isnan(options_.reference_length_m) ? options_.stature_m : options_.reference_length_m;
+  const aero::FullScale full = aero::full_scale(ref, options_.stature_m);
+  area_m2_ = std::isnan(options_.reference_area_m2) ? full.area_m2 : options_.reference_area_m2;
+  length_m_ = std::isnan(options_.reference_length_m) ? full.length_m : options_.reference_length_m;
   if (!(area_m2_ > 0.0) || !(length_m_ > 0.0)) {
     throw Error(
         fmt::format("{}: full-scale reference area and length must be positive", label(model_)));
   }
-  p_RoMrc_B_ = ref.mrc_in_body_m * scale;
+  p_RoMrc_B_ = full.p_RoMrc_B_m;
   p_RoAir_B_ = p_RoMrc_B_;
   range_ = model_.alpha_range_rad();
-  derivative_alpha_rad_ =
-      model_.trim.found ? model_.trim.alpha_rad : 0.5 * (range_.first + range_.second);
+  derivative_alpha_rad_ = aero::default_derivative_alpha_rad(model_);
   const auto legacy_default = [&](double alpha_rad) {
-    return default_derivatives(model_, alpha_rad, options_.pitch_extent_over_L,
-                               options_.span_over_L);
+    return aero::default_derivatives(model_, alpha_rad, options_.pitch_extent_over_L,
+                                     options_.span_over_L);
   };
   {
-    using L = Options::LateralAtZeroBeta;
+    // The lateral-at-zero-beta rule (aero/lateral.hpp), one decision per coefficient.
     const std::pair<aero::Coefficient, bool*> lateral[] = {{aero::Coefficient::Cy, &use_cy_},
                                                            {aero::Coefficient::Cl, &use_cl_},
                                                            {aero::Coefficient::Cn, &use_cn_}};
     for (const auto& [c, use] : lateral) {
-      const std::string key(aero::name(c));
-      if (!model_.has(c)) {
-        *use = false;
-        lateral_decisions_[key] = "not identified: 0";
-        continue;
-      }
-      const double v = model_.value(c, derivative_alpha_rad_);
-      const double u = model_.standard_uncertainty(c, derivative_alpha_rad_);
-      if (options_.lateral_at_zero_beta == L::kIdentified) {
-        *use = true;
-        lateral_decisions_[key] = "identified";
-      } else if (options_.lateral_at_zero_beta == L::kZero) {
-        *use = false;
-        lateral_decisions_[key] = "zero (symmetric jumper)";
-      } else {
-        const double k = options_.lateral_significance_sigma;
-        *use = std::abs(v) > k * u;
-        lateral_decisions_[key] = fmt::format(
-            "{}: |{}| {} {} u = {} at the trim alpha", *use ? "identified" : "zero",
-            format_double(v, 4), *use ? ">" : "<=", format_double(k), format_double(k * u, 4));
-      }
+      const aero::LateralDecision d =
+          aero::lateral_decision(model_, c, derivative_alpha_rad_, options_.lateral_at_zero_beta,
+                                 options_.lateral_significance_sigma);
+      *use = d.use;
+      lateral_decisions_[std::string(aero::name(c))] = d.reason;
     }
   }
   if (options_.table_step_deg > 0.0) {
     tabulated_ = true;
-    for (std::size_t i = 0; i < aero::kAllCoefficients.size(); ++i) {
-      const aero::Coefficient c = aero::kAllCoefficients[i];
+    for (const aero::Coefficient c : aero::kAllCoefficients) {
       const auto it = model_.coefficients.find(c);
       if (it == model_.coefficients.end()) {
         continue;
       }
-      Table& t = tables_[i];
+      Table& t = tables_[c];
       const double lo = it->second.alpha_min_rad, hi = it->second.alpha_max_rad;
       t.lo = lo;
       t.cells =
@@ -225,9 +173,9 @@ Derivatives IdentifiedAero::linearise_body(const Eigen::Vector3d& p_air,
     Eigen::Vector3d M;
   };
   auto flown = [&](double beta, const Eigen::Vector3d& w_hat) {
-    const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(beta), sb = std::sin(beta);
-    const Eigen::Vector3d v_ref = V * Eigen::Vector3d(ca * cb, sb, sa * cb);
-    const Eigen::Vector3d y_w(-ca * sb, cb, -sa * sb);  // aero_loads.hpp
+    const Eigen::Matrix3d R_BW = body_from_tunnel(a, beta);  // common/tunnel_axes.hpp
+    const Eigen::Vector3d v_ref = V * R_BW.col(0);
+    const Eigen::Vector3d y_w = R_BW.col(1);
     const Eigen::Vector3d w = w_hat * rate;
     const AeroLoads l = loads(make_air_data(v_ref - w.cross(p_air), w, rho, 340.0, 0.0));
     return Out{l.F_B.dot(y_w), l.M_Ro_B - p_ref.cross(l.F_B)};
@@ -277,12 +225,13 @@ aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
     c.Cn = use_cn_ ? c.Cn : 0.0;
     return c;
   }
-  c.Cx = tables_[0].at(alpha_rad);
-  c.Cy = use_cy_ ? tables_[1].at(alpha_rad) : 0.0;
-  c.Cz = tables_[2].at(alpha_rad);
-  c.Cl = use_cl_ ? tables_[3].at(alpha_rad) : 0.0;
-  c.Cm = tables_[4].at(alpha_rad);
-  c.Cn = use_cn_ ? tables_[5].at(alpha_rad) : 0.0;
+  using aero::Coefficient;
+  c.Cx = tables_[Coefficient::Cx].at(alpha_rad);
+  c.Cy = use_cy_ ? tables_[Coefficient::Cy].at(alpha_rad) : 0.0;
+  c.Cz = tables_[Coefficient::Cz].at(alpha_rad);
+  c.Cl = use_cl_ ? tables_[Coefficient::Cl].at(alpha_rad) : 0.0;
+  c.Cm = tables_[Coefficient::Cm].at(alpha_rad);
+  c.Cn = use_cn_ ? tables_[Coefficient::Cn].at(alpha_rad) : 0.0;
   c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
   return c;
 }
@@ -476,7 +425,7 @@ Json IdentifiedAero::describe() const {
            {"configuration", model_.configuration},
            {"pose", model_.pose},
            {"stature_m", options_.stature_m},
-           {"scale_L_over_h", options_.stature_m / model_.reference.length_m},
+           {"scale_L_over_h", aero::full_scale(model_.reference, options_.stature_m).L_over_h},
            {"reference_area_m2", area_m2_},
            {"reference_length_m", length_m_},
            {"p_RoMrc_B_m", to_json_array(p_RoMrc_B_)},
