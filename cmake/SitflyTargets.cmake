@@ -48,9 +48,16 @@ function(sitfly_add_test name)
     SITFLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SITFLY_BINARY_DIR="${PROJECT_BINARY_DIR}")
   sitfly_apply_flags(test_${name})
+  set(properties ENVIRONMENT "SITFLY_EXE=$<TARGET_FILE:sitfly>")
+  if(SITFLY_SANITIZE)
+    # Under the sanitizers the tests run several times slower; the pipeline's test flies
+    # 6000 Monte Carlo draws with the body rate model (95 s in the normal build): each
+    # test gets 30 min instead of ctest's --timeout (scripts/sanitize).
+    list(APPEND properties TIMEOUT 1800)
+  endif()
   gtest_discover_tests(test_${name} DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-    PROPERTIES ENVIRONMENT "SITFLY_EXE=$<TARGET_FILE:sitfly>")
+    PROPERTIES ${properties})
 endfunction()
 
 function(sitfly_add_bench name)
