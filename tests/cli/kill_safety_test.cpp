@@ -161,9 +161,12 @@ TEST(KillSafety, PipelineOutputsAreWholeOrAbsent) {
   const fs::path work =
       fs::temp_directory_path() / ("sitfly_kill_pipeline-" + std::to_string(::getpid()));
   const fs::path out = work / "out";
+  // A small Monte Carlo (every output file is still written; what is checked is their
+  // publication, not their statistics): the default's 6000 draws with the body rate model
+  // made the ten runs of this test take ~10 min.
   kill_at_random_points(
       {sitfly_exe(), "pipeline", std::string(SITFLY_SOURCE_DIR) + "/tunnel_data/sitfly-2010", "-o",
-       out.string()},
+       out.string(), "--montecarlo", "40", "--sobol", "10", "--fit-draws", "20"},
       out, 8);
   fs::remove_all(work);
 }
