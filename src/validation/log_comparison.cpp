@@ -86,16 +86,16 @@ Flown fly_setup(const aero::Model& model, const jumplog::Analysis& log,
   if (e.landing && e.landing->altitude_m < js.ground_altitude_m) {
     js.ground_altitude_m = e.landing->altitude_m;
   }
+  Flown f{simulation::build_jumper_flight(js), {}};
   if (v.head<2>().norm() > 1.0) {
     // In trim relative to the horizontal exit velocity: theta = alpha_t (header, step 1).
-    const simulation::JumperFlight untrimmed = simulation::build_jumper_flight(js);
-    const simulation::Dynamics& dyn = *untrimmed.scenario.dynamics;
+    // The initial state is not used in building the flight: set it on the one built.
+    const simulation::Dynamics& dyn = *f.flight.scenario.dynamics;
     const double trim_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
     if (std::isfinite(trim_rad)) {
-      js.initial.theta_rad = trim_rad;
+      f.flight.scenario.initial.theta_rad = trim_rad;
     }
   }
-  Flown f{simulation::build_jumper_flight(js), {}};
   FlightCase fc;
   fc.mass_kg = f.flight.mass.mass_kg;
   fc.stature_m = f.flight.stature_m;

@@ -36,12 +36,9 @@ std::vector<jumplog::TrackPoint> simulated_track(const aero::Model& model, doubl
   // ~30 s, most of the fit's window: the constant drag area over it is then that of a
   // flight off trim, 0.90 of the trim's at seed 1; the ratio is 1 only for a flight at
   // trim, which is what the claim is about.)
-  {
-    const simulation::JumperFlight untrimmed = simulation::build_jumper_flight(js);
-    const auto& dyn = *untrimmed.scenario.dynamics;
-    js.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
-  }
-  const simulation::JumperFlight f = simulation::build_jumper_flight(js);
+  simulation::JumperFlight f = simulation::build_jumper_flight(js);
+  const auto& dyn = *f.scenario.dynamics;
+  f.scenario.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
   simulation::Options o;
   o.step_s = 2e-3;
   const simulation::Result r = simulation::simulate(f.scenario, o);
