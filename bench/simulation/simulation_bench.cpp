@@ -5,7 +5,8 @@
 // 1.7 m, at rest at 2000 m, to the ground, 1 ms steps; /0 RK4, /1 Dormand-Prince, /2
 // RK4 over the round Earth), and one evaluation of the body's cross-flow loads (the 15
 // elements of the paper's 70 kg, 1.7 m jumper in sitfly-a, 6 strips each: 90 strips;
-// the body rate model makes two per aerodynamic evaluation).
+// the body rate model makes one with the rotation and one without per aerodynamic
+// evaluation).
 //
 // Run: build-*/bench/simulation/bench_simulation  (prints steps/s and the case's time)
 #include <cmath>
@@ -137,7 +138,12 @@ void BM_BodyCrossflowLoads(benchmark::State& state) {
   const body::Jumper jumper = body::make_jumper(70.0, 1.7);
   const body::Pose pose = body::find_pose("sitfly-a", body::default_pose_directory());
   const BodyCrossflow b = BodyCrossflow::of_jumper(jumper, pose.angles_rad);
+  // /0: rotating (the flight's call); /1: no rotation (the measured attitude's static loads,
+  // which take the uniform-flow path: one evaluation per element instead of per strip).
   Eigen::Vector3d v(12.0, 1.5, 70.0), w(0.2, -0.4, 0.3);
+  if (state.range(0) == 1) {
+    w.setZero();
+  }
   for (auto _ : state) {
     benchmark::DoNotOptimize(v);
     const BodyCrossflow::Loads l = b.loads(v, w, 1.1);
@@ -145,6 +151,6 @@ void BM_BodyCrossflowLoads(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_BodyCrossflowLoads);
+BENCHMARK(BM_BodyCrossflowLoads)->Arg(0)->Arg(1);
 
 BENCHMARK_MAIN();

@@ -51,6 +51,17 @@ BodyCrossflow::BodyCrossflow(std::vector<CrossflowTube> tubes, const Options& op
     }
     const double cd = finite_cylinder_drag_coefficient(t.length_m / (t.b_m + t.c_m));
     const double ds = t.length_m / n;
+    Tube tube;
+    tube.p_RoStart_B = t.p_RoStart_B_m;
+    tube.axis_B = t.axis_B;
+    tube.b_dir_B = t.section_b_B;
+    tube.c_dir_B = t.section_c_B;
+    tube.axis_x_b_B = t.axis_B.cross(t.section_b_B);
+    tube.axis_x_c_B = t.axis_B.cross(t.section_c_B);
+    tube.b_m = t.b_m;
+    tube.c_m = t.c_m;
+    tube.first = strips_.size();
+    tube.count = static_cast<std::size_t>(n);
     for (int k = 0; k < n; ++k) {
       const double u = (k + 0.5) / n;
       double sigma = 1.0;
@@ -60,32 +71,57 @@ BodyCrossflow::BodyCrossflow(std::vector<CrossflowTube> tubes, const Options& op
         sigma = std::sqrt(std::max(0.0, 1.0 - (2.0 * u - 1.0) * (2.0 * u - 1.0)));
       }
       Strip s;
-      s.p_B = t.p_RoStart_B_m + u * t.length_m * t.axis_B;
-      s.axis_B = t.axis_B;
-      s.b_dir_B = t.section_b_B;
-      s.c_dir_B = t.section_c_B;
-      s.b_m = t.b_m * sigma;
-      s.c_m = t.c_m * sigma;
-      s.k_m2 = cd * ds;
+      s.s_m = u * t.length_m;
+      s.g_m2 = cd * ds * sigma;
+      tube.sum_g_m2 += s.g_m2;
+      tube.sum_gs_m3 += s.g_m2 * s.s_m;
       strips_.push_back(s);
     }
+    tube_strips_.push_back(tube);
   }
 }
 
 BodyCrossflow::Loads BodyCrossflow::loads(const Eigen::Vector3d& v_air_Ro_B,
                                           const Eigen::Vector3d& w_WB_B,
                                           double density_kgm3) const {
+  // Header: F_k = -rho g_k |v_n| w_k/2 v_n per strip, summed about Ro. Per tube, with
+  // v_n = vb b + vc c, the sums are four scalars (A_b, A_c, and their first moments
+  // along the axis S_b, S_c):
+  //   F = -rho (A_b b + A_c c),  M_Ro = p_start x F - rho e x (S_b b + S_c c).
   Loads out;
-  for (const Strip& s : strips_) {
-    const Eigen::Vector3d v = v_air_Ro_B + w_WB_B.cross(s.p_B);
-    // Cross-flow components on the section axes (v_n = vb b + vc c; header).
-    const double vb = v.dot(s.b_dir_B);
-    const double vc = v.dot(s.c_dir_B);
-    // |v_n| times the projected width / 2: sqrt(b^2 vc^2 + c^2 vb^2).
-    const double wv = std::sqrt(s.b_m * s.b_m * vc * vc + s.c_m * s.c_m * vb * vb);
-    const Eigen::Vector3d F = -density_kgm3 * s.k_m2 * wv * (vb * s.b_dir_B + vc * s.c_dir_B);
+  const bool rotating = !w_WB_B.isZero(0.0);
+  for (const Tube& t : tube_strips_) {
+    const Eigen::Vector3d v_start = v_air_Ro_B + w_WB_B.cross(t.p_RoStart_B);
+    const double vb0 = v_start.dot(t.b_dir_B);
+    const double vc0 = v_start.dot(t.c_dir_B);
+    double A_b = 0.0, A_c = 0.0, S_b = 0.0, S_c = 0.0;
+    if (rotating) {
+      // d v / d s = w x e (rigid body): its section components.
+      const Eigen::Vector3d dv = w_WB_B.cross(t.axis_B);
+      const double dvb = dv.dot(t.b_dir_B);
+      const double dvc = dv.dot(t.c_dir_B);
+      for (std::size_t k = t.first; k < t.first + t.count; ++k) {
+        const Strip& s = strips_[k];
+        const double vb = vb0 + s.s_m * dvb;
+        const double vc = vc0 + s.s_m * dvc;
+        // |v_n| times the projected width / 2 (header): sqrt(b^2 vc^2 + c^2 vb^2).
+        const double gw = s.g_m2 * std::sqrt(t.b_m * t.b_m * vc * vc + t.c_m * t.c_m * vb * vb);
+        A_b += gw * vb;
+        A_c += gw * vc;
+        S_b += gw * vb * s.s_m;
+        S_c += gw * vc * s.s_m;
+      }
+    } else {
+      // Uniform flow along the tube: every strip has the same section components.
+      const double w = std::sqrt(t.b_m * t.b_m * vc0 * vc0 + t.c_m * t.c_m * vb0 * vb0);
+      A_b = t.sum_g_m2 * w * vb0;
+      A_c = t.sum_g_m2 * w * vc0;
+      S_b = t.sum_gs_m3 * w * vb0;
+      S_c = t.sum_gs_m3 * w * vc0;
+    }
+    const Eigen::Vector3d F = -density_kgm3 * (A_b * t.b_dir_B + A_c * t.c_dir_B);
     out.F_B += F;
-    out.M_Ro_B += s.p_B.cross(F);
+    out.M_Ro_B += t.p_RoStart_B.cross(F) - density_kgm3 * (S_b * t.axis_x_b_B + S_c * t.axis_x_c_B);
   }
   return out;
 }

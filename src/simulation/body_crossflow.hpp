@@ -104,13 +104,25 @@ class BodyCrossflow {
   Json describe() const;
 
  private:
+  // A tube's strips share its axis and section axes, and their semi-axes are the tube's
+  // scaled by sigma(s): |v_n| w/2 = sigma sqrt(b^2 vc^2 + c^2 vb^2) with the tube's b, c.
+  // The local velocity is linear along the axis, v(s) = v_start + s (w x e), so each
+  // strip needs only its s and its weight g = 1/2 C_D ds sigma (loads(), in the .cpp).
   struct Strip {
-    Eigen::Vector3d p_B, axis_B, b_dir_B, c_dir_B;
+    double s_m = 0.0;   // distance of the strip's midpoint from the tube's start
+    double g_m2 = 0.0;  // 1/2 C_D ds sigma: F = -rho g sqrt(b^2 vc^2 + c^2 vb^2) v_n
+  };
+  struct Tube {
+    Eigen::Vector3d p_RoStart_B, axis_B, b_dir_B, c_dir_B;
+    Eigen::Vector3d axis_x_b_B, axis_x_c_B;  // e x b, e x c (for the moment about the start)
     double b_m = 0.0, c_m = 0.0;
-    double k_m2 = 0.0;  // 1/2 C_D ds: F = -rho k w' |..| v_n with w' = 2 sqrt(...)
+    double sum_g_m2 = 0.0;             // sum of the strips' g
+    double sum_gs_m3 = 0.0;            // sum of g s
+    std::size_t first = 0, count = 0;  // its strips in strips_
   };
   std::vector<CrossflowTube> tubes_;
   Options options_;
+  std::vector<Tube> tube_strips_;
   std::vector<Strip> strips_;
 };
 

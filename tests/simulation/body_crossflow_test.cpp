@@ -4,6 +4,8 @@
 // symmetry, and loads that never feed energy into the body.
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -115,6 +117,85 @@ TEST(BodyCrossflow, RotatingCylinderDampsAsTheIntegralSays) {
                          (2 * dq);
     const double expected = -kRho * cd * r * V * std::pow(l, 3) / 6.0 * (1.0 - 1.0 / (n * n));
     EXPECT_NEAR(slope, expected, 1e-6 * std::abs(expected)) << n;
+  }
+}
+
+// The header's sum written out strip by strip: strip k of N at u = (k + 1/2)/N, its
+// point p = start + u l e, its semi-axes scaled by the profile, its local velocity
+// v + w x p, F_k = -1/2 rho C_D (l/N) w_k |v_n| v_n, M = sum p x F_k.
+BodyCrossflow::Loads strip_by_strip(const std::vector<CrossflowTube>& tubes, int n,
+                                    const Eigen::Vector3d& v_Ro, const Eigen::Vector3d& w,
+                                    double rho) {
+  BodyCrossflow::Loads out;
+  for (const CrossflowTube& t : tubes) {
+    const double cd = finite_cylinder_drag_coefficient(t.length_m / (t.b_m + t.c_m));
+    for (int k = 0; k < n; ++k) {
+      const double u = (k + 0.5) / n;
+      double sigma = 1.0;
+      if (t.profile == CrossflowTube::Profile::kFrustum) {
+        sigma = 1.0 + (t.taper - 1.0) * u;
+      } else if (t.profile == CrossflowTube::Profile::kEllipsoid) {
+        sigma = std::sqrt(1.0 - (2.0 * u - 1.0) * (2.0 * u - 1.0));
+      }
+      const Eigen::Vector3d p = t.p_RoStart_B_m + u * t.length_m * t.axis_B;
+      const Eigen::Vector3d vk = v_Ro + w.cross(p);
+      const Eigen::Vector3d vn = vk - vk.dot(t.axis_B) * t.axis_B;
+      if (vn.norm() == 0.0) {
+        continue;
+      }
+      const Eigen::Vector3d nn = vn / vn.norm();
+      const double width =
+          2.0 * sigma * std::hypot(t.b_m * nn.dot(t.section_c_B), t.c_m * nn.dot(t.section_b_B));
+      const Eigen::Vector3d F = -0.5 * rho * cd * (t.length_m / n) * width * vn.norm() * vn;
+      out.F_B += F;
+      out.M_Ro_B += p.cross(F);
+    }
+  }
+  return out;
+}
+
+TEST(BodyCrossflow, LoadsAreTheStripByStripSumForEveryProfileAndMotion) {
+  // Tapered, ellipsoidal and flat tubes in random orientations, random flows and rates
+  // (and no rate: the uniform-flow path), against the sum written out above.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<CrossflowTube> tubes;
+  const CrossflowTube::Profile profiles[] = {CrossflowTube::Profile::kCylinder,
+                                             CrossflowTube::Profile::kFrustum,
+                                             CrossflowTube::Profile::kEllipsoid};
+  for (int i = 0; i < 9; ++i) {
+    CrossflowTube t;
+    t.name = "tube" + std::to_string(i);
+    const Eigen::Matrix3d q =
+        Eigen::AngleAxisd(3.0 * U(rng), Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized())
+            .toRotationMatrix();
+    t.axis_B = q * Eigen::Vector3d::UnitX();
+    t.section_b_B = q * Eigen::Vector3d::UnitY();
+    t.section_c_B = q * Eigen::Vector3d::UnitZ();
+    t.p_RoStart_B_m = 0.4 * Eigen::Vector3d(U(rng), U(rng), U(rng));
+    t.length_m = 0.2 + 0.3 * std::abs(U(rng));
+    t.b_m = 0.02 + 0.1 * std::abs(U(rng));
+    t.c_m = 0.02 + 0.05 * std::abs(U(rng));
+    t.profile = profiles[i % 3];
+    t.taper = 0.4 + std::abs(U(rng));
+    tubes.push_back(t);
+  }
+  for (const int n : {1, 6, 11}) {
+    BodyCrossflow::Options o;
+    o.strips_per_element = n;
+    const BodyCrossflow body(tubes, o);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::Vector3d v = 60.0 * Eigen::Vector3d(U(rng), U(rng), U(rng));
+      Eigen::Vector3d w = 3.0 * Eigen::Vector3d(U(rng), U(rng), U(rng));
+      if (trial % 5 == 0) {
+        w.setZero();
+      }
+      const auto got = body.loads(v, w, kRho);
+      const auto want = strip_by_strip(tubes, n, v, w, kRho);
+      const double scale = want.F_B.norm() + want.M_Ro_B.norm();
+      EXPECT_LT((got.F_B - want.F_B).norm(), 1e-13 * scale) << n << " " << trial;
+      EXPECT_LT((got.M_Ro_B - want.M_Ro_B).norm(), 1e-13 * scale) << n << " " << trial;
+    }
   }
 }
 
