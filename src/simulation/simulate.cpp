@@ -676,15 +676,19 @@ double static_trim_alpha_rad(const AeroModel& aero, const body::MassState& mass)
   return std::isnan(in_range) ? search(-kPi, kPi) : in_range;
 }
 
-State initial_state(const Scenario& scenario, double* theta_used_rad) {
+namespace {
+
+// initial_state() given the static trim at t = 0 (simulate() needs it for the summary too:
+// one search, not two).
+State initial_state_at_trim(const Scenario& scenario, double trim_alpha_rad,
+                            double* theta_used_rad) {
   const Dynamics& d = *scenario.dynamics;
   const InitialConditions& ic = scenario.initial;
   const body::MassState mass = d.mass_state(0.0);
   double theta = ic.theta_rad;
   if (std::isnan(theta)) {
     // Vertical fall at trim: v_air_W = (0, 0, V) gives alpha = theta + 90 deg (phi = 0).
-    const double trim = static_trim_alpha_rad(d.aero(), mass);
-    theta = (std::isnan(trim) ? 0.0 : trim) - 0.5 * kPi;
+    theta = (std::isnan(trim_alpha_rad) ? 0.0 : trim_alpha_rad) - 0.5 * kPi;
   }
   if (theta_used_rad != nullptr) {
     *theta_used_rad = theta;
@@ -724,6 +728,16 @@ State initial_state(const Scenario& scenario, double* theta_used_rad) {
                                mass);
 }
 
+}  // namespace
+
+State initial_state(const Scenario& scenario, double* theta_used_rad) {
+  const double trim =
+      std::isnan(scenario.initial.theta_rad)
+          ? static_trim_alpha_rad(scenario.dynamics->aero(), scenario.dynamics->mass_state(0.0))
+          : std::numeric_limits<double>::quiet_NaN();
+  return initial_state_at_trim(scenario, trim, theta_used_rad);
+}
+
 // ---- The flight ----------------------------------------------------------------------------
 
 Result simulate(const Scenario& scenario, const Options& options) {
@@ -747,9 +761,10 @@ Result simulate(const Scenario& scenario, const Options& options) {
   Summary& sum = res.summary;
   SummaryAccumulator summary(options, dyn.aero().beta_range_rad(), &sum);
   double theta0 = 0.0;
-  const StateVector x0 = initial_state(scenario, &theta0).to_vector();
+  const double trim_rad = static_trim_alpha_rad(dyn.aero(), dyn.mass_state(0.0));
+  const StateVector x0 = initial_state_at_trim(scenario, trim_rad, &theta0).to_vector();
   sum.initial_pitch_deg = rad_to_deg(theta0);
-  sum.trim_alpha_deg = rad_to_deg(static_trim_alpha_rad(dyn.aero(), dyn.mass_state(0.0)));
+  sum.trim_alpha_deg = rad_to_deg(trim_rad);
 
   const std::vector<double> levels =
       speed_report_levels(scenario.initial.altitude_m, stop_level, options.speed_report_interval_m);
