@@ -1,9 +1,12 @@
 // `sitfly export MODEL_JSON --format csv|json|jsbsim -o PATH` (src/export/export.hpp) and
 // `sitfly export MODEL_JSON --format jsbsim-aircraft -o DIR [body options]`
 // (src/export/jsbsim_aircraft.hpp, docs/jsbsim.md). The body options are those of
-// `sitfly simulate` (same names, same defaults); the aircraft flies the derivatives, the
-// lateral-at-zero-beta decisions (aero/lateral.hpp, exporting::simulator_aero_options) and
-// the initial trim pitch the simulator would use (simulation::static_trim_alpha_rad).
+// `sitfly simulate` (same names, same defaults, --rate-model and --Cy-beta ... --Cnr
+// included); the aircraft flies the lateral-at-zero-beta decisions (aero/lateral.hpp,
+// exporting::simulator_aero_options), the derivatives the simulator flies (the body
+// model's linearised at the static trim about the CoM by default, or the strip
+// estimates, either overridden by an explicit value: simulation::IdentifiedAero::
+// derivatives()) and the initial trim pitch it would use (static_trim_alpha_rad).
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -20,6 +23,7 @@
 #include "export/export.hpp"
 #include "export/jsbsim_aircraft.hpp"
 #include "simulation/identified_aero.hpp"
+#include "simulation/jumper_flight.hpp"
 #include "simulation/simulate.hpp"
 
 namespace sitfly::cli {
@@ -41,6 +45,8 @@ int run_export(const Args& args) {
   exporting::ExportOptions o;
   exporting::JsbsimAircraftOptions ac;
   std::string pose_arg, pose_dir_arg, table_name = "paper", lateral_arg = "auto";
+  std::string rate_model_arg = "body";
+  simulation::IdentifiedAero::Options aopt;
   double mass_kg = 70.0, height_m = kNaN, rig_kg = 8.0, pitch_deg = kNaN;
   // clang-format off
   opts.add_options()
@@ -62,8 +68,11 @@ int run_export(const Args& args) {
     ("heading", checked(&ac.heading_deg, finite())->default_value(0.0), "jsbsim-aircraft: initial heading, deg")
     ("lateral-zero-beta", po::value(&lateral_arg)->default_value("auto"),
      "jsbsim-aircraft: identified Cy, Cl, Cn tables: auto (kept where > 3 u at trim) | identified | zero")
-    ("dt", checked(&ac.dt_s, positive())->default_value(ac.dt_s), "jsbsim-aircraft: JSBSim script step, s");
+    ("dt", checked(&ac.dt_s, positive())->default_value(ac.dt_s), "jsbsim-aircraft: JSBSim script step, s")
+    ("rate-model", po::value(&rate_model_arg)->default_value("body"),
+     "jsbsim-aircraft: derivatives of body (the segments' cross-flow, linearised at trim) | strip (linear estimates)");
   // clang-format on
+  add_derivative_options(opts, aopt.derivatives, "jsbsim-aircraft: ");
   po::positional_options_description pos;
   pos.add("model", 1);
   po::variables_map vm;
@@ -99,19 +108,47 @@ int run_export(const Args& args) {
                                                      : body::find_pose(pose_name, pose_dir);
   ac.pose_source = looks_like_file(pose_name) ? pose_name : "data/poses/" + pose_name + ".toml";
 
-  // What the simulator would fly: derivatives and lateral decisions (aero/lateral.hpp,
-  // through the export library), and the initial trim pitch, the simulator's own static
-  // trim about the CoM of the model as it flies it.
+  // What the simulator would fly (simulation/jumper_flight.cpp): the lateral decisions
+  // (aero/lateral.hpp, through the export library), the derivatives of its rate model
+  // with any explicit override, and the initial trim pitch, the simulator's own static
+  // trim about the CoM.
   const aero::LateralAtZeroBeta lateral = parse_lateral_at_zero_beta(lateral_arg);
+  const simulation::RateModel rate_model = parse_rate_model(rate_model_arg);
   ac.aero = exporting::simulator_aero_options(model, lateral);
   body::MassState ms;
   ms.properties = body::mass_properties(jumper, pose);
+  aopt.stature_m = height_m;
+  aopt.lateral_at_zero_beta = lateral;
+  if (rate_model == simulation::RateModel::kBody) {
+    aopt = simulation::with_body_rate_model(aopt, jumper, pose.angles_rad, ms.properties.com_m);
+  }
+  const simulation::IdentifiedAero flown(model, aopt);
+  ac.aero.derivatives = flown.derivatives();
+  std::string overridden;
+  const aero::Derivatives& g = aopt.derivatives;
+  for (const auto& [key, v] : {std::pair<const char*, double>{"Cy_beta", g.Cy_beta},
+                               {"Cl_beta", g.Cl_beta},
+                               {"Cn_beta", g.Cn_beta},
+                               {"Clp", g.Clp},
+                               {"Clr", g.Clr},
+                               {"Cmq", g.Cmq},
+                               {"Cnp", g.Cnp},
+                               {"Cnr", g.Cnr}}) {
+    if (!std::isnan(v)) {
+      overridden += (overridden.empty() ? "" : ", ") + std::string(key);
+    }
+  }
+  ac.derivatives_source =
+      (rate_model == simulation::RateModel::kBody
+           ? fmt::format("the body's segment cross-flow model (sitfly --rate-model body) "
+                         "linearised at the static trim about the CoM, alpha = {} deg",
+                         format_double(rad_to_deg(flown.derivative_alpha_rad()), 6))
+           : fmt::format("the strip and axisymmetric estimates (sitfly --rate-model strip) at "
+                         "alpha = {} deg",
+                         format_double(rad_to_deg(flown.derivative_alpha_rad()), 6))) +
+      (overridden.empty() ? "" : "; given explicitly: " + overridden);
   if (std::isnan(pitch_deg)) {
-    simulation::IdentifiedAero::Options aopt;
-    aopt.stature_m = height_m;
-    aopt.lateral_at_zero_beta = lateral;
-    const double trim =
-        simulation::static_trim_alpha_rad(simulation::IdentifiedAero(model, aopt), ms);
+    const double trim = simulation::static_trim_alpha_rad(flown, ms);
     ac.theta_rad = (std::isnan(trim) ? 0.0 : trim) - 0.5 * kPi;  // simulate.hpp's default
   } else {
     ac.theta_rad = deg_to_rad(pitch_deg);

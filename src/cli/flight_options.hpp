@@ -1,7 +1,8 @@
 // Option values shared by `sitfly simulate` and `sitfly export`: the jumper (--mass,
-// --height, --table paper|de-leva, --rig-mass; docs/body.md) and --lateral-zero-beta
+// --height, --table paper|de-leva, --rig-mass; docs/body.md), --lateral-zero-beta
 // auto|identified|zero (what the simulator does with the identified lateral coefficients
-// at zero sideslip; docs/simulation.md).
+// at zero sideslip; docs/simulation.md), --rate-model body|strip (also `sitfly validate`)
+// and the explicit derivatives --Cy-beta ... --Cnr that override the rate model's.
 #pragma once
 
 #include <string>
@@ -10,7 +11,10 @@
 
 #include "aero/lateral.hpp"
 #include "body/body.hpp"
+#include "cli/option_domain.hpp"
+#include "cli/options.hpp"
 #include "common/error.hpp"
+#include "simulation/identified_aero.hpp"
 
 namespace sitfly::cli {
 
@@ -45,6 +49,33 @@ inline aero::LateralAtZeroBeta parse_lateral_at_zero_beta(const std::string& nam
     return Lateral::kZero;
   }
   throw Error(fmt::format("--lateral-zero-beta: '{}' is not auto, identified or zero", name));
+}
+
+/// The rate model of --rate-model.
+inline simulation::RateModel parse_rate_model(const std::string& name) {
+  const auto m = simulation::rate_model_from_name(name);
+  if (!m) {
+    throw Error(fmt::format("--rate-model: '{}' is not body or strip", name));
+  }
+  return *m;
+}
+
+/// --Cy-beta ... --Cnr into `d` (NaN: not given, the rate model's), each help text
+/// after `prefix`.
+inline void add_derivative_options(po::options_description& opts, aero::Derivatives& d,
+                                   const std::string& prefix = "") {
+  const std::string def = " (default: the rate model's)";
+  // clang-format off
+  opts.add_options()
+    ("Cy-beta", checked(&d.Cy_beta, finite()), (prefix + "side-force derivative, 1/rad" + def).c_str())
+    ("Cl-beta", checked(&d.Cl_beta, finite()), (prefix + "rolling-moment derivative, 1/rad" + def).c_str())
+    ("Cn-beta", checked(&d.Cn_beta, finite()), (prefix + "yawing-moment derivative, 1/rad" + def).c_str())
+    ("Clp", checked(&d.Clp, finite()), (prefix + "roll damping" + def).c_str())
+    ("Clr", checked(&d.Clr, finite()), (prefix + "roll due to yaw rate" + def).c_str())
+    ("Cmq", checked(&d.Cmq, finite()), (prefix + "pitch damping" + def).c_str())
+    ("Cnp", checked(&d.Cnp, finite()), (prefix + "yaw due to roll rate" + def).c_str())
+    ("Cnr", checked(&d.Cnr, finite()), (prefix + "yaw damping" + def).c_str());
+  // clang-format on
 }
 
 }  // namespace sitfly::cli

@@ -166,14 +166,9 @@ int run_simulate(const Args& args) {
      "| strip (linear strip and axisymmetric estimates)")
     ("lateral-zero-beta", po::value(&lateral_arg)->default_value("auto"),
      "identified Cy, Cl, Cn at beta = 0: auto (kept where > 3 u at trim) | identified | zero")
-    ("Cy-beta", checked(&d.Cy_beta, finite()), "side-force derivative, 1/rad (default: the rate model's)")
-    ("Cl-beta", checked(&d.Cl_beta, finite()), "rolling-moment derivative, 1/rad (default: the rate model's)")
-    ("Cn-beta", checked(&d.Cn_beta, finite()), "yawing-moment derivative, 1/rad (default: the rate model's)")
-    ("Clp", checked(&d.Clp, finite()), "roll damping (default: the rate model's)")
-    ("Clr", checked(&d.Clr, finite()), "roll due to yaw rate (default: the rate model's)")
-    ("Cmq", checked(&d.Cmq, finite()), "pitch damping (default: the rate model's)")
-    ("Cnp", checked(&d.Cnp, finite()), "yaw due to roll rate (default: the rate model's)")
-    ("Cnr", checked(&d.Cnr, finite()), "yaw damping (default: the rate model's)")
+    ;
+  add_derivative_options(options, d);
+  options.add_options()
     ("output,o", po::value(&output_arg), "output directory (required)")
     ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV")
     ("gnss-noise-seed", checked(&gnss_seed, integer_at_least(0)), "seeded GNSS noise on --flysight (docs/jumplog.md)");
@@ -244,14 +239,11 @@ int run_simulate(const Args& args) {
         fmt::format("--compressibility: '{}' is not none or bluff-body", compressibility_arg));
   }
 
-  const auto rate_model = simulation::rate_model_from_name(rate_model_arg);
-  if (!rate_model) {
-    throw Error(fmt::format("--rate-model: '{}' is not body or strip", rate_model_arg));
-  }
+  const simulation::RateModel rate_model = parse_rate_model(rate_model_arg);
 
   Json inputs = Json::object();
   simulation::JumperFlightSetup setup;
-  setup.rate_model = *rate_model;
+  setup.rate_model = rate_model;
   for (const auto& f : model_files) {
     setup.models.push_back(aero::read_model_json(f));
     inputs[f] = sha256_hex_of_file(f);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/flight_options.hpp"
 #include "cli/montecarlo_options.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
@@ -143,11 +144,7 @@ int run_validate(const Args& args) {
   }
   flight.compressibility = *drag_rise;
   mc_flight.compressibility = flight.compressibility;  // the draws fly with it too
-  const auto rates = simulation::rate_model_from_name(rate_model);
-  if (!rates) {
-    throw Error(fmt::format("--rate-model: '{}' is not body or strip", rate_model));
-  }
-  flight.rate_model = *rates;
+  flight.rate_model = parse_rate_model(rate_model);
   mc_flight.rate_model = flight.rate_model;
   if (longitudinal) {
     flight.mode = simulation::Mode::kLongitudinal;

@@ -173,6 +173,10 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
                    xml_escape(pose.name),
                    o.pose_source.empty() ? "" : " (" + xml_escape(o.pose_source) + ")",
                    fd(a.mass.mass_kg), fd(jumper.options.rig_mass_kg));
+  if (!o.derivatives_source.empty()) {
+    x += fmt::format("    <note>Damping and sideslip derivatives: {}</note>\n",
+                     xml_escape(o.derivatives_source));
+  }
   x += "    <note>No engine, no controls: a falling body</note>\n";
   x += "  </fileheader>\n\n";
 

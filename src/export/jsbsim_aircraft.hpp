@@ -60,6 +60,9 @@ struct JsbsimAircraftOptions {
   ExportOptions tables;     ///< table step, deg
   JsbsimAeroOptions aero;   ///< derivatives and lateral tables (default: tables only)
   std::string pose_source;  ///< what the mass balance was computed for (for the header)
+  /// Where the damping and sideslip derivatives of `aero` come from (a <note> in the
+  /// fileheader; empty: none written).
+  std::string derivatives_source;
   /// The drop (paper's case): altitude above sea level, terrain elevation, at rest.
   double drop_altitude_m = 2000.0;
   double ground_altitude_m = 0.0;

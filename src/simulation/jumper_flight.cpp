@@ -68,6 +68,16 @@ std::shared_ptr<const AeroModel> make_identified_aero(const aero::Model& model,
   return std::make_shared<const CompressibleAero>(std::move(identified), p_RoMrc_B);
 }
 
+IdentifiedAero::Options with_body_rate_model(IdentifiedAero::Options options,
+                                             const body::Jumper& jumper,
+                                             const body::JointVector& angles_rad,
+                                             const Eigen::Vector3d& p_RoCm_B_m) {
+  options.body =
+      std::make_shared<const BodyCrossflow>(BodyCrossflow::of_jumper(jumper, angles_rad));
+  options.p_RoCm_B_m = p_RoCm_B_m;
+  return options;
+}
+
 JumperFlight build_jumper_flight(const JumperFlightSetup& setup) {
   if (setup.models.empty()) {
     throw Error("jumper flight: no identified model given");
@@ -110,9 +120,8 @@ JumperFlight build_jumper_flight(const JumperFlightSetup& setup) {
   IdentifiedAero::Options aero_options = setup.aero;
   if (setup.rate_model == RateModel::kBody) {
     if (f.pose) {
-      aero_options.body = std::make_shared<const BodyCrossflow>(
-          BodyCrossflow::of_jumper(*jumper, f.pose->angles_rad));
-      aero_options.p_RoCm_B_m = mass->at(0.0).properties.com_m;
+      aero_options = with_body_rate_model(aero_options, *jumper, f.pose->angles_rad,
+                                          mass->at(0.0).properties.com_m);
     } else {
       f.diagnostics.push_back(
           {"", 0, "", "rate_model_strip",

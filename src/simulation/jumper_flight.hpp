@@ -62,6 +62,15 @@ struct JumperFlight {
   std::vector<Diagnostic> diagnostics;
 };
 
+/// `options` flying the body's cross-flow model of `jumper` in the joint angles
+/// `angles_rad`, its derivatives taken at the static trim about the centre of mass
+/// p_RoCm_B_m (identified_aero.hpp, "Body model"): what build_jumper_flight flies with
+/// RateModel::kBody and a fixed pose, and what `sitfly export` linearises.
+IdentifiedAero::Options with_body_rate_model(IdentifiedAero::Options options,
+                                             const body::Jumper& jumper,
+                                             const body::JointVector& angles_rad,
+                                             const Eigen::Vector3d& p_RoCm_B_m);
+
 /// The identified aerodynamics of `model` at the scale of a jumper of stature_m
 /// (options.stature_m is replaced), with the drag rise of `compressibility` acting at
 /// its MRC: what build_jumper_flight flies.

@@ -6,7 +6,10 @@
 // reduction.json, copied into a fresh temporary directory per test.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aero/model.hpp"
@@ -432,6 +435,81 @@ TEST_F(ExportCli, WritesCsvJsonAndJsbsim) {
       EXPECT_NE(text.find("aero/alpha-rad"), std::string::npos);
     }
   }
+}
+
+/// The derivative values of a JSBSim aircraft file: function aero/coefficient/<name> ->
+/// its <value> (derivatives that are zero are not written).
+std::map<std::string, double> exported_derivatives(const std::string& xml) {
+  std::map<std::string, double> out;
+  const std::regex fn(
+      R"re(<function name="aero/coefficient/(\w+)">(?:(?!</function>)[\s\S])*?<value>([^<]+)</value>)re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), fn); it != std::sregex_iterator();
+       ++it) {
+    out[(*it)[1].str()] = *parse_double((*it)[2].str());
+  }
+  return out;
+}
+
+TEST_F(ExportCli, JsbsimAircraftWritesTheDerivativesTheSimulatorFlies) {
+  // The aircraft's damping and sideslip derivatives are those `sitfly simulate` flies with
+  // the same options (summary.json aerodynamics.derivatives): the body model's linearised
+  // at trim by default, the strip estimates with --rate-model strip, and an explicit
+  // --Cmq replaces the rate model's.
+  TempDir dir("export-rates");
+  const std::string model = (kBundled / "A.json").string();
+  const char* names[] = {"Cy_beta", "Cl_beta", "Cn_beta", "Clp", "Clr", "Cmq", "Cnp", "Cnr"};
+  std::map<std::string, std::map<std::string, double>> exported;
+  std::map<std::string, std::string> notes;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"body", {}}, {"strip", {"--rate-model", "strip"}}, {"cmq", {"--Cmq", "-0.5"}}};
+  for (const auto& [name, extra] : cases) {
+    SCOPED_TRACE(name);
+    std::vector<std::string> ex = {"export",          model, "--format",
+                                   "jsbsim-aircraft", "-o",  (dir / ("jsb-" + name)).string()};
+    std::vector<std::string> sim = {"simulate", "--model", model, "-o",
+                                    (dir / ("sim-" + name)).string()};
+    ex.insert(ex.end(), extra.begin(), extra.end());
+    sim.insert(sim.end(), extra.begin(), extra.end());
+    const auto e = run_sitfly(ex);
+    ASSERT_EQ(e.status, 0) << e.err;
+    const auto r = run_sitfly(sim);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string xml =
+        read_all(dir / ("jsb-" + name) / "aircraft" / "sitfly-2010-A" / "sitfly-2010-A.xml");
+    exported[name] = exported_derivatives(xml);
+    const std::smatch note = [&] {
+      std::smatch m;
+      std::regex_search(xml, m,
+                        std::regex("<note>Damping and sideslip derivatives: ([^<]+)</note>"));
+      return m;
+    }();
+    ASSERT_FALSE(note.empty());
+    notes[name] = note[1].str();
+    const Json flown =
+        read_json(dir / ("sim-" + name) / "summary.json").at("aerodynamics").at("derivatives");
+    for (const char* d : names) {
+      const double v = flown.at(d).get<double>();
+      if (v == 0.0) {
+        EXPECT_EQ(exported[name].count(d), 0U) << d;
+      } else {
+        ASSERT_EQ(exported[name].count(d), 1U) << d;
+        EXPECT_EQ(exported[name][d], v) << d;
+      }
+    }
+  }
+  EXPECT_NE(exported["body"]["Cmq"], exported["strip"]["Cmq"]);
+  EXPECT_EQ(exported["cmq"]["Cmq"], -0.5);
+  EXPECT_EQ(exported["cmq"]["Clp"], exported["body"]["Clp"]);
+  EXPECT_NE(notes["body"].find("--rate-model body"), std::string::npos) << notes["body"];
+  EXPECT_NE(notes["strip"].find("--rate-model strip"), std::string::npos) << notes["strip"];
+  EXPECT_NE(notes["cmq"].find("given explicitly: Cmq"), std::string::npos) << notes["cmq"];
+  // An unknown rate model: exit 1, one line naming the option, nothing written.
+  const auto bad = run_sitfly({"export", model, "--format", "jsbsim-aircraft", "--rate-model",
+                               "panel", "-o", (dir / "jsb-bad").string()});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--rate-model: 'panel' is not body or strip"), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "jsb-bad"));
 }
 
 TEST_F(ExportCli, StepOptionSetsTheGrid) {
