@@ -389,6 +389,11 @@ class OutputSampler {
 
 // ---- Summary accumulator ----------------------------------------------------------------
 
+/// A roll or yaw rate at t = 0 above this makes the start a motion of its own (Divergence,
+/// simulate.hpp): 1e-3 rad/s, 14 times the Earth's rate, far below a jumper thrown
+/// spinning (0.1 rad/s and more).
+constexpr double kQuietStartLateralRate_rps = 1e-3;
+
 /// Running maxima, time outside the alpha range, lateral divergence, the speed table;
 /// finish() writes the end values, the means and the diagnostics.
 class SummaryAccumulator {
@@ -401,6 +406,12 @@ class SummaryAccumulator {
 
   /// The state at `s` held for dt seconds (the step that starts there).
   void monitor(const Sample& s, double dt) {
+    if (!seen_start_) {
+      // The start's lateral motion (Divergence, simulate.hpp): a roll or yaw rate.
+      seen_start_ = true;
+      start_rotates_laterally_ =
+          std::hypot(s.air.w_WB_B.x(), s.air.w_WB_B.z()) > kQuietStartLateralRate_rps;
+    }
     const double speed = speed_of(s);
     if (speed > sum_.max_speed_mps) {
       sum_.max_speed_mps = speed;
@@ -497,6 +508,15 @@ class SummaryAccumulator {
                                   Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX()))
                                      .toRotationMatrix();
     const Eigen::Vector3d wind_N = s.v_WRo_N_mps - R_NB * s.air.v_air_B;
+    if (!monitored_) {
+      // A start without sideslip or lateral rotation (a release in calm air, in trim or
+      // not) is quiet: what comes later grew, or came with the wind (simulate.hpp).
+      monitored_ = true;
+      if (!start_rotates_laterally_ && b <= 0.5 * thr) {
+        chain_ = Divergence::Cause::kNone;
+        wind_ref_N_ = wind_N;
+      }
+    }
     if (b <= 0.5 * thr) {
       quiet_start_s_ = std::isnan(quiet_start_s_) ? s.t_s : quiet_start_s_;
       if (s.t_s - quiet_start_s_ >= o_.divergence_quiet_s) {
@@ -602,8 +622,10 @@ class SummaryAccumulator {
   std::pair<double, double> beta_range_rad_;
   Summary& sum_;
   bool above_ = false;
+  bool seen_start_ = false, start_rotates_laterally_ = false, monitored_ = false;
   // The cause of the present motion: the initial condition until the sideslip has been
-  // quiet (below half the threshold) for divergence_quiet_s; kNone once it has.
+  // quiet (below half the threshold) for divergence_quiet_s, or from a quiet start;
+  // kNone once it has.
   Divergence::Cause chain_ = Divergence::Cause::kInitialCondition;
   double quiet_start_s_ = kNaN;
   Eigen::Vector3d wind_ref_N_ = Eigen::Vector3d::Zero();

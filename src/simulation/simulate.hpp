@@ -122,8 +122,12 @@ struct SpeedAtAltitude {
 /// |beta| has stayed below half the threshold for Options::divergence_quiet_s. Each
 /// excursion above the threshold is classified when it begins:
 ///  - kInitialCondition: the flight has not been quiet since the start (released at rest
-///    across a wind: beta = -90 deg at t = 0; thrown sideways; started off trim): the
-///    motion of the initial condition, nothing grew from a small sideslip;
+///    across a wind: beta = -90 deg at t = 0; thrown sideways or spinning): the motion of
+///    the initial condition, nothing grew from a small sideslip. A start with |beta|
+///    below half the threshold at the first monitored sample and no roll or yaw rate at
+///    t = 0 (a release in calm air, in trim or pitched off it) counts as quiet at once:
+///    a sideslip that appears later, even within divergence_quiet_s, grew or came with
+///    the wind;
 ///  - kWindChange: after a quiet stretch the wind changed (a gust, a shear), and with the
 ///    wind of the last instant |beta| was below half the threshold the present motion
 ///    would have a sideslip below the threshold: the air moved, not the body;

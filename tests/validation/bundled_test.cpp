@@ -4,7 +4,10 @@
 // with one and two threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "aero/model.hpp"
 #include "common/units.hpp"
@@ -68,6 +71,35 @@ TEST(Bundled, ModelAlteredAfterFittingFails) {
   EXPECT_FALSE(table->pass);
   const Json j = validation_json(m, r, options_for("A"), Json::object());
   EXPECT_EQ(j.at("verdict"), "fail");
+}
+
+TEST(Bundled, SideslipStatementOfTheFlightIsListedOnce) {
+  // A constant yawing moment Cn = 0.01 (u 1e-5: kept by the 3 u rule) turns the calm,
+  // symmetric fall of A: the sideslip grows past the threshold, and validate lists the
+  // flight's statement once (copied from the flight's diagnostics), not a second time.
+  aero::Model m = aero::read_model_json(kDir / "A.json");
+  const aero::CoefficientModel& cx = m.coefficients.at(aero::Coefficient::Cx);
+  aero::CoefficientModel cn;
+  cn.structure = {aero::StructureKind::kPolynomial, 0};
+  cn.parameters = Eigen::VectorXd::Constant(1, 0.01);
+  cn.covariance = Eigen::MatrixXd::Constant(1, 1, 1e-10);
+  cn.parameter_names = {"a0"};
+  cn.alpha_min_rad = cx.alpha_min_rad;
+  cn.alpha_max_rad = cx.alpha_max_rad;
+  m.coefficients[aero::Coefficient::Cn] = cn;
+  const ValidationResult r = validate(m, options_for("A"));
+  const auto count = [](const std::vector<Diagnostic>& ds, const std::string& rule) {
+    return std::count_if(ds.begin(), ds.end(), [&](const Diagnostic& d) { return d.rule == rule; });
+  };
+  // Released at rest in calm air without sideslip or rotation: the sideslip grew (from the
+  // asymmetry), it was not the initial condition's, though it passes 15 deg within 2 s.
+  ASSERT_TRUE(r.simulation.summary.lateral.detected) << r.simulation.summary.lateral.statement;
+  EXPECT_EQ(r.simulation.summary.lateral.cause, simulation::Divergence::Cause::kGrowth);
+  EXPECT_LT(r.simulation.summary.lateral.t_s, 2.0);
+  ASSERT_EQ(count(r.simulation.diagnostics, "lateral_divergence"), 1);
+  for (const std::string rule : {"initial_sideslip", "wind_sideslip", "lateral_divergence"}) {
+    EXPECT_EQ(count(r.diagnostics, rule), count(r.simulation.diagnostics, rule)) << rule;
+  }
 }
 
 TEST(Bundled, MonteCarloIsTheSameWithOneAndTwoThreads) {
