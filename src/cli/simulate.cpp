@@ -30,6 +30,7 @@
 #include "simulation/jumper_flight.hpp"
 #include "simulation/output.hpp"
 #include "simulation/simulate.hpp"
+#include "validation/log_comparison.hpp"
 
 namespace sitfly::cli {
 namespace {
@@ -331,12 +332,7 @@ int run_simulate(const Args& args) {
                   {"arguments", args}};
   simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
-    std::vector<jumplog::TrackPoint> track;
-    for (const auto& x : result.trajectory) {
-      track.push_back(jumplog::track_point(x.t_s, x.state.p_WRo_W.x(), x.state.p_WRo_W.y(),
-                                           x.altitude_m, x.state.q_WB * x.vel.v_WRo_B, 41.4,
-                                           -88.79));
-    }
+    std::vector<jumplog::TrackPoint> track = validation::flysight_track(result);
     if (vm.count("gnss-noise-seed") != 0U) {
       track = jumplog::add_gnss_noise(std::move(track), {}, gnss_seed);
     }

@@ -291,6 +291,17 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
   return c;
 }
 
+std::vector<jumplog::TrackPoint> flysight_track(const simulation::Result& flight, double lat0_deg,
+                                                double lon0_deg) {
+  std::vector<jumplog::TrackPoint> track;
+  track.reserve(flight.trajectory.size());
+  for (const auto& x : flight.trajectory) {
+    track.push_back(jumplog::track_point(x.t_s, x.north_m, x.east_m, x.altitude_m, x.v_Bcm_W,
+                                         lat0_deg, lon0_deg));
+  }
+  return track;
+}
+
 std::string comparison_csv(const LogComparison& c) {
   const auto field = [](double x) { return std::isfinite(x) ? format_double(x) : std::string(); };
   std::string out =

@@ -119,6 +119,15 @@ struct LogComparison {
 LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis& log,
                                const LogComparisonSetup& setup);
 
+/// The simulated jump as a FlySight logs it (the round trip of `sitfly simulate --flysight`,
+/// issue #13): one solution per trajectory sample, with the CoM's velocity over the ground
+/// (NED; the point mass of jumplog's fit) at Ro's north, east and altitude (the CoM is
+/// within a metre of Ro, below the receiver's position noise), mapped to latitude and
+/// longitude from (lat0, lon0) by jumplog::track_point. Every accuracy 0: the GNSS noise,
+/// seeded, is jumplog::add_gnss_noise's, so one flight can be noised per seed.
+std::vector<jumplog::TrackPoint> flysight_track(const simulation::Result& flight,
+                                                double lat0_deg = 41.4, double lon0_deg = -88.79);
+
 /// DIR/comparison.csv: altitude_m, log_vertical_speed_mps, simulated_vertical_speed_mps,
 /// quasi_steady_vertical_speed_mps, matched_mass_vertical_speed_mps (empty: not defined).
 std::string comparison_csv(const LogComparison& comparison);

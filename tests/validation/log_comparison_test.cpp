@@ -44,12 +44,7 @@ std::vector<jumplog::TrackPoint> simulated_track(const aero::Model& model, doubl
   const simulation::Result r = simulation::simulate(f.scenario, o);
   EXPECT_EQ(r.status, simulation::Status::kOk) << r.message;
   *drift_east_m = r.summary.drift_east_m;
-  std::vector<jumplog::TrackPoint> track;
-  for (const auto& x : r.trajectory) {
-    track.push_back(jumplog::track_point(x.t_s, x.state.p_WRo_W.x(), x.state.p_WRo_W.y(),
-                                         x.altitude_m, x.v_Bcm_W, 41.4, -88.79));
-  }
-  return track;
+  return flysight_track(r);  // what `sitfly simulate --flysight` writes
 }
 
 TEST(LogComparison, SteadyDescentIsTheGlideBalanceAndItsDerivatives) {
