@@ -1,0 +1,170 @@
+// The round trip of issue #13 through the 6-DOF simulator: the bundled tunnel jumper
+// (model A of identification/sitfly-2010) flown once through a wind profile, written by
+// the simulator's FlySight writer (validation::flysight_track, what `sitfly simulate
+// --flysight` writes) with jumplog's seeded GNSS noise, one noise draw per seed, read
+// back and analysed by `sitfly log`'s analysis; the identified drag area and wind are
+// held against the truth taken from the simulated flight itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "aero/model.hpp"
+#include "atmosphere/wind.hpp"
+#include "jumplog/jumplog.hpp"
+#include "simulation/jumper_flight.hpp"
+#include "validation/log_comparison.hpp"
+
+namespace sitfly::validation {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kModel = fs::path(SITFLY_SOURCE_DIR) / "identification" / "sitfly-2010" / "A.json";
+
+constexpr double kMass_kg = 70.0;
+
+/// Wind linear in altitude (every knot grid of the fit represents it exactly), NED.
+atmosphere::WindProfile wind_profile() {
+  return atmosphere::WindProfile(
+      {{0.0, Eigen::Vector3d(3.0, -2.0, 0.0)}, {5000.0, Eigen::Vector3d(12.0, 6.0, 0.0)}},
+      "linear test wind");
+}
+
+/// Model A at 70 kg from 4000 m, thrown at 40 m/s east in trim (as in
+/// log_comparison_test.cpp), through wind_profile(), to the opening at 1000 m.
+simulation::Result fly(const aero::Model& model) {
+  simulation::JumperFlightSetup js;
+  js.models = {model};
+  js.model_source = kModel.string();
+  js.mass_kg = kMass_kg;
+  js.environment.wind = wind_profile();
+  js.initial.altitude_m = 4000.0;
+  js.initial.v_WRo_W_mps = {0.0, 40.0, 0.0};
+  js.initial.psi_rad = M_PI / 2.0;
+  js.open_altitude_m = 1000.0;
+  simulation::JumperFlight f = simulation::build_jumper_flight(js);
+  const auto& dyn = *f.scenario.dynamics;
+  f.scenario.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
+  simulation::Options o;
+  o.step_s = 2e-3;
+  return simulation::simulate(f.scenario, o);
+}
+
+/// The simulator's own drag area per kg at a trajectory sample, as the fit defines it
+/// (jumplog.hpp): the aerodynamic force's component against the CoM's airspeed v_a =
+/// v_cm - w(h), CdS/m = -F . v_a / (1/2 rho V^3 m), rho the sample's density.
+double drag_area_per_kg(const simulation::Sample& s, const atmosphere::WindProfile& wind) {
+  const Eigen::Vector3d F_W = s.state.q_WB * s.aero.F_B;
+  const Eigen::Vector3d v_a = s.v_Bcm_W - wind.at(s.altitude_m);
+  const double V = v_a.norm();
+  return -F_W.dot(v_a) / (0.5 * s.air.density_kgm3 * V * V * V * kMass_kg);
+}
+
+/// The direction of the CoM's horizontal airspeed, rad from north.
+double airspeed_heading_rad(const simulation::Sample& s, const atmosphere::WindProfile& wind) {
+  const Eigen::Vector3d v_a = s.v_Bcm_W - wind.at(s.altitude_m);
+  return std::atan2(v_a.y(), v_a.x());
+}
+
+TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
+  // 50 noise draws (NoiseModel{}, seeds 1-50) on one 6-DOF flight, each analysed with a
+  // constant drag area (`sitfly log --drag constant`, the claim the truth can be held to:
+  // the simulated jumper keeps its pose). The truth CdS/m is the simulator's own: its
+  // aerodynamic force against the CoM's airspeed at every trajectory sample (10 Hz, the
+  // track's rows) inside the fit's window [exit + 2 s, deployment - 1 s], averaged.
+  //
+  // Drag: the identified CdS/m must hold the truth within 2 stated u in at least 44 of 50
+  // (p = 0.954: P(fewer than 44) < 1 %), with the z-scores' RMS in [0.6, 1.4]. Measured:
+  // 45/50, z RMS 1.05. The exit transient does not bias it: the thrown jumper exits in
+  // trim, and the simulator's CdS/m over the window spans 0.003342-0.003387 m^2/kg; its
+  // mean is 0.15 u (u ~0.27 %) above that of the window's second half (the steady fall),
+  // checked below (< 1.5 u). Run time ~1.5 s (RelWithDebInfo): one flight, 50 fits.
+  //
+  // Wind: NOT recovered below the exit. The 6-DOF sit-flyer glides (lift/drag ~0.17) along
+  // its body, and it yaws in the fall (heading 90 -> 130 deg): its horizontal airspeed
+  // turns from 106 to 127 deg over the window. The point mass's airspeed keeps its
+  // direction except where the wind changes with altitude, so the fit turns it with a
+  // wind shear that is not there: chi2/dof ~1.0 with the north wind 10-16 m/s off at the
+  // lower knots (measured: 155 of 600 lower-knot components within 2 u, z RMS 16). Only
+  // the top knot, where the aircraft's known velocity fixes the airspeed's direction, is
+  // covered, and only just: 88 of 100 components, on the binomial bound.
+  // Asserted as such (the bias, and its cause in the flight), so that a fit that models
+  // the glide's heading makes this test fail and turns it into the coverage test.
+  const aero::Model model = aero::read_model_json(kModel);
+  const atmosphere::WindProfile wind = wind_profile();
+  const simulation::Result flight = fly(model);
+  ASSERT_EQ(flight.status, simulation::Status::kOk) << flight.message;
+  const std::vector<jumplog::TrackPoint> truth = flysight_track(flight);
+  ASSERT_EQ(truth.size(), flight.trajectory.size());
+  jumplog::AnalysisOptions ao;
+  ao.mass_kg = kMass_kg;
+  ao.fit.drag_per_band = false;
+  constexpr int kSeeds = 50;
+  int drag_in = 0, top_in = 0, top_n = 0, lower_in = 0, lower_n = 0;
+  double z2_drag = 0.0, z2_lower = 0.0, turn_rad = 0.0, steady_bias = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE(seed);
+    const auto noisy = jumplog::add_gnss_noise(truth, {}, static_cast<std::uint64_t>(seed));
+    const jumplog::Analysis a = jumplog::analyse(
+        jumplog::parse_track(jumplog::flysight2_track_csv(noisy), "TRACK.CSV", {}), ao);
+    ASSERT_TRUE(a.fit && a.fit->ok) << (a.fit ? a.fit->message : "no fit");
+    const jumplog::FitResult& r = *a.fit;
+    ASSERT_TRUE(r.lift_identified);
+    std::vector<const simulation::Sample*> window;
+    for (const auto& s : flight.trajectory) {
+      if (s.t_s >= r.t_start_s && s.t_s <= r.t_end_s) {
+        window.push_back(&s);
+      }
+    }
+    ASSERT_GT(window.size(), 300U);  // ~42 s at 10 Hz
+    double sum = 0.0, sum_late = 0.0;
+    for (std::size_t i = 0; i < window.size(); ++i) {
+      const double k = drag_area_per_kg(*window[i], wind);
+      sum += k;
+      sum_late += 2 * i >= window.size() ? k : 0.0;
+    }
+    const double k_truth = sum / static_cast<double>(window.size());
+    const double k_late = sum_late / static_cast<double>(window.size() - (window.size() + 1) / 2);
+    steady_bias = std::max(steady_bias, (k_truth - k_late) / r.u_drag_area_per_kg_m2pkg);
+    const double zd = (r.drag_area_per_kg_m2pkg - k_truth) / r.u_drag_area_per_kg_m2pkg;
+    z2_drag += zd * zd;
+    drag_in += std::abs(zd) <= 2.0 ? 1 : 0;
+    turn_rad =
+        airspeed_heading_rad(*window.back(), wind) - airspeed_heading_rad(*window.front(), wind);
+    for (std::size_t k = 0; k < r.wind.altitude_m.size(); ++k) {
+      const Eigen::Vector3d w = wind.at(r.wind.altitude_m[k]);
+      const bool top = k + 1 == r.wind.altitude_m.size();
+      for (int c = 0; c < 2; ++c) {
+        const double z = (r.wind.wind_NE_mps[k][c] - w[c]) / r.u_wind_NE_mps[k][c];
+        (top ? top_in : lower_in) += std::abs(z) <= 2.0 ? 1 : 0;
+        ++(top ? top_n : lower_n);
+        z2_lower += top ? 0.0 : z * z;
+      }
+    }
+  }
+  const double rms_drag = std::sqrt(z2_drag / kSeeds);
+  const double rms_lower = std::sqrt(z2_lower / lower_n);
+  std::cout << fmt::format(
+      "6-DOF round trip over {} seeds: CdS/m within 2u in {}/{}, z RMS {:.3f} (window mean "
+      "minus steady half at most {:.2f} u); wind: top knot {}/{}, lower knots {}/{} (z RMS "
+      "{:.1f}); the airspeed turns {:.1f} deg over the window\n",
+      kSeeds, drag_in, kSeeds, rms_drag, steady_bias, top_in, top_n, lower_in, lower_n, rms_lower,
+      turn_rad * 180.0 / M_PI);
+  EXPECT_GE(drag_in, 44);
+  EXPECT_GT(rms_drag, 0.6);
+  EXPECT_LT(rms_drag, 1.4);
+  EXPECT_LT(steady_bias, 1.5);  // the exit transient moves the truth by less than 1.5 u
+  // The top knot: the same binomial bound per component (2 per seed: 88 of 100).
+  EXPECT_GE(top_in, 88);
+  // Below it, the bias and its cause.
+  EXPECT_GT(turn_rad * 180.0 / M_PI, 15.0);
+  EXPECT_LT(lower_in, lower_n / 2);
+  EXPECT_GT(rms_lower, 5.0);
+}
+
+}  // namespace
+}  // namespace sitfly::validation
