@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -116,6 +118,7 @@ void check_options(const Options& o) {
   positive(o.event_time_tolerance_s, "event_time_tolerance_s");
   positive(o.speed_report_interval_m, "speed_report_interval_m");
   positive(o.max_mach, "max_mach");
+  positive(o.max_rotation_per_step_rad, "max_rotation_per_step_rad");
   if (o.integrator == Integrator::kDormandPrince) {
     positive(o.relative_tolerance, "relative_tolerance");
     positive(o.absolute_tolerance, "absolute_tolerance");
@@ -127,6 +130,17 @@ void check_options(const Options& o) {
 double speed_of(const Sample& s) {
   return s.v_Bcm_W.norm();
 }
+
+/// A step refused by a rule of the integration; `rule` names the flight's Diagnostic.
+class StepRefused : public Error {
+ public:
+  StepRefused(std::string rule, const std::string& message)
+      : Error(message), rule_(std::move(rule)) {}
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string rule_;
+};
 
 // Two times closer than this are the same output instant (step ends vs k * interval).
 constexpr double kSameTime_s = 1e-9;
@@ -197,6 +211,19 @@ class Stepper {
                                   format_double(o_.min_step_s), format_double(t_)));
         }
       }
+    }
+    // The step must resolve the body's rotation (Options::max_rotation_per_step_rad): the
+    // rate at its start times its length (Dormand-Prince: the accepted length).
+    const double w_rps = here_.vel.w_WB_B.norm();
+    if (w_rps * hs > o_.max_rotation_per_step_rad) {
+      throw StepRefused(
+          "rotation_unresolved",
+          fmt::format("the body would turn {} rad in one step (|w| = {} rad/s, h = {} s), above "
+                      "max_rotation_per_step_rad = {} rad: the step no longer resolves the "
+                      "rotation (RK4 amplifies it beyond 2 sqrt(2) rad per step); the jumper "
+                      "spun up, stopped here",
+                      format_double(w_rps * hs, 4), format_double(w_rps, 5), format_double(hs),
+                      format_double(o_.max_rotation_per_step_rad)));
     }
     ++steps_;
     max_q_error_ = std::max(max_q_error_, std::abs(packed::q_WB_wxyz(x_new).norm() - 1.0));
@@ -816,11 +843,16 @@ Result simulate(const Scenario& scenario, const Options& options) {
       output.at_step_end(stepper.here());
     }
   } catch (const Error& e) {
+    // The step that failed: its number, its start, the rule (the state stays at its start).
+    const auto* refused = dynamic_cast<const StepRefused*>(&e);
     res.status = Status::kFailed;
     res.end_event = "failed";
-    res.message = fmt::format("flight failed: {}", e.what());
-    res.diagnostics.push_back(
-        {"", 0, fmt::format("t={}", format_double(stepper.t())), "flight_failed", res.message});
+    res.message = fmt::format("flight failed: step {} from t = {} s at altitude {} m: {}",
+                              stepper.steps() + 1, format_double(stepper.t()),
+                              format_double(stepper.here().altitude_m, 8), e.what());
+    res.diagnostics.push_back({"", 0, fmt::format("t={}", format_double(stepper.t())),
+                               refused != nullptr ? refused->rule() : "flight_failed",
+                               res.message});
   }
 
   // --- summary ---

@@ -77,6 +77,13 @@ struct Options {
   double min_step_s = 1e-10;         ///< Dormand-Prince: below this the run fails
   double output_interval_s = 0.1;    ///< trajectory sampling; <= 0: every step
   double max_time_s = 600.0;         ///< stop with status kMaxTime
+  /// The most a step may turn the body, |w| h (rad), at the step's start: beyond it the
+  /// flight fails with the rule `rotation_unresolved`. RK4 is stable on a rotation only for
+  /// |w| h < 2 sqrt(2) (its stability region on the imaginary axis; Hairer & Wanner,
+  /// "Solving ODEs II", sec. IV.2, Fig. 2.1), and loses 0.6 % of the amplitude per step at
+  /// 1 rad: a jumper spun up past it (a tumble the rate model feeds) is no longer integrated
+  /// but amplified, to speeds of 1e6 m/s and altitudes of -500 km in a few steps.
+  double max_rotation_per_step_rad = 1.0;
   double event_time_tolerance_s = 1e-10;
   double speed_report_interval_m = 250.0;  ///< speed_at table every this many metres
   /// Lateral divergence is reported at the first time |beta| exceeds this (airspeed
@@ -176,7 +183,7 @@ struct Summary {
 enum class Status {
   kOk,       ///< reached the opening altitude or the ground
   kMaxTime,  ///< stopped at Options::max_time_s
-  kFailed,   ///< step size underflow, non-finite state, left the atmosphere
+  kFailed,   ///< step size underflow, non-finite state, left the atmosphere, rotation unresolved
 };
 std::string_view name(Status status);
 

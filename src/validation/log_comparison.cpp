@@ -66,6 +66,7 @@ Flown fly_setup(const aero::Model& model, const jumplog::Analysis& log,
   simulation::JumperFlightSetup js;
   js.models = {model};
   js.model_source = setup.model_source;
+  js.rate_model = setup.rate_model;
   js.mass_kg = mass_kg;
   js.stature_m = setup.stature_m;
   js.environment.atmosphere = air;
@@ -316,8 +317,10 @@ std::string comparison_csv(const LogComparison& c) {
 
 Json comparison_json(const LogComparison& c) {
   const auto flight = [&](const simulation::Result& r) {
+    // A failed flight's message names its step, time and the rule broken (simulate.hpp).
     return Json{{"status", std::string(simulation::name(r.status))},
                 {"end_event", r.end_event},
+                {"message", r.message},
                 {"freefall_time_s", r.summary.fall_time_s},
                 {"drift_north_m", r.summary.drift_north_m},
                 {"drift_east_m", r.summary.drift_east_m}};

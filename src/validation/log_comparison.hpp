@@ -45,6 +45,7 @@
 #include "aero/model.hpp"
 #include "common/json.hpp"
 #include "jumplog/jumplog.hpp"
+#include "simulation/jumper_flight.hpp"
 #include "simulation/simulate.hpp"
 
 namespace sitfly::validation {
@@ -55,7 +56,9 @@ struct LogComparisonSetup {
   std::optional<double> mass_kg;
   double stature_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the model's length
   double step_s = 2e-3;                                         ///< RK4 step of the 6-DOF
-  bool calm_air = false;          ///< fly in calm air instead of the identified wind
+  bool calm_air = false;  ///< fly in calm air instead of the identified wind
+  /// The rate and sideslip loads of the flights (simulation/jumper_flight.hpp).
+  simulation::RateModel rate_model = simulation::RateModel::kBody;
   double altitude_step_m = 10.0;  ///< of the vertical-speed-vs-altitude table
   double min_mass_kg = 0.0;       ///< of the bracket of m*; 0: rig mass + 1 kg
   double max_mass_kg = 1000.0;

@@ -155,6 +155,34 @@ TEST(Simulate, MaxTimeAndFlightFailureAreStatuses) {
   EXPECT_NE(f.message.find("outside [-5000, 86000] m"), std::string::npos) << f.message;
 }
 
+TEST(Simulate, StepThatCannotResolveTheRotationStopsTheFlight) {
+  // Options::max_rotation_per_step_rad (1 rad): a body spinning at 1200 rad/s with a 1 ms
+  // step would turn 1.2 rad per step: refused at the first step, with the step, its start
+  // and the rule; at 800 rad/s (0.8 rad per step) it flies on.
+  Scenario sc = drag_drop(kCom);
+  sc.initial.w_WB_B_rps = {0.0, 0.0, 1200.0};
+  Options opt;
+  opt.max_time_s = 0.5;
+  const Result r = simulate(sc, opt);
+  EXPECT_EQ(r.status, Status::kFailed);
+  EXPECT_EQ(r.end_event, "failed");
+  EXPECT_EQ(r.message.rfind("flight failed: step 1 from t = 0 s at altitude 2000 m: the body "
+                            "would turn 1.2 rad in one step",
+                            0),
+            0U)
+      << r.message;
+  EXPECT_NE(r.message.find("above max_rotation_per_step_rad = 1 rad"), std::string::npos);
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics.front().rule, "rotation_unresolved");
+  EXPECT_EQ(r.final_time_s, 0.0);
+  sc.initial.w_WB_B_rps = {0.0, 0.0, 800.0};
+  EXPECT_EQ(simulate(sc, opt).status, Status::kMaxTime);
+  // The limit is an option: raised, the 1200 rad/s body flies on too.
+  opt.max_rotation_per_step_rad = 1.5;
+  sc.initial.w_WB_B_rps = {0.0, 0.0, 1200.0};
+  EXPECT_EQ(simulate(sc, opt).status, Status::kMaxTime);
+}
+
 TEST(Simulate, RefusesImpossibleSettings) {
   Scenario sc = drag_drop(kCom);
   Options bad;

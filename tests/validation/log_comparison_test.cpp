@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "aero/model.hpp"
+#include "atmosphere/wind.hpp"
 #include "jumplog/jumplog.hpp"
 #include "simulation/jumper_flight.hpp"
 #include "validation/log_comparison.hpp"
@@ -118,6 +119,100 @@ TEST(LogComparison, SimulatedLogGivesRatioOneAndTheSimulatedMassOverTwentySeeds)
   EXPECT_GE(ratio_in, kSeeds - 2);
   EXPECT_GE(mass_in, kSeeds - 2);
   EXPECT_GE(identified, kSeeds - 2);
+}
+
+/// A constructed extreme shear (the identified wind of the real FlySight 2 log had 54 m/s
+/// between two knots): calm up to 2000 m, `east_mps` east from 2050 m up.
+jumplog::WindKnots extreme_shear(double east_mps) {
+  jumplog::WindKnots w;
+  w.altitude_m = {1000.0, 2000.0, 2050.0, 4000.0};
+  w.wind_NE_mps = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, 0.0),
+                   Eigen::Vector2d(0.0, east_mps), Eigen::Vector2d(0.0, east_mps)};
+  return w;
+}
+
+TEST(LogComparison, JumperSpunUpInAnExtremeShearStopsCleanlyAndTheComparisonSaysWhy) {
+  // The tunnel jumper with the strip rate model, thrown east at 40 m/s into a 150 (300) m/s
+  // wind that drops to calm at 2000 m, spins up: the 6-DOF stops at the first step that
+  // would turn the body more than 1 rad (simulate.hpp, max_rotation_per_step_rad: 500
+  // rad/s at the comparison's 2 ms) with the step, the time and the rule, and the
+  // comparison reports the failed flight. Without the rule (lifted below) the same flights
+  // went on: at 150 m/s spinning past 500 rad/s to "reached the open altitude" at 71 s; at
+  // 300 m/s, once |w| h passed RK4's 2 sqrt 2, the step amplified the spin and the flight
+  // "reached the open altitude" at 3.5e10 m/s (the real log's -524 km was the same
+  // runaway, stopped by US 1976 instead).
+  const aero::Model model = aero::read_model_json(kModel);
+  double drift_east_m = 0.0;
+  const auto noisy = jumplog::add_gnss_noise(simulated_track(model, &drift_east_m), {}, 1);
+  jumplog::AnalysisOptions ao;
+  ao.mass_kg = 70.0;
+  const jumplog::Analysis analysed = jumplog::analyse(
+      jumplog::parse_track(jumplog::flysight2_track_csv(noisy), "TRACK.CSV", {}), ao);
+  ASSERT_TRUE(analysed.fit && analysed.fit->ok);
+  for (const double east_mps : {150.0, 300.0}) {
+    SCOPED_TRACE(east_mps);
+    jumplog::Analysis a = analysed;
+    a.fit->wind = extreme_shear(east_mps);
+    LogComparisonSetup setup;
+    setup.model_source = kModel.string();
+    setup.rate_model = simulation::RateModel::kStrip;
+    const LogComparison c = compare_with_log(model, a, setup);
+    EXPECT_FALSE(c.ok);
+    EXPECT_EQ(c.simulated.status, simulation::Status::kFailed);
+    ASSERT_FALSE(c.simulated.diagnostics.empty());
+    EXPECT_EQ(c.simulated.diagnostics.front().rule, "rotation_unresolved");
+    EXPECT_EQ(c.simulated.message.rfind("flight failed: step ", 0), 0U) << c.simulated.message;
+    EXPECT_NE(c.simulated.message.find("above max_rotation_per_step_rad = 1 rad"),
+              std::string::npos)
+        << c.simulated.message;
+    EXPECT_NE(c.statement.find(c.simulated.message), std::string::npos) << c.statement;
+    const Json j = comparison_json(c);
+    EXPECT_EQ(j["simulated"]["status"], "failed");
+    EXPECT_EQ(j["simulated"]["message"], c.simulated.message);
+    // Stopped cleanly: above the deployment altitude, at a jumper's speeds.
+    EXPECT_GT(c.simulated.trajectory.back().altitude_m, c.deployment_altitude_m);
+    for (const auto& x : c.simulated.trajectory) {
+      ASSERT_LT(x.v_Bcm_W.norm(), 400.0) << x.t_s;
+    }
+    // The same flight with the rule lifted.
+    simulation::JumperFlightSetup js;
+    js.models = {model};
+    js.model_source = kModel.string();
+    js.rate_model = simulation::RateModel::kStrip;
+    js.mass_kg = 70.0;
+    std::vector<atmosphere::WindKnot> knots;
+    for (std::size_t k = 0; k < a.fit->wind.altitude_m.size(); ++k) {
+      const Eigen::Vector2d& w = a.fit->wind.wind_NE_mps[k];
+      knots.push_back({a.fit->wind.altitude_m[k], Eigen::Vector3d(w.x(), w.y(), 0.0)});
+    }
+    js.environment.wind = atmosphere::WindProfile(knots);
+    js.initial.altitude_m = c.exit_altitude_m;
+    js.initial.v_WRo_W_mps = {c.exit_velocity_W_mps.x(), c.exit_velocity_W_mps.y(), 0.0};
+    js.initial.psi_rad = std::atan2(c.exit_velocity_W_mps.y(), c.exit_velocity_W_mps.x());
+    js.open_altitude_m = c.deployment_altitude_m;
+    js.ground_altitude_m = c.deployment_altitude_m - 1.0;
+    simulation::JumperFlight f = simulation::build_jumper_flight(js);
+    const auto& dyn = *f.scenario.dynamics;
+    f.scenario.initial.theta_rad =
+        simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
+    simulation::Options o;
+    o.step_s = 2e-3;
+    EXPECT_EQ(simulation::simulate(f.scenario, o).final_time_s, c.simulated.final_time_s);
+    o.max_rotation_per_step_rad = 1e9;
+    const simulation::Result lifted = simulation::simulate(f.scenario, o);
+    double w_max = 0.0;
+    for (const auto& x : lifted.trajectory) {
+      w_max = std::max(w_max, x.vel.w_WB_B.norm());
+    }
+    EXPECT_GT(w_max, 1.0 / o.step_s);
+    EXPECT_GT(lifted.final_time_s, c.simulated.final_time_s);
+    if (east_mps > 200.0) {
+      EXPECT_GT(lifted.summary.max_speed_mps, 1e4);
+    }
+    std::cout << east_mps << " m/s: " << c.simulated.message
+              << "\n  without the rule: " << lifted.message << " (max |w| " << w_max
+              << " rad/s, max speed " << lifted.summary.max_speed_mps << " m/s)\n";
+  }
 }
 
 }  // namespace
