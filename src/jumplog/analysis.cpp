@@ -34,6 +34,22 @@ Analysis analyse(Track track, const AnalysisOptions& options) {
     const double t0 = a.events.exit.t_s + options.fit_start_after_exit_s;
     const double t1 = a.events.deployment.t_s - options.fit_end_before_deployment_s;
     a.fit = fit_flight(track, a.rho_kgm3, t0, t1, options.fit);
+    if (a.fit->iteration_limit_reached) {
+      a.diagnostics.push_back(
+          {track.source, 0, "", "fit_iteration_limit",
+           fmt::format("flight identification over [{}, {}] s: Ceres stopped at the {}-iteration "
+                       "limit ({})",
+                       format_double(t0, 5), format_double(t1, 5), options.fit.max_iterations,
+                       a.fit->ok ? "with the lift free: the lift was then held at 0"
+                                 : "also with the lift held at 0: no fit")});
+    }
+    if (a.fit->ok && !a.fit->lift_identified) {
+      a.diagnostics.push_back(
+          {track.source, 0, "", "lift_held",
+           fmt::format("flight identification: the lift area held at 0 ({}); the drag area and "
+                       "its u are conditional on no lift",
+                       a.fit->lift_held_reason)});
+    }
     if (a.fit->ok) {
       wind = a.fit->wind;
     } else {

@@ -171,12 +171,17 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   }
   const OutputError model{&w, layout};
   // First with the lift area free; when lift is not identifiable (an airspeed close to
-  // vertical leaves e_L, and so ClS, without effect) or the fit does not settle, again
-  // with ClS/m held at 0, which is stated.
+  // vertical leaves e_L, and so ClS, without effect) or the fit does not settle (Ceres
+  // stopped at the iteration limit or failed), again with ClS/m held at 0. Both are
+  // reported: lift_held_reason, and iteration_limit_reached when an attempt stopped at
+  // max_iterations (a fit that had not finished, not a lift shown to be absent).
   std::vector<double> p;
   Eigen::MatrixXd cov(np, np);
   std::string failure;
   for (const bool lift_free : {true, false}) {
+    if (!lift_free) {
+      r.lift_held_reason = failure;
+    }
     p = start;
     ceres::Problem problem;
     auto* cost = new ceres::DynamicAutoDiffCostFunction<OutputError, 8>(new OutputError(model));
@@ -197,9 +202,18 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
     r.iterations += static_cast<int>(summary.iterations.size());
+    if (summary.termination_type == ceres::NO_CONVERGENCE) {
+      r.iteration_limit_reached = true;
+      failure = fmt::format(
+          "iteration_limit: Ceres stopped at the iteration limit ({} iterations, "
+          "FitOptions::max_iterations) with the lift area {}: {}",
+          options.max_iterations, lift_free ? "free" : "held at 0", summary.message);
+      continue;
+    }
     if (summary.termination_type != ceres::CONVERGENCE ||
         !std::all_of(p.begin(), p.end(), [](double x) { return std::isfinite(x); })) {
-      failure = fmt::format("Ceres did not converge: {}", summary.message);
+      failure = fmt::format("not_converged: Ceres did not converge with the lift area {}: {}",
+                            lift_free ? "free" : "held at 0", summary.message);
       continue;
     }
     // Covariance (J^T J)^-1 of the weighted residuals at the optimum, by SVD of the
@@ -229,9 +243,10 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     const Eigen::VectorXd& sv = svd.singularValues();
     if (!(sv.size() > 0 && sv.minCoeff() > 1e-8 * sv.maxCoeff())) {
       failure = fmt::format(
-          "the Jacobian is rank deficient (singular values {} .. {}): the parameters are not "
-          "separable on this stretch",
-          format_double(sv.maxCoeff(), 3), format_double(sv.minCoeff(), 3));
+          "rank_deficient: the Jacobian with the lift area {} is rank deficient (singular "
+          "values {} .. {}): the parameters are not separable on this stretch",
+          lift_free ? "free" : "held at 0", format_double(sv.maxCoeff(), 3),
+          format_double(sv.minCoeff(), 3));
       continue;
     }
     const Eigen::MatrixXd Vs = svd.matrixV() * sv.cwiseInverse().asDiagonal();
@@ -248,7 +263,9 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     break;
   }
   if (!failure.empty()) {
-    r.message = failure;
+    r.message = r.lift_held_reason == failure
+                    ? failure
+                    : fmt::format("{}; then {}", r.lift_held_reason, failure);
     return r;
   }
   // Residual check at the optimum: chi2 and the lag-1 autocorrelation.
@@ -280,7 +297,9 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
       r.chi2_per_dof > 4.0 ? "; the point-mass model does not explain the velocities to their "
                              "stated accuracy (a jumper changing position?)"
                            : "",
-      r.lift_identified ? "" : "; lift area not identifiable here, held at 0");
+      r.lift_identified ? ""
+                        : "; lift area held at 0 (" + r.lift_held_reason +
+                              "): the drag area and its u are conditional on no lift");
   cov *= r.covariance_scale;
   const auto var = [&](std::size_t i) {
     return cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));

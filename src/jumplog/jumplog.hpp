@@ -239,7 +239,16 @@ struct FitResult {
   double drag_area_per_kg_m2pkg = 0.0, u_drag_area_per_kg_m2pkg = 0.0;
   std::vector<double> drag_band_per_kg_m2pkg, u_drag_band_per_kg_m2pkg;  ///< at the knots
   double lift_area_per_kg_m2pkg = 0.0, u_lift_area_per_kg_m2pkg = 0.0;
-  bool lift_identified = false;  ///< false: held at 0 (not identifiable on the window)
+  /// false: held at 0, and the drag area (and its u) is then conditional on l = 0: it
+  /// carries the lift's share of the force. Why is lift_held_reason.
+  bool lift_identified = false;
+  /// Why the lift was held at 0 ("" when identified): Ceres stopped at the iteration
+  /// limit with it free (iteration_limit), did not converge otherwise, or the Jacobian
+  /// with it free was rank deficient (the lift not identifiable on the window).
+  std::string lift_held_reason;
+  /// An attempt stopped at FitOptions::max_iterations (with the lift free, or held: then
+  /// the fit failed); reported as the diagnostic fit_iteration_limit.
+  bool iteration_limit_reached = false;
   Eigen::Vector3d v0_W_mps = Eigen::Vector3d::Zero();
   WindKnots wind;
   std::vector<Eigen::Vector2d> u_wind_NE_mps;  ///< 1-sigma per knot

@@ -104,6 +104,11 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     id["u_drag_area_per_kg_m2pkg"] = f.u_drag_area_per_kg_m2pkg;
     id["lift_area_per_kg_m2pkg"] = f.lift_area_per_kg_m2pkg;
     id["u_lift_area_per_kg_m2pkg"] = f.u_lift_area_per_kg_m2pkg;
+    // Held at 0: the drag area carries the lift's share and its u is conditional on l = 0.
+    id["lift_identified"] = f.lift_identified;
+    id["lift_held_reason"] = f.lift_identified ? Json(nullptr) : Json(f.lift_held_reason);
+    id["drag_conditional_on_zero_lift"] = !f.lift_identified;
+    id["iteration_limit_reached"] = f.iteration_limit_reached;
     // Vertical terminal speed in sea-level air of the identified drag alone:
     // g = 1/2 rho0 v^2 CdS/m.
     id["sea_level_terminal_speed_mps"] =

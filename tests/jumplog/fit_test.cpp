@@ -3,6 +3,7 @@
 // -> reader -> analysis) over many seeds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -311,6 +312,78 @@ TEST(JumpFit, RoundTripCoverageOverFiftySeeds) {
   EXPECT_LT(rms_drag, 1.4);
   EXPECT_GT(rms_wind, 0.6);
   EXPECT_LT(rms_wind, 1.4);
+}
+
+bool has_rule(const Analysis& a, const std::string& rule) {
+  return std::any_of(a.diagnostics.begin(), a.diagnostics.end(),
+                     [&](const Diagnostic& d) { return d.rule == rule; });
+}
+
+TEST(JumpFit, IterationLimitIsAReportedOutcomeNotASilentFallback) {
+  // The sit-fly jump (ClS/m 0.001), seed 1, constant drag area. Ceres needs 11 iterations
+  // with the lift free and 5 with it held at 0 (Ceres 2.x, measured): at a limit of 8 the
+  // free attempt stops unfinished, and the fit falls back to the lift held at 0. That is
+  // reported (fit_iteration_limit, lift_held, jump.json) and the drag area is flagged as
+  // conditional on no lift, which it is: it carries the lift's share of the force.
+  const auto track = add_gnss_noise(fly_point_mass(sitfly_jump()), NoiseModel{}, 1);
+  const Track t = parse_track(flysight2_track_csv(track), "sim.csv", {});
+  AnalysisOptions o;
+  o.fit.drag_per_band = false;
+  o.mass_kg = 80.0;
+  const Analysis full = analyse(t, o);
+  ASSERT_TRUE(full.fit && full.fit->ok);
+  EXPECT_TRUE(full.fit->lift_identified);
+  EXPECT_FALSE(full.fit->iteration_limit_reached);
+  EXPECT_EQ(full.fit->lift_held_reason, "");
+  EXPECT_FALSE(has_rule(full, "fit_iteration_limit"));
+  EXPECT_FALSE(has_rule(full, "lift_held"));
+  const Json jf = jump_json(full, Json::object());
+  EXPECT_TRUE(jf["identified"]["lift_identified"].get<bool>());
+  EXPECT_TRUE(jf["identified"]["lift_held_reason"].is_null());
+  EXPECT_FALSE(jf["identified"]["drag_conditional_on_zero_lift"].get<bool>());
+  EXPECT_FALSE(jf["identified"]["iteration_limit_reached"].get<bool>());
+
+  o.fit.max_iterations = 8;
+  const Analysis held = analyse(t, o);
+  ASSERT_TRUE(held.fit && held.fit->ok) << held.fit->message;
+  const FitResult& r = *held.fit;
+  EXPECT_FALSE(r.lift_identified);
+  EXPECT_EQ(r.lift_area_per_kg_m2pkg, 0.0);
+  EXPECT_TRUE(r.iteration_limit_reached);
+  EXPECT_EQ(r.lift_held_reason.rfind("iteration_limit: Ceres stopped at the iteration limit (8 "
+                                     "iterations, FitOptions::max_iterations) with the lift "
+                                     "area free",
+                                     0),
+            0U)
+      << r.lift_held_reason;
+  EXPECT_TRUE(has_rule(held, "fit_iteration_limit"));
+  EXPECT_TRUE(has_rule(held, "lift_held"));
+  EXPECT_NE(r.residual_statement.find("conditional on no lift"), std::string::npos);
+  const Json jh = jump_json(held, Json::object());
+  EXPECT_FALSE(jh["identified"]["lift_identified"].get<bool>());
+  EXPECT_EQ(jh["identified"]["lift_held_reason"], r.lift_held_reason);
+  EXPECT_TRUE(jh["identified"]["drag_conditional_on_zero_lift"].get<bool>());
+  EXPECT_TRUE(jh["identified"]["iteration_limit_reached"].get<bool>());
+  // Conditional indeed: without the lift the drag area is off the truth by many u.
+  EXPECT_GT(std::abs(r.drag_area_per_kg_m2pkg - 0.004), 5.0 * r.u_drag_area_per_kg_m2pkg);
+  EXPECT_LT(std::abs(full.fit->drag_area_per_kg_m2pkg - 0.004),
+            3.0 * full.fit->u_drag_area_per_kg_m2pkg);
+
+  // At a limit of 3 neither attempt finishes: no fit, and the message says both.
+  o.fit.max_iterations = 3;
+  const Analysis none = analyse(t, o);
+  ASSERT_TRUE(none.fit);
+  EXPECT_FALSE(none.fit->ok);
+  EXPECT_TRUE(none.fit->iteration_limit_reached);
+  EXPECT_NE(none.fit->message.find("with the lift area free"), std::string::npos);
+  EXPECT_NE(none.fit->message.find("; then iteration_limit: Ceres stopped at the iteration "
+                                   "limit (3 iterations, FitOptions::max_iterations) with the "
+                                   "lift area held at 0"),
+            std::string::npos)
+      << none.fit->message;
+  EXPECT_TRUE(has_rule(none, "fit_iteration_limit"));
+  EXPECT_TRUE(has_rule(none, "fit_failed"));
+  EXPECT_TRUE(jump_json(none, Json::object())["identified"].is_null());
 }
 
 TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
