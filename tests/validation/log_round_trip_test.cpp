@@ -100,6 +100,10 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   ASSERT_EQ(flight.status, simulation::Status::kOk) << flight.message;
   const std::vector<jumplog::TrackPoint> truth = flysight_track(flight);
   ASSERT_EQ(truth.size(), flight.trajectory.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {  // the writer carries the CoM's velocity
+    ASSERT_EQ(truth[i].v_W_mps, flight.trajectory[i].v_Bcm_W) << i;
+    ASSERT_EQ(truth[i].hmsl_m, flight.trajectory[i].altitude_m) << i;
+  }
   jumplog::AnalysisOptions ao;
   ao.mass_kg = kMass_kg;
   ao.fit.drag_per_band = false;
