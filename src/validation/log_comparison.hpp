@@ -45,6 +45,7 @@
 #include "aero/model.hpp"
 #include "common/json.hpp"
 #include "jumplog/jumplog.hpp"
+#include "simulation/jumper_flight.hpp"
 #include "simulation/simulate.hpp"
 
 namespace sitfly::validation {
@@ -55,7 +56,9 @@ struct LogComparisonSetup {
   std::optional<double> mass_kg;
   double stature_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the model's length
   double step_s = 2e-3;                                         ///< RK4 step of the 6-DOF
-  bool calm_air = false;          ///< fly in calm air instead of the identified wind
+  bool calm_air = false;  ///< fly in calm air instead of the identified wind
+  /// The rate and sideslip loads of the flights (simulation/jumper_flight.hpp).
+  simulation::RateModel rate_model = simulation::RateModel::kBody;
   double altitude_step_m = 10.0;  ///< of the vertical-speed-vs-altitude table
   double min_mass_kg = 0.0;       ///< of the bracket of m*; 0: rig mass + 1 kg
   double max_mass_kg = 1000.0;
@@ -118,6 +121,15 @@ struct LogComparison {
 /// and for a model that cannot be flown (simulation/jumper_flight.hpp).
 LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis& log,
                                const LogComparisonSetup& setup);
+
+/// The simulated jump as a FlySight logs it (the round trip of `sitfly simulate --flysight`,
+/// issue #13): one solution per trajectory sample, with the CoM's velocity over the ground
+/// (NED; the point mass of jumplog's fit) at Ro's north, east and altitude (the CoM is
+/// within a metre of Ro, below the receiver's position noise), mapped to latitude and
+/// longitude from (lat0, lon0) by jumplog::track_point. Every accuracy 0: the GNSS noise,
+/// seeded, is jumplog::add_gnss_noise's, so one flight can be noised per seed.
+std::vector<jumplog::TrackPoint> flysight_track(const simulation::Result& flight,
+                                                double lat0_deg = 41.4, double lon0_deg = -88.79);
 
 /// DIR/comparison.csv: altitude_m, log_vertical_speed_mps, simulated_vertical_speed_mps,
 /// quasi_steady_vertical_speed_mps, matched_mass_vertical_speed_mps (empty: not defined).
