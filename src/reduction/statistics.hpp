@@ -52,8 +52,9 @@
 #pragma once
 
 #include <cstddef>
-#include <limits>
 #include <span>
+
+#include "common/student_t.hpp"  // kInfiniteDegreesOfFreedom
 
 namespace sitfly::reduction {
 
@@ -82,7 +83,5 @@ double welch_satterthwaite(double u_combined, double u_type_a, double nu_type_a)
 /// Solved to ~1e-15 by safeguarded Newton steps on the regularized incomplete beta
 /// function, P(|T| > t) = I_{nu/(nu+t^2)}(nu/2, 1/2) (Abramowitz & Stegun 26.7.1, 26.5.27).
 double student_t_coverage_factor(double nu, double p = 0.95);
-
-inline constexpr double kInfiniteDegreesOfFreedom = std::numeric_limits<double>::infinity();
 
 }  // namespace sitfly::reduction
