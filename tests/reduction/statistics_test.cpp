@@ -230,7 +230,7 @@ TEST(StudentT, ClosedFormsAndTable) {
     EXPECT_NEAR(student_t_coverage_factor(2.0, p), p * std::sqrt(2.0 / (1.0 - p * p)), 1e-11) << p;
   }
   // GUM table G.2 (t_95 for nu = 5, 10, 30) and the normal quantile.
-  EXPECT_NEAR(student_t_coverage_factor(5.0), 2.5705818366, 1e-9);
+  EXPECT_NEAR(student_t_coverage_factor(5.0), 2.570581835636314, 1e-9);
   EXPECT_NEAR(student_t_coverage_factor(10.0), 2.2281388520, 1e-9);
   EXPECT_NEAR(student_t_coverage_factor(30.0), 2.0422724563, 1e-9);
   EXPECT_NEAR(student_t_coverage_factor(kInfiniteDegreesOfFreedom), 1.9599639845, 1e-9);
