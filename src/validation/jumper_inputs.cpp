@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/sutherland.hpp"
 #include "common/units.hpp"
 #include "validation/montecarlo.hpp"
 
@@ -14,13 +15,6 @@ namespace {
 
 constexpr std::array<std::string_view, kInputCount> kNames = {
     "fit", "mass", "stature", "pose", "scale", "temperature", "wind-scale", "wind-direction"};
-
-/// Sutherland's law mu = beta T^1.5 / (T + S) (US 1976 eq. 51) as the ratio mu(T1)/mu(T0),
-/// S = 110.4 K: beta cancels.
-double sutherland_ratio(double t1_K, double t0_K) {
-  constexpr double kS_K = 110.4;
-  return std::pow(t1_K / t0_K, 1.5) * (t0_K + kS_K) / (t1_K + kS_K);
-}
 
 }  // namespace
 
@@ -201,7 +195,7 @@ atmosphere::AirState OffsetAtmosphere::at(double altitude_m) const {
   s.temperature_K = t1;
   s.density_kgm3 *= t0 / t1;
   s.speed_of_sound_mps *= std::sqrt(t1 / t0);
-  s.dynamic_viscosity_Pas *= sutherland_ratio(t1, t0);
+  s.dynamic_viscosity_Pas = sutherland_viscosity_Pas(t1);  // US 1976 eq. 51
   return s;
 }
 

@@ -32,7 +32,7 @@
 // jumper's altimeters read), so at altitude h the pressure is the standard's p(h) and
 // the temperature T(h) + dT; density and speed of sound follow from the perfect gas
 // (US 1976 eqs. 42 and 50: rho ~ p/T, a ~ sqrt(T)), viscosity from Sutherland's law (eq.
-// 51) as a ratio to the standard's. This is the "ISA + dT" convention of aircraft
+// 51, common/sutherland.hpp) at T(h) + dT. This is the "ISA + dT" convention of aircraft
 // performance (ICAO Doc 7488, pressure altitude).
 //
 // Seeds: each input has its own generator, so a draw can take some inputs from one

@@ -9,6 +9,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
+#include "common/sutherland.hpp"
 #include "common/units.hpp"
 #include "scoped_temp_dir.hpp"
 #include "validation/jumper_inputs.hpp"
@@ -141,6 +142,8 @@ TEST(JumperInputs, TemperatureOffsetKeepsThePressureOfTheAltitude) {
     EXPECT_NEAR(w.speed_of_sound_mps * w.speed_of_sound_mps / w.temperature_K,
                 s.speed_of_sound_mps * s.speed_of_sound_mps / s.temperature_K, 1e-9);
     EXPECT_GT(w.dynamic_viscosity_Pas, s.dynamic_viscosity_Pas);  // gases: mu grows with T
+    // Sutherland's law at the offset temperature (US 1976 eq. 51).
+    EXPECT_DOUBLE_EQ(w.dynamic_viscosity_Pas, sutherland_viscosity_Pas(w.temperature_K));
   }
   EXPECT_THROW((void)OffsetAtmosphere(-400.0).at(0.0), Error);
 }
