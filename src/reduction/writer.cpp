@@ -268,11 +268,7 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
   j["rejections_by_rule"] = rules;
   Json diags = Json::array();
   for (const auto& d : result.diagnostics) {
-    diags.push_back({{"file", d.file},
-                     {"line", d.line},
-                     {"point", d.point},
-                     {"rule", d.rule},
-                     {"message", d.message}});
+    diags.push_back(diagnostic_json(d));
   }
   j["diagnostics"] = diags;
   return j;
