@@ -260,6 +260,48 @@ JumpSummary jump_from_json(const JsonField& j) {
   return s;
 }
 
+Sweep sweep_from_json(const JsonField& j) {
+  Sweep s;
+  for (const auto& a : j.at("altitudes_m").elements()) {
+    s.altitudes_m.push_back(a.number());
+  }
+  for (const auto& p : j.at("poses").elements()) {
+    s.poses.push_back(p.string());
+  }
+  s.montecarlo = j.find("montecarlo").has_value();
+  for (const auto& p : j.at("points").elements()) {
+    Sweep::Point point{p.at("pose").string(),
+                       p.at("mass_kg").number(),
+                       p.at("stature_m").number(),
+                       {},
+                       p.at("fall_time_s").number_or_nan(),
+                       {}};
+    const JsonField speeds = p.at("speeds_mps");
+    for (const auto& v : speeds.elements()) {
+      point.speeds_mps.push_back(v.number_or_nan());
+    }
+    if (point.speeds_mps.size() != s.altitudes_m.size()) {
+      throw Error(fmt::format("{}: key '{}' has {} values, one per altitudes_m ({}) expected",
+                              speeds.file(), speeds.path(), point.speeds_mps.size(),
+                              s.altitudes_m.size()));
+    }
+    if (s.montecarlo) {
+      const JsonField mc = p.at("montecarlo");
+      for (const auto& m : mc.elements()) {
+        point.montecarlo.push_back({m.at("p2_5").number_or_nan(), m.at("p97_5").number_or_nan()});
+      }
+      if (point.montecarlo.size() <= s.altitudes_m.size()) {
+        throw Error(
+            fmt::format("{}: key '{}' has {} metrics, the speeds' and the fall time's ({}) "
+                        "expected",
+                        mc.file(), mc.path(), point.montecarlo.size(), s.altitudes_m.size() + 1));
+      }
+    }
+    s.points.push_back(std::move(point));
+  }
+  return s;
+}
+
 Json read_json_file(const std::string& path) {
   const std::string text = read_text_file(path);
   try {

@@ -5,8 +5,8 @@
 // silent zero. Keys the format writes only in some cases are std::optional (said at
 // each); numbers the format writes as null when not defined read as NaN (shown "-").
 //
-// Formats: reduction.json docs/reduction.md, validation.json and montecarlo.json
-// docs/validation.md, jump.json docs/jumplog.md.
+// Formats: reduction.json docs/reduction.md, validation.json, montecarlo.json and
+// sweep.json docs/validation.md, jump.json docs/jumplog.md.
 #pragma once
 
 #include <cstdint>
@@ -171,6 +171,28 @@ struct JumpSummary {
   std::optional<Comparison> comparison;
 };
 JumpSummary jump_from_json(const JsonField& j);
+
+/// sweep.json (sitfly-sweep/1, docs/validation.md): what the sweep figure draws.
+struct Sweep {
+  /// One 2.5-97.5 % band of a point's Monte Carlo, per metric.
+  struct Band {
+    double p2_5, p97_5;  ///< NaN when no draw succeeded
+  };
+  struct Point {
+    std::string pose;
+    double mass_kg, stature_m;
+    std::vector<double> speeds_mps;  ///< one per altitudes_m; NaN when the flight failed
+    double fall_time_s;              ///< NaN when the flight failed
+    /// With a Monte Carlo per point (the top-level "montecarlo" key): the speeds' bands
+    /// in the order of altitudes_m, then the fall time's.
+    std::vector<Band> montecarlo;
+  };
+  std::vector<double> altitudes_m;
+  std::vector<std::string> poses;
+  bool montecarlo;  ///< the sweep ran a Monte Carlo per point: every point has its bands
+  std::vector<Point> points;
+};
+Sweep sweep_from_json(const JsonField& j);
 
 /// Parse a JSON file (sitfly::Error naming it when it is not JSON).
 Json read_json_file(const std::string& path);

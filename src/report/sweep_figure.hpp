@@ -11,7 +11,8 @@
 
 namespace sitfly::report {
 
-/// sweep.svg from the text of sweep.json. Throws sitfly::Error when a key is missing.
+/// sweep.svg from sweep.json, read by sweep_from_json (inputs.hpp): a missing key throws
+/// sitfly::Error "sweep.json: missing key 'points[1].mass_kg'".
 std::string sweep_figure(const Json& sweep);
 
 /// Write DIR/sweep.csv (`csv`), DIR/sweep.json (`sweep`) and DIR/sweep.svg (its figure)

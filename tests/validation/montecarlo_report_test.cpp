@@ -61,6 +61,15 @@ TEST(SweepFigure, OnePanelPerAltitudeAndTheFallTimeOneLinePerStature) {
   EXPECT_NE(svg.find("data-y=\"67\""), std::string::npos);
   EXPECT_NE(svg.find("data-y=\"34\""), std::string::npos);
   EXPECT_THROW((void)sweep_figure(Json::parse(R"({"points": []})")), Error);
+  // A key the format always writes, removed: refused, naming the file and the key.
+  Json without_mass = sweep;
+  without_mass["points"][1].erase("mass_kg");
+  try {
+    (void)sweep_figure(without_mass);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "sweep.json: missing key 'points[1].mass_kg'");
+  }
 }
 
 }  // namespace
