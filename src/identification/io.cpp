@@ -32,8 +32,8 @@ double positive_number(const Json& j, const std::filesystem::path& path, const s
 
 }  // namespace
 
-PointTable parse_coefficients_csv(std::string_view text, const std::string& source) {
-  const CsvTable t = parse_csv(text, source);
+PointTable coefficients_from_csv(const CsvTable& t) {
+  const std::string& source = t.source;
   PointTable out;
   out.source = source;
   const std::size_t c_conf = t.require_column("configuration");
@@ -107,21 +107,31 @@ PointTable parse_coefficients_csv(std::string_view text, const std::string& sour
   return out;
 }
 
+PointTable parse_coefficients_csv(std::string_view text, const std::string& source) {
+  return coefficients_from_csv(parse_csv(text, source));
+}
+
 PointTable read_coefficients_csv(const std::filesystem::path& path) {
   return parse_coefficients_csv(read_text_file(path), path.string());
 }
 
-CampaignInfo read_campaign_block(const std::filesystem::path& path) {
-  Json j;
+Json read_reduction_json(const std::filesystem::path& path) {
   try {
-    j = Json::parse(read_text_file(path));
+    return Json::parse(read_text_file(path));
   } catch (const Json::exception& e) {
     throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
   }
-  if (!j.is_object() || !j.contains("campaign") || !j["campaign"].is_object()) {
+}
+
+CampaignInfo read_campaign_block(const std::filesystem::path& path) {
+  return campaign_block_from_json(read_reduction_json(path), path);
+}
+
+CampaignInfo campaign_block_from_json(const Json& j, const std::filesystem::path& path) {
+  if (!j.is_object() || !j.contains("campaign") || !j.at("campaign").is_object()) {
     key_error(path, "campaign", "missing (reduction.json must carry the campaign block)");
   }
-  const Json& c = j["campaign"];
+  const Json& c = j.at("campaign");
   CampaignInfo info;
   if (!c.contains("name") || !c["name"].is_string()) {
     key_error(path, "campaign.name", "expected a string");
@@ -177,31 +187,52 @@ CampaignInfo read_campaign_block(const std::filesystem::path& path) {
   return info;
 }
 
-IdentifyFilesResult identify_files(const std::filesystem::path& csv,
-                                   const std::filesystem::path& out_dir,
-                                   const IdentifyFilesOptions& options) {
-  IdentifyFilesResult res;
+IdentifyInputs read_identify_inputs(const std::filesystem::path& csv) {
+  IdentifyInputs in;
+  in.csv = csv;
+  in.coefficients = read_csv_file(csv);
+  const auto reduction = csv.parent_path() / "reduction.json";
+  if (std::filesystem::exists(reduction)) {
+    in.reduction = read_reduction_json(reduction);
+  }
+  return in;
+}
+
+namespace {
+
+void check_options(const IdentifyFilesOptions& options) {
   if (!(options.grid_step_deg > 0.0)) {
     throw Error(
         fmt::format("--grid-step must be positive, got {}", format_double(options.grid_step_deg)));
   }
-  const PointTable table = read_coefficients_csv(csv);
+}
+
+}  // namespace
+
+IdentifyFilesResult identify_files(const std::filesystem::path& csv,
+                                   const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options) {
+  check_options(options);  // before any file is read
+  return identify_files(read_identify_inputs(csv), out_dir, options);
+}
+
+IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options) {
+  IdentifyFilesResult res;
+  check_options(options);
+  const std::filesystem::path& csv = in.csv;
+  const PointTable table = coefficients_from_csv(in.coefficients);
   res.diagnostics = table.diagnostics;
   Json inputs = Json::object();
   inputs[csv.filename().string()] = sha256_hex_of_file(csv);
   const auto reduction = csv.parent_path() / "reduction.json";
   CampaignInfo campaign;
   Json reduction_provenance;
-  if (std::filesystem::exists(reduction)) {
-    campaign = read_campaign_block(reduction);
+  if (in.reduction) {
+    campaign = campaign_block_from_json(*in.reduction, reduction);
     inputs["reduction.json"] = sha256_hex_of_file(reduction);
-    try {
-      const Json j = Json::parse(read_text_file(reduction));
-      if (j.contains("provenance")) {
-        reduction_provenance = j["provenance"];
-      }
-    } catch (const Json::exception&) {
-      // Parsed above already; unreachable.
+    if (in.reduction->contains("provenance")) {
+      reduction_provenance = in.reduction->at("provenance");
     }
   } else {
     if (!(options.reference_area_m2 > 0.0) || !(options.reference_length_m > 0.0)) {

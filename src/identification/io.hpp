@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "common/csv_table.hpp"
+#include "common/json.hpp"
 #include "identification/identify.hpp"
 
 namespace sitfly::identification {
@@ -25,14 +27,31 @@ struct PointTable {
   std::vector<std::string> configurations;  ///< in order of first appearance
 };
 
-/// Parse coefficients.csv text. Throws sitfly::Error for a missing required column or
-/// an unreadable configuration/run/alpha field (naming file and line).
+/// The points of a parsed coefficients.csv. Throws sitfly::Error for a missing required
+/// column or an unreadable configuration/run/alpha field (naming file and line).
+PointTable coefficients_from_csv(const CsvTable& table);
+/// Parse coefficients.csv text: coefficients_from_csv(parse_csv(text, source)).
 PointTable parse_coefficients_csv(std::string_view text, const std::string& source);
 PointTable read_coefficients_csv(const std::filesystem::path& path);
 
-/// The "campaign" block of reduction.json (contract 2). Throws sitfly::Error naming the
-/// file and the key.
+/// The "campaign" block (contract 2) of a parsed reduction.json read from `path`.
+/// Throws sitfly::Error naming the file and the key.
+CampaignInfo campaign_block_from_json(const Json& reduction_json,
+                                      const std::filesystem::path& path);
+/// Parse reduction.json (sitfly::Error "<file>: not valid JSON: ..." when it is not).
+Json read_reduction_json(const std::filesystem::path& path);
 CampaignInfo read_campaign_block(const std::filesystem::path& reduction_json);
+
+/// What `sitfly identify` reads, each file parsed once: coefficients.csv and, when
+/// present, reduction.json beside it. The pipeline passes the same parsed values on to
+/// the report (report/report.hpp ReportInputs).
+struct IdentifyInputs {
+  std::filesystem::path csv;      ///< coefficients.csv: named and hashed in the provenance
+  CsvTable coefficients;          ///< its table
+  std::optional<Json> reduction;  ///< reduction.json beside it; nullopt when there is none
+};
+/// Read `csv` and the reduction.json beside it (when present).
+IdentifyInputs read_identify_inputs(const std::filesystem::path& csv);
 
 struct IdentifyFilesOptions {
   IdentifyOptions identify;
@@ -51,6 +70,10 @@ struct IdentifyFilesResult {
 /// The whole `sitfly identify`: reads `csv` (and reduction.json beside it when present),
 /// identifies every configuration, writes the outputs into `out_dir` atomically.
 IdentifyFilesResult identify_files(const std::filesystem::path& csv,
+                                   const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options);
+/// The same from inputs already read (read_identify_inputs).
+IdentifyFilesResult identify_files(const IdentifyInputs& inputs,
                                    const std::filesystem::path& out_dir,
                                    const IdentifyFilesOptions& options);
 

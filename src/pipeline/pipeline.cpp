@@ -35,10 +35,13 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
                   reduced.diagnostics.size(),
                   (res.identification_dir / "coefficients.csv").string()));
 
-  // 2. identify
+  // 2. identify. coefficients.csv and reduction.json are parsed once, here, and passed on
+  // to the report.
   const fs::path coefficients = res.identification_dir / "coefficients.csv";
+  const identification::IdentifyInputs reduced_files =
+      identification::read_identify_inputs(coefficients);
   const identification::IdentifyFilesResult identified =
-      identification::identify_files(coefficients, res.identification_dir, {});
+      identification::identify_files(reduced_files, res.identification_dir, {});
   for (const auto& c : identified.configurations) {
     const auto& t = c.model.trim;
     say(fmt::format(
@@ -108,6 +111,8 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
   report::ReportInputs in;
   in.coefficients_csv = coefficients;
   in.reduction_json = res.identification_dir / "reduction.json";
+  in.coefficients = reduced_files.coefficients;
+  in.reduction = reduced_files.reduction;
   in.models_dir = res.identification_dir;
   in.validation_dir = validation_dir;
   in.provenance_base = res.report_dir;  // as `sitfly report -o DIR`

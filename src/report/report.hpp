@@ -91,8 +91,13 @@ struct ReportData {
 struct ReportInputs {
   std::filesystem::path coefficients_csv;  ///< reduce's coefficients.csv (may be empty)
   std::filesystem::path reduction_json;    ///< reduce's reduction.json (may be empty)
-  std::filesystem::path models_dir;        ///< identify's output: <configuration>.json
-  std::filesystem::path validation_dir;    ///< validate's outputs: <configuration>/...
+  /// The same two files already parsed (the pipeline parses each once, for identify and
+  /// the report): when set, read instead of the file at the path above, which still names
+  /// the input in messages and is hashed into the provenance.
+  std::optional<CsvTable> coefficients;
+  std::optional<Json> reduction;
+  std::filesystem::path models_dir;      ///< identify's output: <configuration>.json
+  std::filesystem::path validation_dir;  ///< validate's outputs: <configuration>/...
   /// `sitfly log` output directories (jump.json, jump.csv, comparison.csv when present).
   std::vector<std::filesystem::path> log_dirs;
   /// Input paths in the provenance are written relative to this directory (so the

@@ -22,6 +22,11 @@ auto read_typed(const fs::path& path, From from_json) {
   const Json j = read_json_file(path.string());
   return from_json(JsonField(j, path.string()));
 }
+/// The same from `parsed` when it is set (the file at `path` already parsed).
+template <class From>
+auto read_typed(const fs::path& path, const std::optional<Json>& parsed, From from_json) {
+  return parsed ? from_json(JsonField(*parsed, path.string())) : read_typed(path, from_json);
+}
 
 double field(const CsvTable& t, const CsvRow& row, std::size_t col) {
   const auto v = parse_double(row.fields[col]);
@@ -154,7 +159,7 @@ ReportData load_report_data(const ReportInputs& in) {
   Json inputs = Json::object();
   std::vector<ConfigurationReport> configurations;
   if (!in.reduction_json.empty()) {
-    const CampaignBlock c = read_typed(in.reduction_json, campaign_block_from_json);
+    const CampaignBlock c = read_typed(in.reduction_json, in.reduction, campaign_block_from_json);
     note_input(inputs, in.reduction_json, in.provenance_base);
     data.campaign = c.name;
     data.description = c.description;
@@ -185,7 +190,7 @@ ReportData load_report_data(const ReportInputs& in) {
   }
   std::optional<CsvTable> coefficients;
   if (!in.coefficients_csv.empty()) {
-    coefficients = read_csv_file(in.coefficients_csv);
+    coefficients = in.coefficients ? *in.coefficients : read_csv_file(in.coefficients_csv);
     note_input(inputs, in.coefficients_csv, in.provenance_base);
   }
   for (auto& cfg : configurations) {
