@@ -50,6 +50,13 @@ template <class T>
 struct PerCoefficient {
   std::array<T, kCoefficientCount> values{};
 
+  /// `value` for every coefficient.
+  static constexpr PerCoefficient filled(const T& value) {
+    PerCoefficient out;
+    out.values.fill(value);
+    return out;
+  }
+
   constexpr T& operator[](Coefficient c) { return values[index(c)]; }
   constexpr const T& operator[](Coefficient c) const { return values[index(c)]; }
   constexpr auto begin() { return values.begin(); }

@@ -18,8 +18,8 @@ Eigen::Vector3d wind_axis_forces(const Vector6d& loads_B, double alpha_rad, doub
   return wind_axis_forces(loads_B, wind_axis_rows(alpha_rad, beta_rad));
 }
 
-Vector6d coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta_rad, double q_Pa,
-                      double S_m2, double h_m) {
+PerCoefficient<double> coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta_rad,
+                                    double q_Pa, double S_m2, double h_m) {
   return coefficients(loads_B_mrc, wind_axis_rows(alpha_rad, beta_rad), q_Pa, S_m2, h_m);
 }
 

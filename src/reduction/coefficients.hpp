@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "campaign/campaign.hpp"
+#include "common/coefficients.hpp"
 
 namespace sitfly::reduction {
 
@@ -33,22 +34,22 @@ Eigen::Vector3d wind_axis_forces(const Vector6d& loads_B, double alpha_rad, doub
 /// (Cx, Cy, Cz, Cl, Cm, Cn) from body-axis loads about the MRC, W = wind_axis_rows() at
 /// the flow angle, the measured q, reference area S and length h. Defined here so that
 /// the reduction's sample loop inlines it.
-inline Vector6d coefficients(const Vector6d& loads_B_mrc, const Eigen::Matrix3d& W, double q_Pa,
-                             double S_m2, double h_m) {
+inline PerCoefficient<double> coefficients(const Vector6d& loads_B_mrc, const Eigen::Matrix3d& W,
+                                           double q_Pa, double S_m2, double h_m) {
   const double per_qS = 1.0 / (q_Pa * S_m2);
   const double per_qSh = per_qS * (1.0 / h_m);
   const Eigen::Vector3d w = wind_axis_forces(loads_B_mrc, W);  // D, Side, Lift
-  Vector6d C;
-  C[0] = w[0] * per_qS;
-  C[1] = w[1] * per_qS;
-  C[2] = w[2] * per_qS;
-  C[3] = loads_B_mrc[3] * per_qSh;
-  C[4] = loads_B_mrc[4] * per_qSh;
-  C[5] = loads_B_mrc[5] * per_qSh;
+  PerCoefficient<double> C;
+  C[Coefficient::Cx] = w[0] * per_qS;
+  C[Coefficient::Cy] = w[1] * per_qS;
+  C[Coefficient::Cz] = w[2] * per_qS;
+  C[Coefficient::Cl] = loads_B_mrc[3] * per_qSh;  // L, M, N
+  C[Coefficient::Cm] = loads_B_mrc[4] * per_qSh;
+  C[Coefficient::Cn] = loads_B_mrc[5] * per_qSh;
   return C;
 }
 /// The same at the flow angles (a, b).
-Vector6d coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta_rad, double q_Pa,
-                      double S_m2, double h_m);
+PerCoefficient<double> coefficients(const Vector6d& loads_B_mrc, double alpha_rad, double beta_rad,
+                                    double q_Pa, double S_m2, double h_m);
 
 }  // namespace sitfly::reduction

@@ -15,7 +15,8 @@ WallCorrector::WallCorrector(const WallGeometry& g)
                        : 0.0),
       k_(g.corrections.lift_interference_delta * g.reference_area_m2 / g.section_area_m2) {}
 
-WallCorrected correct_for_walls(const Vector6d& Cu, double q_Pa, const WallGeometry& g) {
+WallCorrected correct_for_walls(const PerCoefficient<double>& Cu, double q_Pa,
+                                const WallGeometry& g) {
   return WallCorrector(g).apply(Cu, q_Pa);
 }
 

@@ -4,10 +4,9 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
+#include "common/coefficients.hpp"
 
 namespace sitfly::reduction {
-
-using campaign::Vector6d;
 
 /// What the wall corrections need to know about the section and the model.
 struct WallGeometry {
@@ -20,7 +19,7 @@ struct WallGeometry {
 
 /// Coefficients after the wall corrections, with each correction kept (spec step 8).
 struct WallCorrected {
-  Vector6d C = Vector6d::Zero();
+  PerCoefficient<double> C;
   double q_corr_Pa = 0.0;
   double eps_sb = 0.0;      ///< solid blockage
   double eps_wb = 0.0;      ///< Maskell wake blockage
@@ -32,7 +31,8 @@ struct WallCorrected {
 /// 1963, ARC R&M 3400), q_c = q (1 + eps)^2, C = C_u q / q_c; then with k = delta S / C:
 /// dalpha = k Cz, dCx = k Cz^2 (Glauert; Barlow, Rae & Pope, "Low-Speed Wind Tunnel
 /// Testing", 3rd ed., sec. 10.5). Open: no blockage, lift interference only.
-WallCorrected correct_for_walls(const Vector6d& C_uncorrected, double q_Pa, const WallGeometry& g);
+WallCorrected correct_for_walls(const PerCoefficient<double>& C_uncorrected, double q_Pa,
+                                const WallGeometry& g);
 
 /// correct_for_walls() with the per-geometry factors (eps_sb, the Maskell factor, k)
 /// worked out once: the per-sample form. correct_for_walls(C, q, g) is
@@ -40,7 +40,7 @@ WallCorrected correct_for_walls(const Vector6d& C_uncorrected, double q_Pa, cons
 class WallCorrector {
  public:
   explicit WallCorrector(const WallGeometry& g);
-  WallCorrected apply(const Vector6d& C_uncorrected, double q_Pa) const;
+  WallCorrected apply(const PerCoefficient<double>& C_uncorrected, double q_Pa) const;
 
  private:
   bool closed_;
@@ -50,25 +50,25 @@ class WallCorrector {
 };
 
 // Defined here so that the reduction's sample loop inlines it.
-inline WallCorrected WallCorrector::apply(const Vector6d& Cu, double q_Pa) const {
+inline WallCorrected WallCorrector::apply(const PerCoefficient<double>& Cu, double q_Pa) const {
   WallCorrected out;
   if (closed_) {
     out.eps_sb = eps_sb_;
-    out.eps_wb = wake_factor_ * Cu[0];
+    out.eps_wb = wake_factor_ * Cu[Coefficient::Cx];
   }
   const double f = 1.0 + out.eps_sb + out.eps_wb;
   const double q_ratio = f * f;  // q_c / q
   const double per_ratio = 1.0 / q_ratio;
   out.q_corr_Pa = q_Pa * q_ratio;
-  const double Cz = Cu[2] * per_ratio;
+  const double Cz = Cu[Coefficient::Cz] * per_ratio;
   out.dalpha_rad = k_ * Cz;
   out.dCx_lift = k_ * Cz * Cz;
-  out.C[0] = Cu[0] * per_ratio + out.dCx_lift;
-  out.C[1] = Cu[1] * per_ratio;
-  out.C[2] = Cz;
-  out.C[3] = Cu[3] * per_ratio;
-  out.C[4] = Cu[4] * per_ratio;
-  out.C[5] = Cu[5] * per_ratio;
+  out.C[Coefficient::Cx] = Cu[Coefficient::Cx] * per_ratio + out.dCx_lift;
+  out.C[Coefficient::Cy] = Cu[Coefficient::Cy] * per_ratio;
+  out.C[Coefficient::Cz] = Cz;
+  out.C[Coefficient::Cl] = Cu[Coefficient::Cl] * per_ratio;
+  out.C[Coefficient::Cm] = Cu[Coefficient::Cm] * per_ratio;
+  out.C[Coefficient::Cn] = Cu[Coefficient::Cn] * per_ratio;
   return out;
 }
 

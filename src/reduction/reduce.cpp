@@ -1,6 +1,5 @@
 #include "reduction/reduce.hpp"
 
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -149,7 +148,7 @@ class Reducer {
     }
     TareLookup tares(c_, run, weight, support);
     SampleReduction sample(c_);
-    std::array<std::vector<double>, 6> series;
+    PerCoefficient<std::vector<double>> series;  // per-sample corrected coefficients
     std::vector<double> alpha_rad;
     stream_.read(run, rep, [&](PointBlock& b) {
       double mean_q = 0.0;
@@ -181,8 +180,8 @@ class Reducer {
         mean_net += net;
         const auto out =
             sample.evaluate(net, deg_to_rad(s.alpha_deg), deg_to_rad(s.beta_deg), s.q_Pa);
-        for (std::size_t k = 0; k < 6; ++k) {
-          series[k][i] = out.wc.C[static_cast<Eigen::Index>(k)];
+        for (const Coefficient c : kAllCoefficients) {
+          series[c][i] = out.wc.C[c];
         }
         alpha_rad[i] = out.alpha_rad;
         p.alpha_set_deg += s.alpha_deg;
@@ -214,10 +213,12 @@ class Reducer {
       p.uA = a.u;
       p.tau = a.tau;
       p.nu_A = a.nu;
-      const Vector6d var_b =
+      const PerCoefficient<double> var_b =
           type_b_variance(sample, mean_net, deg_to_rad(p.alpha_set_deg), deg_to_rad(p.beta_deg),
                           p.q_Pa, c_.balance, c_.facility);
-      p.uB = var_b.cwiseSqrt();
+      for (const Coefficient c : kAllCoefficients) {
+        p.uB[c] = std::sqrt(var_b[c]);
+      }
       p.u = combined_uncertainty(p.uA, var_b);
       // Step 10: air state from the point means.
       p.rho_kgm3 = air_density_kgm3(p.p_Pa, p.T_K);

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "campaign/campaign.hpp"
+#include "common/coefficients.hpp"
 #include "common/error.hpp"
 #include "reduction/calibration.hpp"
 #include "reduction/zeros.hpp"
@@ -57,15 +58,16 @@ struct ReducedPoint {
   double p_Pa = 0.0;
   double T_K = 0.0;
   double rho_kgm3 = 0.0;
-  double V_mps = 0.0;                ///< sqrt(2 q_corr / rho)
-  double Re = 0.0;                   ///< rho V h / mu on the reference length
-  Vector6d C = Vector6d::Zero();     ///< Cx, Cy, Cz, Cl, Cm, Cn (corrected, means)
-  Vector6d u = Vector6d::Zero();     ///< combined standard uncertainties
-  Vector6d uA = Vector6d::Zero();    ///< Type A (autocorrelation-aware); see has_type_a
-  Vector6d uB = Vector6d::Zero();    ///< Type B
-  Vector6d tau = Vector6d::Ones();   ///< integrated autocorrelation time per coefficient
-  Vector6d nu_A = Vector6d::Ones();  ///< Type A degrees of freedom per coefficient (statistics.hpp)
-  bool has_type_a = true;            ///< false for single-sample (pre-averaged) points
+  double V_mps = 0.0;         ///< sqrt(2 q_corr / rho)
+  double Re = 0.0;            ///< rho V h / mu on the reference length
+  PerCoefficient<double> C;   ///< corrected, means
+  PerCoefficient<double> u;   ///< combined standard uncertainties
+  PerCoefficient<double> uA;  ///< Type A (autocorrelation-aware); see has_type_a
+  PerCoefficient<double> uB;  ///< Type B
+  /// Integrated autocorrelation time and Type A degrees of freedom (statistics.hpp).
+  PerCoefficient<double> tau = PerCoefficient<double>::filled(1.0);
+  PerCoefficient<double> nu_A = PerCoefficient<double>::filled(1.0);
+  bool has_type_a = true;  ///< false for single-sample (pre-averaged) points
   double eps_sb = 0.0;
   double eps_wb = 0.0;
   double dalpha_deg = 0.0;

@@ -6,27 +6,33 @@
 
 namespace sitfly::reduction {
 
-TypeA type_a(const std::array<std::vector<double>, 6>& series) {
+TypeA type_a(const PerCoefficient<std::vector<double>>& series) {
   TypeA out;
-  for (int k = 0; k < 6; ++k) {
-    const SeriesStatistics st = autocorrelated_mean(series[static_cast<std::size_t>(k)]);
-    out.mean[k] = st.mean;
-    out.u[k] = st.standard_uncertainty;
-    out.tau[k] = st.autocorrelation_time;
-    out.nu[k] = st.degrees_of_freedom;
+  for (const Coefficient c : kAllCoefficients) {
+    const SeriesStatistics st = autocorrelated_mean(series[c]);
+    out.mean[c] = st.mean;
+    out.u[c] = st.standard_uncertainty;
+    out.tau[c] = st.autocorrelation_time;
+    out.nu[c] = st.degrees_of_freedom;
   }
   return out;
 }
 
-Vector6d type_b_variance(SampleReduction& sample, const Vector6d& mean_net, double a0, double b0,
-                         double q_Pa, const campaign::BalanceCalibration& balance,
-                         const campaign::Facility& facility) {
+PerCoefficient<double> type_b_variance(SampleReduction& sample, const Vector6d& mean_net, double a0,
+                                       double b0, double q_Pa,
+                                       const campaign::BalanceCalibration& balance,
+                                       const campaign::Facility& facility) {
   const double u_angle_rad = deg_to_rad(facility.alpha_uncertainty_deg);
-  Vector6d var_b = Vector6d::Zero();
+  PerCoefficient<double> var_b;
   auto contribute = [&](const Vector6d& dF, double dq, double da, double db) {
-    const Vector6d plus = sample.evaluate(mean_net + dF, a0 + da, b0 + db, q_Pa + dq).wc.C;
-    const Vector6d minus = sample.evaluate(mean_net - dF, a0 - da, b0 - db, q_Pa - dq).wc.C;
-    var_b += (0.5 * (plus - minus)).cwiseAbs2();
+    const PerCoefficient<double> plus =
+        sample.evaluate(mean_net + dF, a0 + da, b0 + db, q_Pa + dq).wc.C;
+    const PerCoefficient<double> minus =
+        sample.evaluate(mean_net - dF, a0 - da, b0 - db, q_Pa - dq).wc.C;
+    for (const Coefficient c : kAllCoefficients) {
+      const double half_difference = 0.5 * (plus[c] - minus[c]);
+      var_b[c] += half_difference * half_difference;
+    }
   };
   for (int k = 0; k < 6; ++k) {
     if (balance.load_uncertainty[k] > 0.0) {

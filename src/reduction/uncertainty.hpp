@@ -6,10 +6,11 @@
 // combined u = sqrt(uA^2 + uB^2).
 #pragma once
 
-#include <array>
+#include <cmath>
 #include <vector>
 
 #include "campaign/campaign.hpp"
+#include "common/coefficients.hpp"
 #include "reduction/sample.hpp"
 
 namespace sitfly::reduction {
@@ -18,28 +19,34 @@ using campaign::Vector6d;
 
 /// The means of the six per-sample corrected coefficients and their Type A.
 struct TypeA {
-  Vector6d mean = Vector6d::Zero();
-  Vector6d u = Vector6d::Zero();    ///< standard uncertainty of each mean
-  Vector6d tau = Vector6d::Ones();  ///< integrated autocorrelation time
-  Vector6d nu = Vector6d::Ones();   ///< degrees of freedom
+  PerCoefficient<double> mean;
+  PerCoefficient<double> u;  ///< standard uncertainty of each mean
+  /// Integrated autocorrelation time and degrees of freedom.
+  PerCoefficient<double> tau = PerCoefficient<double>::filled(1.0);
+  PerCoefficient<double> nu = PerCoefficient<double>::filled(1.0);
 };
 
 /// Type A of the means of `series` (per coefficient, one value per sample).
-TypeA type_a(const std::array<std::vector<double>, 6>& series);
+TypeA type_a(const PerCoefficient<std::vector<double>>& series);
 
 /// Type B variance of each coefficient of a point: central differences (GUM 5.1.3) of
 /// `sample` about the point's mean net loads, set angles and q, with steps of one
 /// standard uncertainty per input: each of the six loads (balance.load_uncertainty), q
 /// (facility.q_uncertainty_rel) and alpha and beta (facility.alpha_uncertainty_deg).
 /// Inputs of zero uncertainty are left out.
-Vector6d type_b_variance(SampleReduction& sample, const Vector6d& mean_net_loads,
-                         double alpha_set_rad, double beta_set_rad, double q_Pa,
-                         const campaign::BalanceCalibration& balance,
-                         const campaign::Facility& facility);
+PerCoefficient<double> type_b_variance(SampleReduction& sample, const Vector6d& mean_net_loads,
+                                       double alpha_set_rad, double beta_set_rad, double q_Pa,
+                                       const campaign::BalanceCalibration& balance,
+                                       const campaign::Facility& facility);
 
 /// u = sqrt(uA^2 + uB^2) per coefficient, from uA and the Type B variance.
-inline Vector6d combined_uncertainty(const Vector6d& u_A, const Vector6d& var_B) {
-  return (u_A.cwiseAbs2() + var_B).cwiseSqrt();
+inline PerCoefficient<double> combined_uncertainty(const PerCoefficient<double>& u_A,
+                                                   const PerCoefficient<double>& var_B) {
+  PerCoefficient<double> u;
+  for (const Coefficient c : kAllCoefficients) {
+    u[c] = std::sqrt(u_A[c] * u_A[c] + var_B[c]);
+  }
+  return u;
 }
 
 }  // namespace sitfly::reduction

@@ -1,7 +1,6 @@
 #include "reduction/writer.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -9,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "common/atomic_write.hpp"
+#include "common/coefficients.hpp"
 #include "common/number_format.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
@@ -16,8 +16,6 @@
 
 namespace sitfly::reduction {
 namespace {
-
-constexpr const char* kCoefficientNames[6] = {"Cx", "Cy", "Cz", "Cl", "Cm", "Cn"};
 
 std::string join_flags(const std::vector<std::string>& flags) {
   std::string out;
@@ -48,12 +46,12 @@ struct Expanded {
   double U95 = 0.0;
 };
 
-Expanded expanded_uncertainty(const ReducedPoint& p, int k) {
+Expanded expanded_uncertainty(const ReducedPoint& p, Coefficient c) {
   Expanded e;
   if (p.has_type_a) {
-    e.nu_eff = welch_satterthwaite(p.u[k], p.uA[k], p.nu_A[k]);
+    e.nu_eff = welch_satterthwaite(p.u[c], p.uA[c], p.nu_A[c]);
   }
-  e.U95 = student_t_coverage_factor(e.nu_eff) * p.u[k];
+  e.U95 = student_t_coverage_factor(e.nu_eff) * p.u[c];
   return e;
 }
 
@@ -64,14 +62,14 @@ std::string coefficients_csv_header() {
       "configuration,run,point,alpha_set_deg,alpha_deg,beta_deg,q_Pa,q_corr_Pa,V_mps,Re,n,"
       "Cx,Cy,Cz,Cl,Cm,Cn,u_Cx,u_Cy,u_Cz,u_Cl,u_Cm,u_Cn,eps_sb,eps_wb,dalpha_deg,dCx_lift";
   for (const char* prefix : {"uA_", "uB_"}) {
-    for (const char* name : kCoefficientNames) {
-      h += fmt::format(",{}{}", prefix, name);
+    for (const Coefficient c : kAllCoefficients) {
+      h += fmt::format(",{}{}", prefix, name(c));
     }
   }
   h += ",flags";
   for (const char* prefix : {"nu_", "U95_"}) {
-    for (const char* name : kCoefficientNames) {
-      h += fmt::format(",{}{}", prefix, name);
+    for (const Coefficient c : kAllCoefficients) {
+      h += fmt::format(",{}{}", prefix, name(c));
     }
   }
   return h;
@@ -86,25 +84,25 @@ std::string coefficients_csv(const Result& result) {
       out += ',' + format_double(v);
     }
     out += fmt::format(",{}", p.n);
-    for (int k = 0; k < 6; ++k) {
-      out += ',' + format_double(p.C[k]);
+    for (const double v : p.C) {
+      out += ',' + format_double(v);
     }
-    for (int k = 0; k < 6; ++k) {
-      out += ',' + format_double(p.u[k]);
+    for (const double v : p.u) {
+      out += ',' + format_double(v);
     }
     for (const double v : {p.eps_sb, p.eps_wb, p.dalpha_deg, p.dCx_lift}) {
       out += ',' + format_double(v);
     }
-    for (int k = 0; k < 6; ++k) {
-      out += ',' + (p.has_type_a ? format_double(p.uA[k]) : std::string());
+    for (const double v : p.uA) {
+      out += ',' + (p.has_type_a ? format_double(v) : std::string());
     }
-    for (int k = 0; k < 6; ++k) {
-      out += ',' + format_double(p.uB[k]);
+    for (const double v : p.uB) {
+      out += ',' + format_double(v);
     }
     out += ',' + join_flags(p.flags);
-    std::array<Expanded, 6> e;
-    for (int k = 0; k < 6; ++k) {
-      e[static_cast<std::size_t>(k)] = expanded_uncertainty(p, k);
+    PerCoefficient<Expanded> e;
+    for (const Coefficient c : kAllCoefficients) {
+      e[c] = expanded_uncertainty(p, c);
     }
     for (const auto& x : e) {  // empty: infinite (Type B only)
       out += ',' + (std::isinf(x.nu_eff) ? std::string() : format_double(x.nu_eff));

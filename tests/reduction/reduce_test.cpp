@@ -79,11 +79,11 @@ TEST(Reduce, HandComputedCoefficients) {
   EXPECT_EQ(p.run, "A-1");
   EXPECT_EQ(p.point, 1);
   EXPECT_EQ(p.n, 4U);
-  EXPECT_NEAR(p.C[0], 0.2, 1e-14);   // D = 49 N over qS = 245 N
-  EXPECT_NEAR(p.C[2], 0.1, 1e-14);   // Lift = 24.5 N
-  EXPECT_NEAR(p.C[4], 0.05, 1e-14);  // M = 6.125 N m over qSh = 122.5 N m
-  EXPECT_NEAR(p.C[1], 0.0, 1e-15);
-  EXPECT_EQ(p.u, Vector6d::Zero());  // noise free, no stated uncertainties
+  EXPECT_NEAR(p.C[Coefficient::Cx], 0.2, 1e-14);   // D = 49 N over qS = 245 N
+  EXPECT_NEAR(p.C[Coefficient::Cz], 0.1, 1e-14);   // Lift = 24.5 N
+  EXPECT_NEAR(p.C[Coefficient::Cm], 0.05, 1e-14);  // M = 6.125 N m over qSh = 122.5 N m
+  EXPECT_NEAR(p.C[Coefficient::Cy], 0.0, 1e-15);
+  EXPECT_EQ(p.u, PerCoefficient<double>{});  // noise free, no stated uncertainties
   const double rho = 101325.0 / (287.05 * 288.15);
   EXPECT_DOUBLE_EQ(p.rho_kgm3, rho);
   EXPECT_DOUBLE_EQ(p.V_mps, std::sqrt(2 * 980.0 / rho));
@@ -92,8 +92,8 @@ TEST(Reduce, HandComputedCoefficients) {
   // alpha = 5 deg: D = 49 cos a + 24.5 sin a, Lift = -49 sin a + 24.5 cos a.
   const double a = deg_to_rad(5.0);
   const ReducedPoint& p2 = r.points[1];
-  EXPECT_NEAR(p2.C[0], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0, 1e-14);
-  EXPECT_NEAR(p2.C[2], (-49 * std::sin(a) + 24.5 * std::cos(a)) / 245.0, 1e-14);
+  EXPECT_NEAR(p2.C[Coefficient::Cx], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0, 1e-14);
+  EXPECT_NEAR(p2.C[Coefficient::Cz], (-49 * std::sin(a) + 24.5 * std::cos(a)) / 245.0, 1e-14);
   EXPECT_DOUBLE_EQ(p2.alpha_deg, 5.0);
   EXPECT_DOUBLE_EQ(p2.alpha_set_deg, 5.0);
   EXPECT_EQ(r.counts.samples_read, 24U + 12U);
@@ -110,8 +110,8 @@ TEST(Reduce, ZeroDriftIsRemovedLinearlyInTime) {
   w.drift_per_s = {0.5, 0, -0.2, 0, 0.01, 0};  // ... that drifts
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message;
-  EXPECT_NEAR(r.points[0].C[0], 0.2, 1e-13);
-  EXPECT_NEAR(r.points[1].C[4], 0.05 / 1.0 * std::cos(0.0), 1e-13);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cx], 0.2, 1e-13);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cm], 0.05 / 1.0 * std::cos(0.0), 1e-13);
   const RunReport& run = r.runs[1];
   ASSERT_EQ(run.zeros.size(), 2U);
   // zero points at mean times 0.15 s and 1.35 s: drift 1.2 s * rate.
@@ -144,8 +144,9 @@ TEST(Reduce, TareRunInterpolatedInAlphaIsSubtracted) {
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message;
   const double a = deg_to_rad(2.5);
-  EXPECT_NEAR(r.points[1].C[0], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0, 1e-13);
-  EXPECT_NEAR(r.points[1].C[4], 0.05, 1e-13);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cx], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0,
+              1e-13);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cm], 0.05, 1e-13);
 }
 
 Vector6d weight_loads(double m, const Eigen::Vector3d& c, double a) {
@@ -171,8 +172,9 @@ TEST(Reduce, AnalyticTareFromMassAndCg) {
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message;
   const double a = deg_to_rad(20.0);
-  EXPECT_NEAR(r.points[1].C[0], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0, 1e-12);
-  EXPECT_NEAR(r.points[1].C[4], 0.05, 1e-12);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cx], (49 * std::cos(a) + 24.5 * std::sin(a)) / 245.0,
+              1e-12);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cm], 0.05, 1e-12);
 }
 
 TEST(Reduce, SupportTareScaledByQ) {
@@ -193,8 +195,8 @@ TEST(Reduce, SupportTareScaledByQ) {
   }
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message;
-  EXPECT_NEAR(r.points[0].C[0], 0.2, 1e-13);
-  EXPECT_NEAR(r.points[0].C[4], 0.05, 1e-13);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cx], 0.2, 1e-13);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cm], 0.05, 1e-13);
   EXPECT_EQ(r.runs[2].points_reduced, 3U);
 }
 
@@ -215,10 +217,12 @@ TEST(Reduce, TunnelAxisBalanceIsRotatedIntoBodyAxes) {
   w.points[2].raw = arr(F_T);
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message << " " << to_string(r.diagnostics.at(0));
-  const Vector6d expected = coefficients(F_B, a, b, 980.0, 0.25, 0.5);
-  EXPECT_LT((r.points[1].C - expected).cwiseAbs().maxCoeff(), 1e-13);
+  const PerCoefficient<double> expected = coefficients(F_B, a, b, 980.0, 0.25, 0.5);
+  for (const Coefficient c : kAllCoefficients) {
+    EXPECT_NEAR(r.points[1].C[c], expected[c], 1e-13) << name(c);
+  }
   // In tunnel axes the drag is simply -X_T.
-  EXPECT_NEAR(r.points[1].C[0], -F_T[0] / 245.0, 1e-13);
+  EXPECT_NEAR(r.points[1].C[Coefficient::Cx], -F_T[0] / 245.0, 1e-13);
 }
 
 TEST(Reduce, MomentTransferToTheMrc) {
@@ -227,7 +231,7 @@ TEST(Reduce, MomentTransferToTheMrc) {
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U);
   // d x F with F = (-49, 0, -24.5): (0*-24.5 - (-0.05)*0, -0.05*-49 - 0.1*-24.5, 0) = (0, 4.9, 0)
-  EXPECT_NEAR(r.points[0].C[4], (6.125 - 4.9) / 122.5, 1e-14);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cm], (6.125 - 4.9) / 122.5, 1e-14);
 }
 
 TEST(Reduce, UpflowAndClosedSectionCorrections) {
@@ -250,8 +254,8 @@ TEST(Reduce, UpflowAndClosedSectionCorrections) {
   EXPECT_NEAR(p.eps_sb, eps_sb, 1e-15);
   EXPECT_NEAR(p.eps_wb, eps_wb, 1e-15);
   EXPECT_NEAR(p.q_corr_Pa, 980 * f2, 1e-11);
-  EXPECT_NEAR(p.C[2], Cz, 1e-14);
-  EXPECT_NEAR(p.C[0], Cxu / f2 + k * Cz * Cz, 1e-14);
+  EXPECT_NEAR(p.C[Coefficient::Cz], Cz, 1e-14);
+  EXPECT_NEAR(p.C[Coefficient::Cx], Cxu / f2 + k * Cz * Cz, 1e-14);
   EXPECT_NEAR(p.dCx_lift, k * Cz * Cz, 1e-15);
   EXPECT_NEAR(p.dalpha_deg, rad_to_deg(k * Cz), 1e-13);
   EXPECT_NEAR(p.alpha_deg, 0.2 + rad_to_deg(k * Cz), 1e-13);
@@ -266,28 +270,29 @@ TEST(Reduce, TypeBFromLoadAndQUncertainty) {
   Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U);
   // alpha = 0: Cx = -X/qS, Cz = -Z/qS, Cm = M/qSh: u = 0.49/245, 0.245/245, 0.1225/122.5.
-  EXPECT_NEAR(r.points[0].uB[0], 0.002, 1e-15);
-  EXPECT_NEAR(r.points[0].uB[2], 0.001, 1e-15);
-  EXPECT_NEAR(r.points[0].uB[4], 0.001, 1e-15);
-  EXPECT_NEAR(r.points[0].uA[0], 0.0, 1e-15);
-  EXPECT_NEAR(r.points[0].u[0], 0.002, 1e-15);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cx], 0.002, 1e-15);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cz], 0.001, 1e-15);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cm], 0.001, 1e-15);
+  EXPECT_NEAR(r.points[0].uA[Coefficient::Cx], 0.0, 1e-15);
+  EXPECT_NEAR(r.points[0].u[Coefficient::Cx], 0.002, 1e-15);
   // alpha = 5 deg: u(Cx)^2 = (cos a 0.49/245)^2 + (sin a 0.245/245)^2.
   const double a = deg_to_rad(5.0);
-  EXPECT_NEAR(r.points[1].uB[0], std::hypot(std::cos(a) * 0.002, std::sin(a) * 0.001), 1e-15);
+  EXPECT_NEAR(r.points[1].uB[Coefficient::Cx], std::hypot(std::cos(a) * 0.002, std::sin(a) * 0.001),
+              1e-15);
 
   TinyCampaign q("typebq");
   replace_all(q.manifest, "q_uncertainty_rel = 0.0", "q_uncertainty_rel = 0.01");
   r = reduce(q);
   // C ~ 1/q: u(C) = C u_rel to first order (central difference: C u_rel / (1 - u_rel^2)).
-  EXPECT_NEAR(r.points[0].uB[0], 0.2 * 0.01 / (1 - 1e-4), 1e-15);
-  EXPECT_NEAR(r.points[0].uB[4], 0.05 * 0.01 / (1 - 1e-4), 1e-15);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cx], 0.2 * 0.01 / (1 - 1e-4), 1e-15);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cm], 0.05 * 0.01 / (1 - 1e-4), 1e-15);
 
   TinyCampaign g("typebalpha");
   replace_all(g.manifest, "alpha_uncertainty_deg = 0.0", "alpha_uncertainty_deg = 0.1");
   r = reduce(g);
   // dCx/dalpha = (-49 sin a + 24.5 cos a)/245 = Cz at alpha = 0: u = 0.1 * u_a (rad).
   const double ua = deg_to_rad(0.1);
-  EXPECT_NEAR(r.points[0].uB[0], 0.1 * std::sin(ua) / 1.0, 1e-12);
+  EXPECT_NEAR(r.points[0].uB[Coefficient::Cx], 0.1 * std::sin(ua) / 1.0, 1e-12);
 }
 
 TEST(Reduce, SingleSamplePointsKeepTypeBAndAreFlagged) {
@@ -304,7 +309,7 @@ TEST(Reduce, SingleSamplePointsKeepTypeBAndAreFlagged) {
   EXPECT_FALSE(r.points[0].has_type_a);
   EXPECT_EQ(r.points[0].flags, std::vector<std::string>{"single_sample"});
   EXPECT_EQ(r.points[0].n, 1U);
-  EXPECT_NEAR(r.points[0].u[0], 0.002, 1e-15);
+  EXPECT_NEAR(r.points[0].u[Coefficient::Cx], 0.002, 1e-15);
   const CsvTable csv = parse_csv(coefficients_csv(r), "coefficients.csv");
   EXPECT_EQ(csv.rows[0].fields[csv.require_column("uA_Cx")], "");
   EXPECT_EQ(csv.rows[0].fields[csv.require_column("flags")], "single_sample");
@@ -329,8 +334,8 @@ TEST(Reduce, IterativeCalibrationEndToEnd) {
   }
   const Result r = reduce(t);
   ASSERT_EQ(r.points.size(), 2U) << r.message;
-  EXPECT_NEAR(r.points[0].C[0], 0.2, 1e-12);
-  EXPECT_NEAR(r.points[0].C[4], 0.05, 1e-12);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cx], 0.2, 1e-12);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cm], 0.05, 1e-12);
 }
 
 TEST(Reduce, OutputsAreDeterministicAndHoldTheContract) {
@@ -373,7 +378,7 @@ TEST(BadInput, NonNumericFieldRejectsTheSample) {
   EXPECT_EQ(to_string(*d), "runs/A_1.csv:9: column 'AF': 'abc' is not a number (non_numeric)");
   EXPECT_EQ(r.points[0].n, 3U);
   EXPECT_EQ(r.points[0].flags, std::vector<std::string>{"samples_rejected"});
-  EXPECT_NEAR(r.points[0].C[0], 0.2, 1e-14);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cx], 0.2, 1e-14);
   EXPECT_EQ(r.counts.samples_rejected, 1U);
 }
 
@@ -432,7 +437,7 @@ TEST(BadInput, FailedCalibrationSolveRejectsTheSample) {
   EXPECT_EQ(d->line, 9);
   EXPECT_EQ(d->message.rfind("calibration Newton solve did not converge in 50 steps", 0), 0U)
       << d->message;
-  EXPECT_NEAR(r.points[0].C[0], 0.2, 1e-12);
+  EXPECT_NEAR(r.points[0].C[Coefficient::Cx], 0.2, 1e-12);
   EXPECT_EQ(r.points[0].n, 3U);
 }
 
@@ -615,8 +620,8 @@ TEST(TruncatedPoint, CutInsideTheLastLineFlagsThePartialPoint) {
   EXPECT_TRUE(r.points[0].flags.empty());
   EXPECT_EQ(r.points[1].n, 3U);
   EXPECT_EQ(r.points[1].flags, (std::vector<std::string>{"samples_rejected", "truncated"}));
-  for (int k = 0; k < 6; ++k) {  // the three whole samples are as in the whole file
-    EXPECT_NEAR(r.points[1].C[k], whole.points[1].C[k], 1e-14);
+  for (const Coefficient c : kAllCoefficients) {  // the three whole samples: as in the whole file
+    EXPECT_NEAR(r.points[1].C[c], whole.points[1].C[c], 1e-14) << name(c);
   }
   const Diagnostic* d = find_rule(r, "truncated_line");
   ASSERT_NE(d, nullptr);

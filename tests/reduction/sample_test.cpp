@@ -19,6 +19,11 @@ Vector6d v6(double a, double b, double c, double d, double e, double f) {
   return v;
 }
 
+/// (Cx, Cy, Cz, Cl, Cm, Cn).
+PerCoefficient<double> per(double cx, double cy, double cz, double cl, double cm, double cn) {
+  return {{cx, cy, cz, cl, cm, cn}};
+}
+
 // A closed section 1.5 m x 1.5 m, upflow 0.3 deg, an offset MRC.
 campaign::Campaign campaign_with(campaign::BalanceAxes axes) {
   campaign::Campaign c;
@@ -56,16 +61,16 @@ TEST(Coefficients, AtTheWindRowsAreTheCoefficientsAtTheAngles) {
   const double a = 0.4;
   const double b = -0.1;
   const Vector6d F = v6(-49, 24.5, -122.5, 12.25, -6.125, 24.5);
-  const Vector6d at_rows = coefficients(F, wind_axis_rows(a, b), 980.0, 0.25, 0.5);
-  const Vector6d at_angles = coefficients(F, a, b, 980.0, 0.25, 0.5);
-  for (int k = 0; k < 6; ++k) {
-    EXPECT_EQ(at_rows[k], at_angles[k]) << k;
-  }
+  const PerCoefficient<double> at_rows = coefficients(F, wind_axis_rows(a, b), 980.0, 0.25, 0.5);
+  const PerCoefficient<double> at_angles = coefficients(F, a, b, 980.0, 0.25, 0.5);
+  EXPECT_EQ(at_rows, at_angles);
   const Eigen::Vector3d w = wind_axis_forces(F, a, b);
-  EXPECT_NEAR(at_rows[0], w[0] / 245.0, 1e-15);
-  EXPECT_NEAR(at_rows[1], w[1] / 245.0, 1e-15);
-  EXPECT_NEAR(at_rows[2], w[2] / 245.0, 1e-15);
-  EXPECT_NEAR(at_rows[4], -6.125 / 122.5, 1e-15);  // moments over q S h
+  EXPECT_NEAR(at_rows[Coefficient::Cx], w[0] / 245.0, 1e-15);   // D
+  EXPECT_NEAR(at_rows[Coefficient::Cy], w[1] / 245.0, 1e-15);   // Side
+  EXPECT_NEAR(at_rows[Coefficient::Cz], w[2] / 245.0, 1e-15);   // Lift
+  EXPECT_NEAR(at_rows[Coefficient::Cl], 12.25 / 122.5, 1e-15);  // moments over q S h
+  EXPECT_NEAR(at_rows[Coefficient::Cm], -6.125 / 122.5, 1e-15);
+  EXPECT_NEAR(at_rows[Coefficient::Cn], 24.5 / 122.5, 1e-15);
 }
 
 // SampleReduction::evaluate is steps 5-8 in order, for both balance kinds.
@@ -86,9 +91,7 @@ void expect_composition(campaign::BalanceAxes axes) {
   const WallCorrected expected = correct_for_walls(coefficients(F, a + up, b, q, 0.25, 0.5), q, g);
   for (int twice = 0; twice < 2; ++twice) {  // the second call uses the cached attitude
     const auto out = sample.evaluate(net, a, b, q);
-    for (int k = 0; k < 6; ++k) {
-      EXPECT_EQ(out.wc.C[k], expected.C[k]) << k;
-    }
+    EXPECT_EQ(out.wc.C, expected.C);
     EXPECT_EQ(out.wc.q_corr_Pa, expected.q_corr_Pa);
     EXPECT_EQ(out.alpha_rad, a + up + expected.dalpha_rad);
   }
@@ -110,9 +113,9 @@ TEST(SampleReduction, ANewSetAngleIsNotServedFromTheCache) {
   const auto second = sample.evaluate(net, 0.5, 0.0, 900.0);
   SampleReduction fresh(c);
   const auto expected = fresh.evaluate(net, 0.5, 0.0, 900.0);
-  EXPECT_NE(first.wc.C[0], second.wc.C[0]);
-  EXPECT_EQ(second.wc.C[0], expected.wc.C[0]);
-  EXPECT_EQ(second.wc.C[2], expected.wc.C[2]);
+  EXPECT_NE(first.wc.C[Coefficient::Cx], second.wc.C[Coefficient::Cx]);
+  EXPECT_EQ(second.wc.C[Coefficient::Cx], expected.wc.C[Coefficient::Cx]);
+  EXPECT_EQ(second.wc.C[Coefficient::Cz], expected.wc.C[Coefficient::Cz]);
 }
 
 TEST(TareLookup, TablesInterpolatedAndSupportScaledByQ) {
@@ -159,20 +162,20 @@ TEST(TareLookup, WithoutATareRunTheWeightIsAnalytic) {
 }
 
 TEST(Uncertainty, TypeAIsEachSeriesMeanInCoefficientOrder) {
-  std::array<std::vector<double>, 6> series;
-  for (std::size_t k = 0; k < 6; ++k) {
+  PerCoefficient<std::vector<double>> series;
+  for (const Coefficient c : kAllCoefficients) {
+    const auto k = static_cast<double>(index(c));
     for (int i = 0; i < 40; ++i) {
-      series[k].push_back(static_cast<double>(k) + 0.01 * std::sin(1.7 * i + k));
+      series[c].push_back(k + 0.01 * std::sin(1.7 * i + k));
     }
   }
   const TypeA a = type_a(series);
-  for (std::size_t k = 0; k < 6; ++k) {
-    const SeriesStatistics st = autocorrelated_mean(series[k]);
-    const auto i = static_cast<Eigen::Index>(k);
-    EXPECT_EQ(a.mean[i], st.mean);
-    EXPECT_EQ(a.u[i], st.standard_uncertainty);
-    EXPECT_EQ(a.tau[i], st.autocorrelation_time);
-    EXPECT_EQ(a.nu[i], st.degrees_of_freedom);
+  for (const Coefficient c : kAllCoefficients) {
+    const SeriesStatistics st = autocorrelated_mean(series[c]);
+    EXPECT_EQ(a.mean[c], st.mean) << name(c);
+    EXPECT_EQ(a.u[c], st.standard_uncertainty) << name(c);
+    EXPECT_EQ(a.tau[c], st.autocorrelation_time) << name(c);
+    EXPECT_EQ(a.nu[c], st.degrees_of_freedom) << name(c);
   }
 }
 
@@ -187,19 +190,23 @@ TEST(Uncertainty, TypeBOfQAloneIsTheRelativeUncertaintyOfTheCoefficients) {
   SampleReduction sample(c);
   const Vector6d net = v6(-40, 3, -110, 1.5, -4, 0.7);
   const double q = 1000.0;
-  const Vector6d C = sample.evaluate(net, 0.2, 0.0, q).wc.C;
-  const Vector6d var = type_b_variance(sample, net, 0.2, 0.0, q, c.balance, c.facility);
+  const PerCoefficient<double> C = sample.evaluate(net, 0.2, 0.0, q).wc.C;
+  const PerCoefficient<double> var =
+      type_b_variance(sample, net, 0.2, 0.0, q, c.balance, c.facility);
   const double r = 0.01;
-  for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(std::sqrt(var[k]), std::abs(C[k]) * r / (1 - r * r), 1e-12 * std::abs(C[k])) << k;
+  for (const Coefficient k : kAllCoefficients) {
+    EXPECT_NEAR(std::sqrt(var[k]), std::abs(C[k]) * r / (1 - r * r), 1e-12 * std::abs(C[k]))
+        << name(k);
   }
   c.facility.q_uncertainty_rel = 0.0;
-  EXPECT_TRUE(type_b_variance(sample, net, 0.2, 0.0, q, c.balance, c.facility).isZero(0.0));
+  EXPECT_EQ(type_b_variance(sample, net, 0.2, 0.0, q, c.balance, c.facility),
+            PerCoefficient<double>{});
 }
 
 TEST(Uncertainty, CombinedIsTheRootSumOfSquares) {
-  const Vector6d u = combined_uncertainty(v6(3, 0, 1, 0, 0, 2), v6(16, 4, 0, 0, 1, 0));
-  EXPECT_TRUE(u.isApprox(v6(5, 2, 1, 0, 1, 2), 1e-15));
+  const PerCoefficient<double> u =
+      combined_uncertainty(per(3, 0, 1, 0, 0, 2), per(16, 4, 0, 0, 1, 0));
+  EXPECT_EQ(u, per(5, 2, 1, 0, 1, 2));  // exact: every root is of a perfect square
 }
 
 }  // namespace

@@ -353,12 +353,16 @@ TEST(Transfer, MomentsAboutTheMrc) {
 
 TEST(Coefficients, ByHand) {
   // alpha = beta = 0: D = -X, Side = Y, Lift = -Z; qS = 980*0.25 = 245, qSh = 122.5.
-  const Vector6d C = coefficients(v6(-49, 24.5, -122.5, 12.25, -6.125, 24.5), 0, 0, 980, 0.25, 0.5);
-  EXPECT_TRUE(C.isApprox(v6(0.2, 0.1, 0.5, 0.1, -0.05, 0.2), 1e-15));
+  const PerCoefficient<double> C =
+      coefficients(v6(-49, 24.5, -122.5, 12.25, -6.125, 24.5), 0, 0, 980, 0.25, 0.5);
+  // (Cx, Cy, Cz, Cl, Cm, Cn) in the spec's order.
+  EXPECT_TRUE(Eigen::Map<const Vector6d>(C.values.data())
+                  .isApprox(v6(0.2, 0.1, 0.5, 0.1, -0.05, 0.2), 1e-15));
   // alpha = 90 deg: D = -Z, Lift = X.
-  const Vector6d C90 = coefficients(v6(-49, 0, -122.5, 0, 0, 0), kPi / 2, 0, 980, 0.25, 0.5);
-  EXPECT_NEAR(C90[0], 0.5, 1e-15);
-  EXPECT_NEAR(C90[2], -0.2, 1e-15);
+  const PerCoefficient<double> C90 =
+      coefficients(v6(-49, 0, -122.5, 0, 0, 0), kPi / 2, 0, 980, 0.25, 0.5);
+  EXPECT_NEAR(C90[Coefficient::Cx], 0.5, 1e-15);
+  EXPECT_NEAR(C90[Coefficient::Cz], -0.2, 1e-15);
 }
 
 TEST(WallCorrections, ClosedSectionByHand) {
@@ -368,7 +372,7 @@ TEST(WallCorrections, ClosedSectionByHand) {
   g.volume_m3 = 0.0105;
   g.reference_area_m2 = 0.25;
   g.corrections = {0.9, 2.5, 0.125};
-  const Vector6d Cu = v6(0.5, 0.1, 0.3, 0.01, 0.05, 0.02);
+  const PerCoefficient<double> Cu{{0.5, 0.1, 0.3, 0.01, 0.05, 0.02}};
   const WallCorrected w = correct_for_walls(Cu, 980.0, g);
   const double eps_sb = 0.9 * 0.0105 / std::pow(2.25, 1.5);  // = 0.0028
   const double eps_wb = 1.25 * 0.5 * 0.25 / 2.25;            // = 0.069444...
@@ -379,11 +383,11 @@ TEST(WallCorrections, ClosedSectionByHand) {
   EXPECT_DOUBLE_EQ(w.q_corr_Pa, 980.0 * f2);
   const double k = 0.125 * 0.25 / 2.25;
   const double Cz = 0.3 / f2;
-  EXPECT_DOUBLE_EQ(w.C[2], Cz);
+  EXPECT_DOUBLE_EQ(w.C[Coefficient::Cz], Cz);
   EXPECT_DOUBLE_EQ(w.dalpha_rad, k * Cz);
   EXPECT_DOUBLE_EQ(w.dCx_lift, k * Cz * Cz);
-  EXPECT_DOUBLE_EQ(w.C[0], 0.5 / f2 + k * Cz * Cz);
-  EXPECT_DOUBLE_EQ(w.C[4], 0.05 / f2);
+  EXPECT_DOUBLE_EQ(w.C[Coefficient::Cx], 0.5 / f2 + k * Cz * Cz);
+  EXPECT_DOUBLE_EQ(w.C[Coefficient::Cm], 0.05 / f2);
 }
 
 TEST(WallCorrections, OpenSectionHasNoBlockage) {
@@ -393,13 +397,14 @@ TEST(WallCorrections, OpenSectionHasNoBlockage) {
   g.volume_m3 = 0.0105;
   g.reference_area_m2 = 0.25;
   g.corrections = {0.9, 2.5, -0.125};
-  const WallCorrected w = correct_for_walls(v6(0.5, 0, 0.4, 0, 0, 0), 980.0, g);
+  const WallCorrected w =
+      correct_for_walls(PerCoefficient<double>{{0.5, 0, 0.4, 0, 0, 0}}, 980.0, g);
   EXPECT_EQ(w.eps_sb, 0.0);
   EXPECT_EQ(w.eps_wb, 0.0);
   EXPECT_EQ(w.q_corr_Pa, 980.0);
   const double k = -0.125 * 0.25 / 4.0;
   EXPECT_DOUBLE_EQ(w.dalpha_rad, k * 0.4);
-  EXPECT_DOUBLE_EQ(w.C[0], 0.5 + k * 0.16);
+  EXPECT_DOUBLE_EQ(w.C[Coefficient::Cx], 0.5 + k * 0.16);
 }
 
 TEST(Air, DensityAndSutherland) {
