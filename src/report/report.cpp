@@ -94,10 +94,8 @@ void coefficient_figure(Page& page, const ReportData& data, aero::Coefficient c,
     std::vector<double> a, v, u;
     for (const auto& p : cfg.points) {
       a.push_back(p.alpha_deg);
-      v.push_back(c == aero::Coefficient::Cx ? p.Cx : c == aero::Coefficient::Cz ? p.Cz : p.Cm);
-      u.push_back(c == aero::Coefficient::Cx   ? p.u_Cx
-                  : c == aero::Coefficient::Cz ? p.u_Cz
-                                               : p.u_Cm);
+      v.push_back(p.C[c]);
+      u.push_back(p.u[c]);
     }
     if (!a.empty()) {
       plot.points(cfg.id + " tunnel", a, v, u, col);
@@ -130,8 +128,8 @@ void polar_figure(Page& page, const ReportData& data) {
     }
     std::vector<double> x, y;
     for (const auto& p : cfg.points) {
-      x.push_back(p.Cx);
-      y.push_back(p.Cz);
+      x.push_back(p.C[aero::Coefficient::Cx]);
+      y.push_back(p.C[aero::Coefficient::Cz]);
     }
     if (!x.empty()) {
       plot.points(cfg.id + " tunnel", x, y, {}, col);

@@ -23,6 +23,7 @@
 // the page holds every figure it promises.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -36,11 +37,16 @@
 
 namespace sitfly::report {
 
-/// One reduced tunnel point (columns of coefficients.csv, contract 1).
+/// The coefficients the report draws from the tunnel points: Cx, Cz, Cm (figs. 8-11).
+inline constexpr std::array<aero::Coefficient, 3> kReportedCoefficients = {
+    aero::Coefficient::Cx, aero::Coefficient::Cz, aero::Coefficient::Cm};
+
+/// One reduced tunnel point (columns of coefficients.csv, contract 1): the coefficients
+/// of kReportedCoefficients and their combined standard uncertainties (the others 0).
 struct ReducedPoint {
   double alpha_deg = 0.0;
-  double Cx = 0.0, Cz = 0.0, Cm = 0.0;
-  double u_Cx = 0.0, u_Cz = 0.0, u_Cm = 0.0;
+  aero::PerCoefficient<double> C;
+  aero::PerCoefficient<double> u;
 };
 
 /// The columns of trajectory.csv the figures use (SI, angles in degrees).

@@ -137,17 +137,28 @@ LogReport read_log(const fs::path& dir, Json& inputs, const fs::path& base) {
 std::vector<ReducedPoint> read_points(const CsvTable& t, const std::string& configuration) {
   const std::size_t cc = t.require_column("configuration");
   const std::size_t ca = t.require_column("alpha_deg");
-  const std::size_t cols[6] = {t.require_column("Cx"),   t.require_column("Cz"),
-                               t.require_column("Cm"),   t.require_column("u_Cx"),
-                               t.require_column("u_Cz"), t.require_column("u_Cm")};
+  aero::PerCoefficient<std::size_t> value_col;
+  aero::PerCoefficient<std::size_t> u_col;
+  for (const aero::Coefficient c : kReportedCoefficients) {
+    value_col[c] = t.require_column(aero::name(c));
+  }
+  for (const aero::Coefficient c : kReportedCoefficients) {
+    u_col[c] = t.require_column("u_" + std::string(aero::name(c)));
+  }
   std::vector<ReducedPoint> out;
   for (const auto& row : t.rows) {
     if (row.fields[cc] != configuration) {
       continue;
     }
-    out.push_back({field(t, row, ca), field(t, row, cols[0]), field(t, row, cols[1]),
-                   field(t, row, cols[2]), field(t, row, cols[3]), field(t, row, cols[4]),
-                   field(t, row, cols[5])});
+    ReducedPoint p;
+    p.alpha_deg = field(t, row, ca);
+    for (const aero::Coefficient c : kReportedCoefficients) {
+      p.C[c] = field(t, row, value_col[c]);
+    }
+    for (const aero::Coefficient c : kReportedCoefficients) {
+      p.u[c] = field(t, row, u_col[c]);
+    }
+    out.push_back(p);
   }
   return out;
 }

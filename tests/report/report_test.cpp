@@ -178,6 +178,20 @@ const Json kJumpJson = Json::parse(R"({"format": "sitfly-jump/1", "log": {"file"
       "sea_level_terminal_speed_mps": 60, "chi2_per_dof": 1.1, "residual_check": "white",
       "wind": [{"altitude_m": 3000, "north_mps": 1, "east_mps": 2}]}})");
 
+/// A tunnel point: alpha, (Cx, Cz, Cm) and their u.
+ReducedPoint tunnel_point(double alpha_deg, double Cx, double Cz, double Cm, double u_Cx,
+                          double u_Cz, double u_Cm) {
+  ReducedPoint p;
+  p.alpha_deg = alpha_deg;
+  p.C[aero::Coefficient::Cx] = Cx;
+  p.C[aero::Coefficient::Cz] = Cz;
+  p.C[aero::Coefficient::Cm] = Cm;
+  p.u[aero::Coefficient::Cx] = u_Cx;
+  p.u[aero::Coefficient::Cz] = u_Cz;
+  p.u[aero::Coefficient::Cm] = u_Cm;
+  return p;
+}
+
 ReportData sample_data() {
   ReportData d;
   d.campaign = "test-campaign";
@@ -195,9 +209,9 @@ ReportData sample_data() {
     m.coefficients[aero::Coefficient::Cz] = polynomial({0.01, 0.2}, 1e-3);
     m.coefficients[aero::Coefficient::Cm] = polynomial({0.002, -0.05}, 1e-4);
     c.model = m;
-    c.points = {{-10.0, 0.083, -0.025, 0.0107, 0.001, 0.002, 0.0003},
-                {5.0, 0.081, 0.027, -0.002, 0.001, 0.002, 0.0003},
-                {20.0, 0.092, 0.08, -0.015, 0.001, 0.002, 0.0003}};
+    c.points = {tunnel_point(-10.0, 0.083, -0.025, 0.0107, 0.001, 0.002, 0.0003),
+                tunnel_point(5.0, 0.081, 0.027, -0.002, 0.001, 0.002, 0.0003),
+                tunnel_point(20.0, 0.092, 0.08, -0.015, 0.001, 0.002, 0.0003)};
     d.configurations.push_back(std::move(c));
   }
   auto& a = d.configurations[0];
