@@ -67,7 +67,7 @@ CheckCaseFlight make_check_case_flight(const CheckCase& c, const Options& numeri
   ic.phi_rad = c.phi_rad;
   ic.theta_rad = c.theta_rad;
   ic.psi_rad = c.psi_rad;
-  ic.w_WB_B_rps = c.w_EB_B_rps;
+  ic.w_WB_B_radps = c.w_EB_B_radps;
   f.scenario.ground_altitude_m = 0.0;
   f.options = numerics;
   f.options.max_time_s = c.duration_s;

@@ -65,7 +65,7 @@ struct CheckCase {
   double altitude_m = 0.0;
   Eigen::Vector3d v_NED_mps = Eigen::Vector3d::Zero();  ///< relative to the Earth
   double psi_rad = 0.0, theta_rad = 0.0, phi_rad = 0.0;
-  Eigen::Vector3d w_EB_B_rps = Eigen::Vector3d::Zero();  ///< relative to the Earth
+  Eigen::Vector3d w_EB_B_radps = Eigen::Vector3d::Zero();  ///< relative to the Earth
   double mass_kg = 0.0;
   Eigen::Matrix3d inertia_about_com_kgm2 = Eigen::Matrix3d::Zero();  ///< the tensor
   Eigen::Vector3d p_BcmRo_B_m = Eigen::Vector3d::Zero();             ///< origin_wrt_com: Ro - CoM

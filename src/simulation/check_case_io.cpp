@@ -155,8 +155,8 @@ CheckCase check_case_from_json(const Json& j, const std::string& source) {
   c.psi_rad = deg_to_rad(r.number(in, pi, "psi_deg"));
   c.theta_rad = deg_to_rad(r.number(in, pi, "theta_deg"));
   c.phi_rad = deg_to_rad(r.number(in, pi, "phi_deg"));
-  c.w_EB_B_rps = {r.number(in, pi, "P_radps"), r.number(in, pi, "Q_radps"),
-                  r.number(in, pi, "R_radps")};
+  c.w_EB_B_radps = {r.number(in, pi, "P_radps"), r.number(in, pi, "Q_radps"),
+                    r.number(in, pi, "R_radps")};
 
   const Json& body =
       r.object(j, "", "body", {"mass_kg", "inertia_about_com_kgm2", "origin_wrt_com_m"});

@@ -274,7 +274,7 @@ StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) 
     round = wgs84::locate_inertial(t_s, p_W);
     altitude_m = round.geodetic.height_m;
     atm = environment_.atmosphere->at(altitude_m);
-    const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_rps);
+    const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
     Eigen::Vector3d v_air_I = omega_I.cross(p_W);  // the air moves with the Earth
     if (!environment_.wind.empty()) {
       v_air_I += round.R_IN * environment_.wind.at(altitude_m);
@@ -348,7 +348,7 @@ StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) 
       s.v_WRo_N_mps = R * v;
       s.v_ERo_B_mps = v;
     } else {
-      const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_rps);
+      const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
       const Eigen::Matrix3d R_NI = round.R_IN.transpose();
       const Eigen::Vector3d p_cm = p_W + com_W;
       s.v_Bcm_W = R_NI * (R * P / mt->m - omega_I.cross(p_cm));

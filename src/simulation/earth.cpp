@@ -115,7 +115,7 @@ double potential_point_mass(const Eigen::Vector3d& r_m) {
 }
 
 Eigen::Matrix3d R_IE(double t_s) {
-  const double c = std::cos(kOmega_rps * t_s), s = std::sin(kOmega_rps * t_s);
+  const double c = std::cos(kOmega_radps * t_s), s = std::sin(kOmega_radps * t_s);
   Eigen::Matrix3d R;
   R << c, -s, 0.0,  //
       s, c, 0.0,    //
@@ -124,7 +124,7 @@ Eigen::Matrix3d R_IE(double t_s) {
 }
 
 InertialPoint locate_inertial(double t_s, const Eigen::Vector3d& p_I_m) {
-  const double c = std::cos(kOmega_rps * t_s), s = std::sin(kOmega_rps * t_s);
+  const double c = std::cos(kOmega_radps * t_s), s = std::sin(kOmega_radps * t_s);
   // p_E = R_IE^T p_I, written out (R_IE = Rz(Omega t)).
   const Eigen::Vector3d p_E(c * p_I_m.x() + s * p_I_m.y(), -s * p_I_m.x() + c * p_I_m.y(),
                             p_I_m.z());

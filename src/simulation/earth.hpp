@@ -37,7 +37,7 @@ inline constexpr double kA_m = 6378137.0;            ///< semi-major axis
 inline constexpr double kF = 1.0 / 298.257223563;    ///< flattening
 inline constexpr double kB_m = kA_m * (1.0 - kF);    ///< semi-minor axis
 inline constexpr double kE2 = kF * (2.0 - kF);       ///< first eccentricity squared
-inline constexpr double kOmega_rps = 7.292115e-5;    ///< rotation rate, rad/s
+inline constexpr double kOmega_radps = 7.292115e-5;  ///< rotation rate, rad/s
 inline constexpr double kGM_m3ps2 = 3.986004418e14;  ///< GM with the atmosphere
 inline constexpr double kJ2 = 1.08262982e-3;         ///< second zonal harmonic
 

@@ -692,7 +692,7 @@ State initial_state(const Scenario& scenario, double* theta_used_rad) {
   const bool lon = d.mode() == Mode::kLongitudinal;
   const Eigen::Quaterniond q = quaternion_from_euler_zyx(lon ? 0.0 : ic.phi_rad, theta, ic.psi_rad);
   Eigen::Vector3d v_W = ic.v_WRo_W_mps;
-  Eigen::Vector3d w_B = ic.w_WB_B_rps;
+  Eigen::Vector3d w_B = ic.w_WB_B_radps;
   if (lon) {
     const Eigen::Vector3d across(-std::sin(ic.psi_rad), std::cos(ic.psi_rad), 0.0);
     v_W -= across * across.dot(v_W);
@@ -717,7 +717,7 @@ State initial_state(const Scenario& scenario, double* theta_used_rad) {
       wgs84::ecef_from_geodetic(env.latitude_rad, env.longitude_rad, ic.altitude_m);
   const Eigen::Matrix3d R_EN = wgs84::R_EN(env.latitude_rad, env.longitude_rad);
   const Eigen::Matrix3d R_IB = R_EN * q.toRotationMatrix();
-  const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_rps);
+  const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
   const Eigen::Vector3d v_I = R_EN * v_W + omega_I.cross(p_E);
   return state_from_velocities(p_E, Eigen::Quaterniond(R_IB),
                                Velocities{R_IB.transpose() * v_I, w_B + R_IB.transpose() * omega_I},

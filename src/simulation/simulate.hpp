@@ -58,7 +58,7 @@ struct InitialConditions {
   double theta_rad = std::numeric_limits<double>::quiet_NaN();
   double psi_rad = 0.0;
   /// Body rates relative to the ground (the Earth), rad/s.
-  Eigen::Vector3d w_WB_B_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_WB_B_radps = Eigen::Vector3d::Zero();
 };
 
 struct Scenario {

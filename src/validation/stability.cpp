@@ -182,10 +182,10 @@ StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSt
     }
     EigenMode md;
     md.re_per_s = lambda.real();
-    md.im_rad_per_s = lambda.imag();
+    md.im_radps = lambda.imag();
     const bool neutral = std::abs(lambda) < o.neutral_tolerance_per_s;
-    if (md.im_rad_per_s > 0.0) {
-      md.period_s = 2.0 * kPi / md.im_rad_per_s;
+    if (md.im_radps > 0.0) {
+      md.period_s = 2.0 * kPi / md.im_radps;
     }
     if (!neutral && md.re_per_s < 0.0) {
       md.time_to_half_s = std::numbers::ln2 / -md.re_per_s;
@@ -205,7 +205,7 @@ StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSt
     const std::string plane = lon >= lat ? "longitudinal" : "lateral";
     if (neutral) {
       md.kind = plane + " neutral";
-    } else if (md.im_rad_per_s > 0.0) {
+    } else if (md.im_radps > 0.0) {
       md.kind = plane + (md.re_per_s < 0.0 ? " damped oscillation" : " growing oscillation");
     } else {
       md.kind = plane + (md.re_per_s < 0.0 ? " subsidence" : " divergence");
@@ -213,7 +213,7 @@ StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSt
     r.modes.push_back(md);
   }
   std::sort(r.modes.begin(), r.modes.end(), [](const EigenMode& a, const EigenMode& b) {
-    return a.re_per_s != b.re_per_s ? a.re_per_s > b.re_per_s : a.im_rad_per_s > b.im_rad_per_s;
+    return a.re_per_s != b.re_per_s ? a.re_per_s > b.re_per_s : a.im_radps > b.im_radps;
   });
   r.static_stable = qs.dCm_dalpha_per_rad < 0.0;
   r.dynamic_stable = !unstable;

@@ -49,7 +49,7 @@ struct StabilityOptions {
 
 struct EigenMode {
   double re_per_s = 0.0;
-  double im_rad_per_s = 0.0;      ///< >= 0 (each complex pair is listed once)
+  double im_radps = 0.0;          ///< >= 0 (each complex pair is listed once)
   double period_s = 0.0;          ///< 0 for a real eigenvalue
   double time_to_half_s = 0.0;    ///< 0 unless decaying
   double time_to_double_s = 0.0;  ///< 0 unless growing

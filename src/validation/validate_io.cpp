@@ -78,7 +78,7 @@ Json stability_json(const StabilityResult& s) {
   Json modes = Json::array();
   for (const auto& m : s.modes) {
     modes.push_back({{"re_per_s", m.re_per_s},
-                     {"im_rad_per_s", m.im_rad_per_s},
+                     {"im_rad_per_s", m.im_radps},
                      {"period_s", m.period_s},
                      {"time_to_half_s", m.time_to_half_s},
                      {"time_to_double_s", m.time_to_double_s},

@@ -29,7 +29,7 @@ TEST(BodyLimbs, PoseScheduleInFreeSpaceConservesMomenta) {
   sc.initial.altitude_m = 3000.0;
   sc.initial.theta_rad = -1.4;
   sc.initial.v_WRo_W_mps = {0.5, 0.0, 20.0};
-  sc.initial.w_WB_B_rps = {0.1, 0.05, -0.08};
+  sc.initial.w_WB_B_radps = {0.1, 0.05, -0.08};
   Options opt;
   opt.step_s = 1e-3;
   opt.max_time_s = 2.0;

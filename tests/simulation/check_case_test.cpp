@@ -257,12 +257,12 @@ TEST(CheckCaseFeatures, CannonballsOnTheRotatingEarthFeelCoriolis) {
   const double lat = deg_to_rad(45.0);
   // Coriolis east acceleration 2 Omega v_n sin(lat): east offset Omega v_n sin(lat) t^2
   // (plus the drop's own eastward drift, subtracted).
-  const double expected_east = wgs84::kOmega_rps * 300.0 * std::sin(lat) * t * t;
+  const double expected_east = wgs84::kOmega_radps * 300.0 * std::sin(lat) * t * t;
   EXPECT_NEAR(n.trajectory.back().east_m - still.trajectory.back().east_m, expected_east,
               0.1 * expected_east);
   // Eotvos: up acceleration 2 Omega v_e cos(lat) -> extra height Omega v_e cos(lat) t^2,
   // less the curvature of the Earth under a straight shot (v^2 / R: ~1.4 m here).
-  const double eotvos = wgs84::kOmega_rps * 300.0 * std::cos(lat) * t * t;
+  const double eotvos = wgs84::kOmega_radps * 300.0 * std::cos(lat) * t * t;
   const double drop_e = e.trajectory.back().altitude_m - still.trajectory.back().altitude_m;
   const double drop_n = n.trajectory.back().altitude_m - still.trajectory.back().altitude_m;
   EXPECT_NEAR(drop_e - drop_n, eotvos, 0.1 * eotvos);

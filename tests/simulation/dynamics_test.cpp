@@ -82,7 +82,7 @@ Scenario tumbling(Environment env, Integrator integ = Integrator::kRk4) {
   sc.initial.phi_rad = 0.3;
   sc.initial.theta_rad = -1.2;
   sc.initial.psi_rad = 0.7;
-  sc.initial.w_WB_B_rps = {1.5, -0.7, 2.2};
+  sc.initial.w_WB_B_radps = {1.5, -0.7, 2.2};
   (void)integ;
   return sc;
 }
@@ -141,7 +141,7 @@ double spin_retention(int axis) {
   sc.initial.theta_rad = 0.0;
   Eigen::Vector3d w = Eigen::Vector3d::Constant(1e-3);
   w(axis) = 2.0;
-  sc.initial.w_WB_B_rps = w;
+  sc.initial.w_WB_B_radps = w;
   Options opt;
   opt.step_s = 1e-3;
   opt.max_time_s = 40.0;
@@ -171,7 +171,7 @@ TEST(Attitude, QuaternionStaysUnitAndPitchPassesNinetyDegrees) {
                               nullptr, constant_air(1.2, 0.0));
   sc.initial.altitude_m = 5000.0;
   sc.initial.theta_rad = deg_to_rad(60.0);
-  sc.initial.w_WB_B_rps = {0.0, w, 0.0};
+  sc.initial.w_WB_B_radps = {0.0, w, 0.0};
   Options opt;
   opt.step_s = 1e-3;
   opt.max_time_s = 6.0;

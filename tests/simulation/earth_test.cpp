@@ -77,7 +77,7 @@ TEST(Wgs84, J2GravityIsTheGradientOfItsPotentialAndMatchesNormalGravity) {
   // 9.7803253 m/s^2 at the equator and 9.8321849 at the poles (TR8350.2 table 3.4); the
   // J2 field alone reproduces them to the size of the higher harmonics (~1e-4).
   const double at_equator =
-      gravitation_j2(Eigen::Vector3d(kA_m, 0, 0)).norm() - kOmega_rps * kOmega_rps * kA_m;
+      gravitation_j2(Eigen::Vector3d(kA_m, 0, 0)).norm() - kOmega_radps * kOmega_radps * kA_m;
   EXPECT_NEAR(at_equator, 9.7803253, 2e-4);
   EXPECT_NEAR(gravitation_j2(Eigen::Vector3d(0, 0, kB_m)).norm(), 9.8321849, 2e-4);
   // J2 makes it differ from the point mass by about 3/2 J2 at the equator.
@@ -100,7 +100,7 @@ Scenario round_drop(GravityModel gravity, std::shared_ptr<const AeroModel> aero,
   sc.initial.theta_rad = -1.2;
   sc.initial.psi_rad = 0.4;
   sc.initial.v_WRo_W_mps = {20.0, -5.0, 0.0};
-  sc.initial.w_WB_B_rps = {0.3, -0.2, 0.5};
+  sc.initial.w_WB_B_radps = {0.3, -0.2, 0.5};
   return sc;
 }
 
@@ -139,8 +139,8 @@ TEST(RoundEarth, InitialStateIsRelativeToTheEarthAndTheLocalNed) {
   // Inertial rate = rate relative to the Earth + the Earth's rate, in body axes.
   const Eigen::Matrix3d R_NB = quaternion_from_euler_zyx(0.0, -1.2, 0.4).toRotationMatrix();
   const double lat = deg_to_rad(35.0);
-  const Eigen::Vector3d omega_N(kOmega_rps * std::cos(lat), 0.0, -kOmega_rps * std::sin(lat));
-  EXPECT_LT((s.vel.w_WB_B - sc.initial.w_WB_B_rps - R_NB.transpose() * omega_N).norm(), 1e-12);
+  const Eigen::Vector3d omega_N(kOmega_radps * std::cos(lat), 0.0, -kOmega_radps * std::sin(lat));
+  EXPECT_LT((s.vel.w_WB_B - sc.initial.w_WB_B_radps - R_NB.transpose() * omega_N).norm(), 1e-12);
   EXPECT_NEAR(s.north_m, 0.0, 1e-9);
   EXPECT_NEAR(s.east_m, 0.0, 1e-9);
 }
@@ -165,7 +165,7 @@ TEST(RoundEarth, DroppedBodyIsDeflectedEastByTheEarthsRotation) {
     ASSERT_EQ(r.status, Status::kOk) << r.message;
     const double t = r.final_time_s;
     const double g = 2.0 * 1000.0 / (t * t);  // the mean g of the fall
-    const double expected = kOmega_rps * g * t * t * t * std::cos(env.latitude_rad) / 3.0;
+    const double expected = kOmega_radps * g * t * t * t * std::cos(env.latitude_rad) / 3.0;
     EXPECT_NEAR(r.summary.drift_east_m, expected, 0.02 * expected) << lat_deg;
     EXPECT_LT(std::abs(r.summary.drift_north_m), 0.05 * expected + 0.02) << lat_deg;
   }
@@ -198,7 +198,7 @@ TEST(RoundEarth, AirDampsOnlyTheRateRelativeToTheAirMass) {
         round_drop(GravityModel::kJ2, std::make_shared<const RotaryDamper>(200.0), lat_deg);
     sc.initial.altitude_m = 30000.0;  // 60 s of a 78 s fall (the damper has no force)
     sc.initial.v_WRo_W_mps = Eigen::Vector3d::Zero();
-    sc.initial.w_WB_B_rps = Eigen::Vector3d::Zero();
+    sc.initial.w_WB_B_radps = Eigen::Vector3d::Zero();
     Options opt;
     opt.step_s = 1e-2;
     opt.max_time_s = 60.0;
@@ -211,13 +211,13 @@ TEST(RoundEarth, AirDampsOnlyTheRateRelativeToTheAirMass) {
     // 1e-12 rad/s; the damper's 200 N m s times that.
     EXPECT_LT(first.air.w_WB_B.norm(), 1e-12) << lat_deg;
     EXPECT_LT(first.aero.M_Ro_B.norm(), 200.0 * 1e-12) << lat_deg;
-    EXPECT_GT(first.vel.w_WB_B.norm(), 0.9 * kOmega_rps) << lat_deg;  // inertial: ~Omega
+    EXPECT_GT(first.vel.w_WB_B.norm(), 0.9 * kOmega_radps) << lat_deg;  // inertial: ~Omega
     const Sample& last = r.trajectory.back();
     ASSERT_GT(last.t_s, 59.0) << lat_deg;  // 60 s (max_time)
     // What turns the local NED under the body is the fall's eastward Coriolis deflection,
     // Omega g t^3 cos(lat) / 3 over the Earth's radius: g t^2 / (3 R) ~ 2e-3 of Omega t
     // at 60 s. Bound: 5 % of the Omega t of damping on the inertial rate.
-    EXPECT_LT((last.euler_rad - first.euler_rad).norm(), 0.05 * kOmega_rps * last.t_s) << lat_deg;
+    EXPECT_LT((last.euler_rad - first.euler_rad).norm(), 0.05 * kOmega_radps * last.t_s) << lat_deg;
   }
 }
 

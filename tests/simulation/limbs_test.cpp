@@ -51,7 +51,7 @@ TEST(MovingLimbs, MomentaConservedWhileTheTrunkTurns) {
     sc.initial.altitude_m = 3000.0;
     sc.initial.theta_rad = 0.2;
     sc.initial.v_WRo_W_mps = {1.0, 0.5, -0.3};
-    sc.initial.w_WB_B_rps = {0.05, -0.02, 0.1};
+    sc.initial.w_WB_B_radps = {0.05, -0.02, 0.1};
     Options opt;
     opt.integrator = integ;
     opt.step_s = 1e-3;
@@ -83,7 +83,7 @@ TEST(MovingLimbs, MomentaConservedWhileTheTrunkTurns) {
     sc2.dynamics = std::make_shared<const Dynamics>(MassModel(still), nullptr, env);
     // Start from the same momenta: the initial velocities differ, the momenta do not.
     const State s0 = initial_state(sc);
-    sc2.initial.w_WB_B_rps = velocities(s0, still).w_WB_B;
+    sc2.initial.w_WB_B_radps = velocities(s0, still).w_WB_B;
     sc2.initial.v_WRo_W_mps = s0.q_WB.toRotationMatrix() * velocities(s0, still).v_WRo_B;
     const Result r2 = simulate(sc2, opt);
     const Eigen::AngleAxisd turn(r2.final_state.q_WB.inverse() * r.final_state.q_WB);

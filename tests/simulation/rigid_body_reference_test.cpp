@@ -74,7 +74,7 @@ TEST(RigidBodyReference, TorqueFreeBodyWithOffsetComFollowsEulersEquationsAboutT
   sc.initial.phi_rad = 0.4;
   sc.initial.theta_rad = -0.9;
   sc.initial.psi_rad = 1.1;
-  sc.initial.w_WB_B_rps = {0.9, -1.3, 1.7};
+  sc.initial.w_WB_B_radps = {0.9, -1.3, 1.7};
   Options opt;
   opt.step_s = 1e-3;
   opt.max_time_s = 10.0;
@@ -91,7 +91,7 @@ TEST(RigidBodyReference, TorqueFreeBodyWithOffsetComFollowsEulersEquationsAboutT
     return d;
   };
   const Eigen::Quaterniond q0 = quaternion_from_euler_zyx(0.4, -0.9, 1.1);
-  const Attitude ref = rk4(euler, pack(q0, sc.initial.w_WB_B_rps), 0.0, 10.0, 100000);
+  const Attitude ref = rk4(euler, pack(q0, sc.initial.w_WB_B_radps), 0.0, 10.0, 100000);
 
   const Velocities v = velocities(r.final_state, mass);
   EXPECT_LT((v.w_WB_B - ref.tail<3>()).norm(), 1e-9) << v.w_WB_B.transpose();
@@ -165,7 +165,7 @@ TEST(RigidBodyReference, MovingLimbsOnAFreeBodyFollowTheDirectPointMassIntegrati
     sc.initial.phi_rad = -0.3;
     sc.initial.theta_rad = 0.5;
     sc.initial.psi_rad = 2.0;
-    sc.initial.w_WB_B_rps = {0.2, -0.1, 0.3};
+    sc.initial.w_WB_B_radps = {0.2, -0.1, 0.3};
     Options opt;
     opt.integrator = integ;
     opt.step_s = 1e-3;
@@ -182,7 +182,7 @@ TEST(RigidBodyReference, MovingLimbsOnAFreeBodyFollowTheDirectPointMassIntegrati
     Eigen::Matrix3d J_c;
     Eigen::Vector3d h_c;
     body.about_com(0.0, &J_c, &h_c);
-    const Eigen::Vector3d H_c_W = q0.toRotationMatrix() * (J_c * sc.initial.w_WB_B_rps + h_c);
+    const Eigen::Vector3d H_c_W = q0.toRotationMatrix() * (J_c * sc.initial.w_WB_B_radps + h_c);
     const auto rate = [&](double t, const Eigen::Vector4d& qv) {
       Eigen::Matrix3d J;
       Eigen::Vector3d h;

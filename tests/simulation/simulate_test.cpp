@@ -31,7 +31,7 @@ const Eigen::Vector3d kCom = jumper_like().properties.com_m;
 
 TEST(Simulate, OutputsAreByteIdenticalAndSampledAtExactTimes) {
   Scenario sc = drag_drop(kCom + Eigen::Vector3d(-0.3, 0, 0));
-  sc.initial.w_WB_B_rps = {0.0, 0.2, 0.05};
+  sc.initial.w_WB_B_radps = {0.0, 0.2, 0.05};
   Options opt;
   opt.output_interval_s = 0.1;
   const Result a = simulate(sc, opt);
@@ -72,7 +72,7 @@ TEST(Simulate, LongitudinalModeStaysInThePlane) {
   sc.initial.theta_rad = -1.3;
   sc.initial.phi_rad = 0.2;  // dropped: phi = 0 in this mode
   sc.initial.v_WRo_W_mps = {20.0, 5.0, 0.0};
-  sc.initial.w_WB_B_rps = {0.3, 0.1, -0.2};
+  sc.initial.w_WB_B_radps = {0.3, 0.1, -0.2};
   const Result r = simulate(sc, Options{});
   ASSERT_EQ(r.status, Status::kOk);
   for (const Sample& s : r.trajectory) {
@@ -90,7 +90,7 @@ TEST(Simulate, YawDivergenceIsReportedNotHidden) {
   const Eigen::Vector3d ahead = kCom + Eigen::Vector3d(0.3, 0, 0);
   const Eigen::Vector3d behind = kCom + Eigen::Vector3d(-0.3, 0, 0);
   Scenario unstable = drag_drop(ahead);
-  unstable.initial.w_WB_B_rps = {0.0, 0.0, 1e-6};
+  unstable.initial.w_WB_B_radps = {0.0, 0.0, 1e-6};
   const Result r = simulate(unstable, Options{});
   EXPECT_TRUE(r.summary.lateral.detected);
   EXPECT_GT(r.summary.lateral.t_s, 1.0);
@@ -108,7 +108,7 @@ TEST(Simulate, YawDivergenceIsReportedNotHidden) {
   EXPECT_EQ(r.summary.lateral.statement.find("initial condition"), std::string::npos);
 
   Scenario stable = drag_drop(behind);
-  stable.initial.w_WB_B_rps = {0.0, 0.0, 1e-6};
+  stable.initial.w_WB_B_radps = {0.0, 0.0, 1e-6};
   const Result s = simulate(stable, Options{});
   EXPECT_FALSE(s.summary.lateral.detected);
   EXPECT_LT(s.summary.lateral.max_abs_beta_deg, 1e-3);

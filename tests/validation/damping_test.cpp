@@ -58,7 +58,7 @@ TEST(BodyDamping, PitchOscillationOfModelAHalvesAsTheLinearisedModelSays) {
   ASSERT_TRUE(st.ok) << st.message;
   const EigenMode* pitch = nullptr;
   for (const auto& m : st.modes) {
-    if (m.kind == "longitudinal damped oscillation" && (pitch == nullptr || m.im_rad_per_s > 1.0)) {
+    if (m.kind == "longitudinal damped oscillation" && (pitch == nullptr || m.im_radps > 1.0)) {
       pitch = &m;
     }
   }
@@ -189,11 +189,11 @@ TEST(BodyDamping, CrosswindReleaseStopsTumblingAsTheLinearisedFallSays) {
     EigenMode mode;
     for (const auto& m : st.modes) {
       EXPECT_EQ(m.time_to_double_s, 0.0) << m.kind << " grows at " << altitude_m << " m";
-      if (m.kind == "lateral damped oscillation" && m.im_rad_per_s > mode.im_rad_per_s) {
+      if (m.kind == "lateral damped oscillation" && m.im_radps > mode.im_radps) {
         mode = m;
       }
     }
-    EXPECT_GT(mode.im_rad_per_s, 1.0) << altitude_m;
+    EXPECT_GT(mode.im_radps, 1.0) << altitude_m;
     return mode;
   };
   std::size_t iq = 0;
