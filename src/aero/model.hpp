@@ -125,8 +125,8 @@ struct CoefficientModel {
 struct Reference {
   double area_m2 = 0.0;   ///< S, model scale
   double length_m = 0.0;  ///< h, model scale
-  Eigen::Vector3d mrc_in_body_m =
-      Eigen::Vector3d::Zero();       ///< MRC from mid-hip, body axes, model scale
+  /// MRC from Ro (mid-hip), body axes, model scale (file key mrc_in_body_m).
+  Eigen::Vector3d p_RoMrc_B_m = Eigen::Vector3d::Zero();
   double full_scale_length_m = 1.7;  ///< default jumper stature
 };
 

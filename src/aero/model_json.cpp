@@ -220,7 +220,7 @@ Json to_json(const Reference& reference) {
   Json ref;
   ref["area_m2"] = reference.area_m2;
   ref["length_m"] = reference.length_m;
-  ref["mrc_in_body_m"] = to_json_array(reference.mrc_in_body_m);
+  ref["mrc_in_body_m"] = to_json_array(reference.p_RoMrc_B_m);
   ref["full_scale_length_m"] = reference.full_scale_length_m;
   return ref;
 }
@@ -274,7 +274,7 @@ Model model_from_json(const Json& j, const std::string& source) {
   if (m.reference.length_m <= 0.0) {
     r.fail("reference.length_m", "must be positive");
   }
-  m.reference.mrc_in_body_m =
+  m.reference.p_RoMrc_B_m =
       r.vector(r.member(ref, "reference", "mrc_in_body_m"), "reference.mrc_in_body_m", 3);
   m.reference.full_scale_length_m = r.number(ref, "reference", "full_scale_length_m");
   if (m.reference.full_scale_length_m <= 0.0) {

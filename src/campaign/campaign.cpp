@@ -223,7 +223,7 @@ ModelInfo read_model(const Section& s, TestSection section) {
                           : s.opt_double("volume_m3");
   m.volume_m3 = s.non_negative("volume_m3", volume.value_or(0.0));
   m.mrc_from_bmc_m = s.opt_vec3("mrc_from_bmc_m").value_or(Eigen::Vector3d::Zero());
-  m.mrc_in_body_m = s.opt_vec3("mrc_in_body_m").value_or(Eigen::Vector3d::Zero());
+  m.p_RoMrc_B_m = s.opt_vec3("mrc_in_body_m").value_or(Eigen::Vector3d::Zero());
   m.full_scale_length_m =
       s.positive("full_scale_length_m", s.opt_double("full_scale_length_m").value_or(1.7));
   m.mass_kg = s.opt_double("mass_kg");

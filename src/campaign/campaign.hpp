@@ -85,7 +85,8 @@ struct ModelInfo {
   double reference_length_m = 0.0;                           ///< h
   double volume_m3 = 0.0;                                    ///< for solid blockage
   Eigen::Vector3d mrc_from_bmc_m = Eigen::Vector3d::Zero();  ///< MRC - BMC, body axes
-  Eigen::Vector3d mrc_in_body_m = Eigen::Vector3d::Zero();   ///< MRC - mid-hip, body axes
+  Eigen::Vector3d p_RoMrc_B_m =
+      Eigen::Vector3d::Zero();                   ///< MRC - mid-hip, body axes (mrc_in_body_m)
   double full_scale_length_m = 1.7;              ///< default jumper height for simulation
   std::optional<double> mass_kg;                 ///< for the analytic weight tare
   std::optional<Eigen::Vector3d> cg_from_bmc_m;  ///< centre of gravity - BMC, body axes

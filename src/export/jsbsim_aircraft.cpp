@@ -109,7 +109,7 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   const double L = jumper.stature_m;
   const aero::FullScale full = aero::full_scale(ref, L);
   const double S_full_m2 = full.area_m2;
-  const Eigen::Vector3d& p_RoMrc_B = full.p_RoMrc_B_m;
+  const Eigen::Vector3d& p_RoMrc_B_m = full.p_RoMrc_B_m;
 
   // Mass balance from the body model (paper eqs. 2-4).
   a.mass = body::mass_properties(jumper, pose);
@@ -180,7 +180,7 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   x += fmt::format("    <wingarea unit=\"M2\"> {} </wingarea>\n", fd(S_full_m2));
   x += fmt::format("    <wingspan unit=\"M\"> {} </wingspan>\n", fd(L));
   x += fmt::format("    <chord unit=\"M\"> {} </chord>\n", fd(L));
-  x += location("    ", "AERORP", structural_from_body(p_RoMrc_B));
+  x += location("    ", "AERORP", structural_from_body(p_RoMrc_B_m));
   x += location("    ", "EYEPOINT", structural_from_body(at(body::Segment::kHead)));
   x += location("    ", "VRP", Eigen::Vector3d::Zero());
   x += "  </metrics>\n\n";

@@ -164,7 +164,7 @@ CampaignInfo campaign_block_from_json(const Json& j, const std::filesystem::path
     if (!mrc[i].is_number()) {
       key_error(path, fmt::format("campaign.model.mrc_in_body_m[{}]", i), "expected a number");
     }
-    info.reference.mrc_in_body_m[static_cast<Eigen::Index>(i)] = mrc[i].get<double>();
+    info.reference.p_RoMrc_B_m[static_cast<Eigen::Index>(i)] = mrc[i].get<double>();
   }
   if (c.contains("configurations")) {
     const Json& confs = c["configurations"];

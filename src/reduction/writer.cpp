@@ -124,7 +124,7 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
   model["reference_length_m"] = c.model.reference_length_m;
   model["volume_m3"] = c.model.volume_m3;
   model["mrc_from_bmc_m"] = vec3(c.model.mrc_from_bmc_m);
-  model["mrc_in_body_m"] = vec3(c.model.mrc_in_body_m);
+  model["mrc_in_body_m"] = vec3(c.model.p_RoMrc_B_m);
   model["full_scale_length_m"] = c.model.full_scale_length_m;
   Json configs = Json::array();
   for (const auto& cfg : c.configurations) {

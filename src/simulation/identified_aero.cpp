@@ -63,8 +63,8 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     throw Error(
         fmt::format("{}: full-scale reference area and length must be positive", label(model_)));
   }
-  p_RoMrc_B_ = full.p_RoMrc_B_m;
-  p_RoAir_B_ = p_RoMrc_B_;
+  p_RoMrc_B_m_ = full.p_RoMrc_B_m;
+  p_RoAir_B_ = p_RoMrc_B_m_;
   range_ = model_.alpha_range_rad();
   derivative_alpha_rad_ = aero::default_derivative_alpha_rad(model_);
   const auto legacy_default = [&](double alpha_rad) {
@@ -125,7 +125,7 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
   if (options_.body) {
     tabulate_potential();
   }
-  const Derivatives base = options_.body ? linearise_body(p_RoAir_B_, p_RoMrc_B_)
+  const Derivatives base = options_.body ? linearise_body(p_RoAir_B_, p_RoMrc_B_m_)
                                          : legacy_default(derivative_alpha_rad_);
   if (options_.body) {
     body_derivatives_ = base;
@@ -250,7 +250,7 @@ IdentifiedAero::Residual IdentifiedAero::measured_residual(double alpha_rad,
       options_.body->loads(V * Eigen::Vector3d(ca, 0.0, sa), Eigen::Vector3d::Zero(), rho);
   const Eigen::Vector3d R = F_id - B0.F_B;
   return Residual{Eigen::Vector3d(-(R.x() * ca + R.z() * sa), R.y(), -(R.z() * ca - R.x() * sa)),
-                  M_id + p_RoMrc_B_.cross(F_id) - B0.M_Ro_B - p_RoAir_B_.cross(R)};
+                  M_id + p_RoMrc_B_m_.cross(F_id) - B0.M_Ro_B - p_RoAir_B_.cross(R)};
 }
 
 IdentifiedAero::Residual IdentifiedAero::residual(double alpha_rad, const aero::Coefficients& c,
@@ -365,7 +365,7 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
     const double cn = c.Cn + d.Cn_beta * b + d.Cnp * p + d.Cnr * r;
     out.F_B = wind_to_body(c.Cx * qS, cy * qS, c.Cz * qS, air.alpha_rad, b);
     const Eigen::Vector3d M_mrc(cl * qS * length_m_, cm * qS * length_m_, cn * qS * length_m_);
-    out.M_Ro_B = M_mrc + p_RoMrc_B_.cross(out.F_B);  // transfer MRC -> Ro
+    out.M_Ro_B = M_mrc + p_RoMrc_B_m_.cross(out.F_B);  // transfer MRC -> Ro
     return out;
   }
   // Body model (header): the identified loads at the measured attitude (alpha, beta = 0)
@@ -404,7 +404,7 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   const Eigen::Vector3d M_over((cl - c.Cl) * qSL, (cm - c.Cm) * qSL, (cn - c.Cn) * qSL);
   out.F_B = scale * Fb + B1.F_B + F_over;
   out.M_Ro_B = scale * M_lateral + qSL * M_pitch + p_RoAir_B_.cross(scale * Fb) + B1.M_Ro_B +
-               M_over + p_RoMrc_B_.cross(F_over);
+               M_over + p_RoMrc_B_m_.cross(F_over);
   return out;
 }
 
@@ -428,7 +428,7 @@ Json IdentifiedAero::describe() const {
            {"scale_L_over_h", aero::full_scale(model_.reference, options_.stature_m).L_over_h},
            {"reference_area_m2", area_m2_},
            {"reference_length_m", length_m_},
-           {"p_RoMrc_B_m", to_json_array(p_RoMrc_B_)},
+           {"p_RoMrc_B_m", to_json_array(p_RoMrc_B_m_)},
            {"alpha_range_deg", Json::array({rad_to_deg(range_.first), rad_to_deg(range_.second)})},
            {"outside_range", "coefficients held at the nearest end of the identified range"},
            {"model_trim_alpha_deg",

@@ -188,7 +188,7 @@ class IdentifiedAero final : public AeroModel {
   const Derivatives& derivatives() const { return derivatives_; }
   double area_m2() const { return area_m2_; }
   double length_m() const { return length_m_; }
-  const Eigen::Vector3d& p_RoMrc_B() const { return p_RoMrc_B_; }
+  const Eigen::Vector3d& p_RoMrc_B_m() const { return p_RoMrc_B_m_; }
   /// alpha where the derivatives were taken: the static trim about the CoM when
   /// Options::p_RoCm_B_m is set, else the model's trim (about the MRC), else mid-range.
   double derivative_alpha_rad() const { return derivative_alpha_rad_; }
@@ -218,7 +218,7 @@ class IdentifiedAero final : public AeroModel {
   double area_m2_ = 0.0;
   double length_m_ = 0.0;
   double derivative_alpha_rad_ = 0.0;
-  Eigen::Vector3d p_RoMrc_B_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_RoMrc_B_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_RoAir_B_ = Eigen::Vector3d::Zero();  // where the air data are taken
   std::pair<double, double> range_{0.0, 0.0};
   // Hermite tables, one per coefficient; empty = not identified.

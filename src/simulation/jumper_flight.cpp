@@ -64,8 +64,8 @@ std::shared_ptr<const AeroModel> make_identified_aero(const aero::Model& model,
   if (compressibility == Compressibility::kNone) {
     return identified;
   }
-  const Eigen::Vector3d p_RoMrc_B = identified->p_RoMrc_B();
-  return std::make_shared<const CompressibleAero>(std::move(identified), p_RoMrc_B);
+  const Eigen::Vector3d p_RoMrc_B_m = identified->p_RoMrc_B_m();
+  return std::make_shared<const CompressibleAero>(std::move(identified), p_RoMrc_B_m);
 }
 
 JumperFlight build_jumper_flight(const JumperFlightSetup& setup) {

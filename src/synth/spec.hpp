@@ -59,7 +59,7 @@ struct ModelSpec {
   double reference_length_m = 0.5;
   double volume_m3 = 0.0;
   Eigen::Vector3d mrc_from_bmc_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d mrc_in_body_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_RoMrc_B_m = Eigen::Vector3d::Zero();  ///< [model] mrc_in_body_m
   double full_scale_length_m = 1.7;
   double mass_kg = 0.0;                                     ///< for the gravity loads
   Eigen::Vector3d cg_from_bmc_m = Eigen::Vector3d::Zero();  ///< c.g. - BMC, body axes

@@ -268,7 +268,7 @@ void read_model(const Section& s, ModelSpec& m) {
   m.reference_length_m = s.positive("reference_length_m", m.reference_length_m);
   m.volume_m3 = s.non_negative("volume_m3", m.volume_m3);
   m.mrc_from_bmc_m = s.vector<3>("mrc_from_bmc_m", m.mrc_from_bmc_m);
-  m.mrc_in_body_m = s.vector<3>("mrc_in_body_m", m.mrc_in_body_m);
+  m.p_RoMrc_B_m = s.vector<3>("mrc_in_body_m", m.p_RoMrc_B_m);
   m.full_scale_length_m = s.positive("full_scale_length_m", m.full_scale_length_m);
   m.mass_kg = s.non_negative("mass_kg", m.mass_kg);
   m.cg_from_bmc_m = s.vector<3>("cg_from_bmc_m", m.cg_from_bmc_m);

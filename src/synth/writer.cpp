@@ -113,7 +113,7 @@ std::string campaign_toml(const Spec& spec) {
   s += "volume_m3 = " + toml_float(m.volume_m3) + "\n";
   s += "mrc_from_bmc_m = " + toml_row(m.mrc_from_bmc_m) + "\n";
   s += "full_scale_length_m = " + toml_float(m.full_scale_length_m) + "\n";
-  s += "mrc_in_body_m = " + toml_row(m.mrc_in_body_m) + "\n";
+  s += "mrc_in_body_m = " + toml_row(m.p_RoMrc_B_m) + "\n";
   if (m.declare_mass) {
     s += "mass_kg = " + toml_float(m.mass_kg) + "\n";
     s += "cg_from_bmc_m = " + toml_row(m.cg_from_bmc_m) + "\n";

@@ -2,7 +2,7 @@
 //
 // 1. Moments about the jumper's centre of mass. The tunnel gives Cm about the moment
 //    reference centre P (the MRC), whose full-scale position from the mid-hip point Ro
-//    is p_RoP_B = mrc_in_body_m * L / h (spec, [model] mrc_in_body_m; docs/NOTATION.md,
+//    is p_RoP_B = p_RoMrc_B_m * L / h (spec, [model] mrc_in_body_m; docs/NOTATION.md,
 //    lengths scale by L/h). The body model gives the CoM G, p_RoBcm_B. With the force
 //    coefficients in body axes (spec "Axes and signs", inverted at beta = 0)
 //        C_X = -Cx cos a + Cz sin a,     C_Z = -Cx sin a - Cz cos a,

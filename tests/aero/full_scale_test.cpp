@@ -13,7 +13,7 @@ TEST(FullScale, MatchesAHandComputation) {
   Reference ref;
   ref.area_m2 = 0.02;
   ref.length_m = 0.425;
-  ref.mrc_in_body_m = Eigen::Vector3d(0.05, 0.0, -0.01);
+  ref.p_RoMrc_B_m = Eigen::Vector3d(0.05, 0.0, -0.01);
   const FullScale f = full_scale(ref, 1.7);
   EXPECT_DOUBLE_EQ(f.L_over_h, 4.0);
   EXPECT_DOUBLE_EQ(f.area_m2, 0.32);

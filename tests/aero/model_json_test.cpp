@@ -16,7 +16,7 @@ Model sample_model() {
   m.pose = "sitfly-b";
   m.reference.area_m2 = 0.25;
   m.reference.length_m = 0.5;
-  m.reference.mrc_in_body_m = Eigen::Vector3d(0.01, 0.0, -0.02);
+  m.reference.p_RoMrc_B_m = Eigen::Vector3d(0.01, 0.0, -0.02);
   m.reference.full_scale_length_m = 1.7;
   m.trim = {true, 0.1234, 0.01, -0.3, "stable trim at 7.07 deg"};
   CoefficientModel cz;
@@ -57,7 +57,7 @@ TEST(ModelJson, RoundTripThroughFile) {
   EXPECT_EQ(back.campaign, m.campaign);
   EXPECT_EQ(back.configuration, "B");
   EXPECT_EQ(back.pose, "sitfly-b");
-  EXPECT_EQ(back.reference.mrc_in_body_m, m.reference.mrc_in_body_m);
+  EXPECT_EQ(back.reference.p_RoMrc_B_m, m.reference.p_RoMrc_B_m);
   EXPECT_EQ(back.trim.alpha_rad, m.trim.alpha_rad);
   EXPECT_EQ(back.trim.statement, m.trim.statement);
   ASSERT_EQ(back.coefficients.size(), 3U);

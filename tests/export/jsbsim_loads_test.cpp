@@ -95,7 +95,7 @@ TEST(JsbsimLoads, ExportedFunctionsGiveTheSimulatorsLoads) {
   const Eigen::Vector3d v_mrc =
       V * Eigen::Vector3d(std::cos(alpha) * std::cos(beta), std::sin(beta),
                           std::sin(alpha) * std::cos(beta));
-  const Eigen::Vector3d p_RoMrc = m.reference.mrc_in_body_m * (L / m.reference.length_m);
+  const Eigen::Vector3d p_RoMrc = m.reference.p_RoMrc_B_m * (L / m.reference.length_m);
   // sitfly takes the air data at the MRC from Ro's: v_Ro = v_Mrc - w x p_RoMrc.
   const auto air = simulation::make_air_data(v_mrc - w.cross(p_RoMrc), w, rho, 340.0, 0.0);
   const simulation::AeroLoads sitfly = flown.loads(air);

@@ -18,7 +18,7 @@ inline aero::Model empty_model() {
   m.configuration = "A";
   m.reference.area_m2 = 0.25;
   m.reference.length_m = 0.5;
-  m.reference.mrc_in_body_m = Eigen::Vector3d(0.01, 0.0, -0.02);
+  m.reference.p_RoMrc_B_m = Eigen::Vector3d(0.01, 0.0, -0.02);
   return m;
 }
 

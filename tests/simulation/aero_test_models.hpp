@@ -32,7 +32,7 @@ inline aero::Model test_model() {
   m.pose = "sitfly-a";
   m.reference.area_m2 = 0.25;
   m.reference.length_m = 0.5;
-  m.reference.mrc_in_body_m = {0.02, 0.0, -0.03};
+  m.reference.p_RoMrc_B_m = {0.02, 0.0, -0.03};
   m.coefficients[aero::Coefficient::Cx] = poly({0.9});
   m.coefficients[aero::Coefficient::Cz] = poly({0.0, 0.5});
   m.coefficients[aero::Coefficient::Cm] = poly({0.04, -0.4});

@@ -65,7 +65,7 @@ TEST(BodyAero, RatesAndSideslipAddTheBodysIncrement) {
   const double V = 50.0, a = 0.2;
   const Eigen::Vector3d w(0.3, -0.4, 0.5);
   // Air at the MRC so that the measured attitude is (V, a, 0) there.
-  const AirData air = air_at(V, a, 0.25, w, aero.p_RoMrc_B());
+  const AirData air = air_at(V, a, 0.25, w, aero.p_RoMrc_B_m());
   const AeroLoads l = aero.loads(air);
   // The measured attitude: (V, a, beta = 0), no rotation - the identified loads alone.
   const AeroLoads still = aero.loads(air_at(V, a, 0.0, Eigen::Vector3d::Zero()));
@@ -86,7 +86,7 @@ TEST(BodyAero, RatesAndSideslipAddTheBodysIncrement) {
   // Its moment about the air-data point keeps roll and yaw at cos^2 beta; its pitch part
   // is the potential's, qbar S L (-Cm dx dy + 2 u dy dz, Cm cos^2 beta, -Cm dy dz - 2 u dx dy)
   // with d the flow direction there, Cm the residual pitch coefficient, u its potential.
-  const Eigen::Vector3d& p = aero.p_RoMrc_B();
+  const Eigen::Vector3d& p = aero.p_RoMrc_B_m();
   const Eigen::Vector3d MR0 = still.M_Ro_B - ref.M_Ro_B - p.cross(R0);
   const double qSL = 0.5 * 1.1 * V * V * aero.area_m2() * 1.7;
   const double cm = MR0.y() / qSL, u = aero.pitch_potential(a);
@@ -221,7 +221,7 @@ TEST(BodyAero, LinearisedDerivativesAreTheSlopesOfTheFlownLoads) {
   const Fixture fx;
   const IdentifiedAero aero(test_model(), fx.options(true, true));
   const double V = 40.0, a = aero.derivative_alpha_rad(), L = 1.7, dq = 1e-3;
-  const Eigen::Vector3d p = aero.p_RoMrc_B();
+  const Eigen::Vector3d p = aero.p_RoMrc_B_m();
   auto Cm = [&](double q_hat) {
     const Eigen::Vector3d w(0.0, q_hat * 2 * V / L, 0.0);
     const AirData air = air_at(V, a, 0.0, w, fx.mass.com_m);
@@ -244,7 +244,7 @@ TEST(BodyAero, ExplicitDerivativeOverridesTheBodysAtTrim) {
   EXPECT_EQ(aero.describe()["derivative_source"]["Cmq"], "given");
   // The flown loads have the given slope at trim.
   const double V = 40.0, a = aero.derivative_alpha_rad(), L = 1.7, h = 1e-4;
-  const Eigen::Vector3d p = aero.p_RoMrc_B();
+  const Eigen::Vector3d p = aero.p_RoMrc_B_m();
   const double qSL = 0.5 * 1.1 * V * V * aero.area_m2() * L;
   auto M = [&](double beta, double q_hat) -> Eigen::Vector3d {
     const AeroLoads l =

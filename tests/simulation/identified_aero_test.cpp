@@ -54,7 +54,7 @@ TEST(IdentifiedAero, ScalesToFullSizeAndTransfersTheMoment) {
   const IdentifiedAero aero(test_model(), stature(1.7));
   EXPECT_NEAR(aero.area_m2(), 0.25 * 3.4 * 3.4, 1e-12);  // S (L/h)^2 = 2.89 m^2
   EXPECT_DOUBLE_EQ(aero.length_m(), 1.7);
-  EXPECT_LT((aero.p_RoMrc_B() - Eigen::Vector3d(0.068, 0.0, -0.102)).norm(), 1e-12);
+  EXPECT_LT((aero.p_RoMrc_B_m() - Eigen::Vector3d(0.068, 0.0, -0.102)).norm(), 1e-12);
   const double a = 0.3;
   const AirData air = air_at(60.0, a, 0.0);
   const AeroLoads l = aero.loads(air);
@@ -63,7 +63,7 @@ TEST(IdentifiedAero, ScalesToFullSizeAndTransfersTheMoment) {
   const Eigen::Vector3d F = wind_to_body(0.9 * qS, 0.0, 0.5 * a * qS, a, 0.0);
   EXPECT_LT((l.F_B - F).norm(), 1e-9 * F.norm());
   const Eigen::Vector3d M_mrc(0.0, -0.4 * (a - 0.1) * qS * 1.7, 0.0);
-  EXPECT_LT((l.M_Ro_B - (M_mrc + aero.p_RoMrc_B().cross(F))).norm(), 1e-9 * F.norm());
+  EXPECT_LT((l.M_Ro_B - (M_mrc + aero.p_RoMrc_B_m().cross(F))).norm(), 1e-9 * F.norm());
 }
 
 TEST(IdentifiedAero, DefaultDerivativesFollowTheDocumentedEstimates) {
@@ -90,7 +90,7 @@ TEST(IdentifiedAero, DefaultDerivativesFollowTheDocumentedEstimates) {
 
 TEST(IdentifiedAero, DampingAndSideslipTerms) {
   aero::Model m = test_model();
-  m.reference.mrc_in_body_m.setZero();  // MRC at Ro: the rates change no flow angle
+  m.reference.p_RoMrc_B_m.setZero();  // MRC at Ro: the rates change no flow angle
   const IdentifiedAero aero(m, stature(1.7));
   const Derivatives& d = aero.derivatives();
   const double V = 50.0, a = 0.1;
@@ -115,15 +115,15 @@ TEST(IdentifiedAero, AirDataAreTakenAtTheMomentReferenceCentre) {
   const IdentifiedAero aero(test_model(), stature(1.7));
   const Eigen::Vector3d w(0.3, -1.1, 0.4);
   const AirData at_ro = air_at(45.0, 0.2, 0.03, w);
-  const Eigen::Vector3d v_mrc = at_ro.v_air_B + w.cross(aero.p_RoMrc_B());
+  const Eigen::Vector3d v_mrc = at_ro.v_air_B + w.cross(aero.p_RoMrc_B_m());
   const AirData at_mrc = make_air_data(v_mrc, w, 1.1, 340.0, 0.0);
   aero::Model m0 = test_model();
-  m0.reference.mrc_in_body_m.setZero();
+  m0.reference.p_RoMrc_B_m.setZero();
   const IdentifiedAero same_but_at_ro(m0, stature(1.7));
   const AeroLoads expected = same_but_at_ro.loads(at_mrc);  // loads about the MRC
   const AeroLoads got = aero.loads(at_ro);
   EXPECT_LT((got.F_B - expected.F_B).norm(), 1e-9 * expected.F_B.norm());
-  EXPECT_LT((got.M_Ro_B - (expected.M_Ro_B + aero.p_RoMrc_B().cross(expected.F_B))).norm(),
+  EXPECT_LT((got.M_Ro_B - (expected.M_Ro_B + aero.p_RoMrc_B_m().cross(expected.F_B))).norm(),
             1e-9 * expected.F_B.norm());
   // Drag opposes the MRC's motion: its power there is negative.
   EXPECT_LT(got.F_B.dot(v_mrc), 0.0);
@@ -220,12 +220,12 @@ TEST(IdentifiedAero, StaticTrimAboutTheCentreOfMass) {
   auto aero = std::make_shared<IdentifiedAero>(test_model(), stature(1.7));
   // CoM at the MRC: the trim is the model's own (Cm = 0 at 0.1 rad).
   const body::MassState at_mrc =
-      testing::rigid_body(70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B());
+      testing::rigid_body(70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B_m());
   EXPECT_NEAR(static_trim_alpha_rad(*aero, at_mrc), 0.1, 1e-9);
   // CoM behind the MRC along x (downstream, -x): the normal force now has a lever arm;
   // Cm_cm = Cm + (x_mrc - x_cm)/L * CZb ... the trim moves, and stays restoring.
   const body::MassState behind = testing::rigid_body(
-      70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B() + Eigen::Vector3d(-0.1, 0, 0));
+      70.0, Eigen::Matrix3d::Identity() * 8.0, aero->p_RoMrc_B_m() + Eigen::Vector3d(-0.1, 0, 0));
   const double t2 = static_trim_alpha_rad(*aero, behind);
   EXPECT_TRUE(std::isfinite(t2));
   EXPECT_GT(std::abs(t2 - 0.1), 1e-3);

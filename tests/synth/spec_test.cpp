@@ -42,7 +42,7 @@ TEST(Spec, BundledSpecIsThePapersTest) {
   EXPECT_EQ(tares, 3);
   EXPECT_EQ(wind_runs_of_a, 2);  // a repeat run
   EXPECT_EQ(s.runs[0].file, "runs/A_tare.csv");
-  EXPECT_FALSE(s.model.mrc_in_body_m.isZero());
+  EXPECT_FALSE(s.model.p_RoMrc_B_m.isZero());
 }
 
 /// The error message of parsing `text`, or "" when it parses.
