@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../validation/scoped_temp_dir.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
 #include "report/report.hpp"
@@ -332,8 +333,10 @@ TEST(Report, BadReductionJsonNamesTheFile) {
 
 // The report's inputs written to a temporary tree: reduction.json, validation/A/ with
 // validation.json and montecarlo.json, and a `sitfly log` directory with jump.json.
+// A directory of this process only: the cases run at once under ctest -j never share it.
 struct InputTree {
-  std::filesystem::path root = std::filesystem::temp_directory_path() / "sitfly-report-typed";
+  test_support::ScopedTempDir dir{"report-typed"};
+  std::filesystem::path root = dir.path();
   Json reduction = kReductionJson, validation = kValidationJson, montecarlo = kMonteCarloJson,
        jump = kJumpJson;
 
