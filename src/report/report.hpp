@@ -23,6 +23,7 @@
 // the page holds every figure it promises.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -36,11 +37,16 @@
 
 namespace sitfly::report {
 
-/// One reduced tunnel point (columns of coefficients.csv, contract 1).
+/// The coefficients the report draws from the tunnel points: Cx, Cz, Cm (figs. 8-11).
+inline constexpr std::array<aero::Coefficient, 3> kReportedCoefficients = {
+    aero::Coefficient::Cx, aero::Coefficient::Cz, aero::Coefficient::Cm};
+
+/// One reduced tunnel point (columns of coefficients.csv, contract 1): the coefficients
+/// of kReportedCoefficients and their combined standard uncertainties (the others 0).
 struct ReducedPoint {
   double alpha_deg = 0.0;
-  double Cx = 0.0, Cz = 0.0, Cm = 0.0;
-  double u_Cx = 0.0, u_Cz = 0.0, u_Cm = 0.0;
+  aero::PerCoefficient<double> C;
+  aero::PerCoefficient<double> u;
 };
 
 /// The columns of trajectory.csv the figures use (SI, angles in degrees).
@@ -91,8 +97,13 @@ struct ReportData {
 struct ReportInputs {
   std::filesystem::path coefficients_csv;  ///< reduce's coefficients.csv (may be empty)
   std::filesystem::path reduction_json;    ///< reduce's reduction.json (may be empty)
-  std::filesystem::path models_dir;        ///< identify's output: <configuration>.json
-  std::filesystem::path validation_dir;    ///< validate's outputs: <configuration>/...
+  /// The same two files already parsed (the pipeline parses each once, for identify and
+  /// the report): when set, read instead of the file at the path above, which still names
+  /// the input in messages and is hashed into the provenance.
+  std::optional<CsvTable> coefficients;
+  std::optional<Json> reduction;
+  std::filesystem::path models_dir;      ///< identify's output: <configuration>.json
+  std::filesystem::path validation_dir;  ///< validate's outputs: <configuration>/...
   /// `sitfly log` output directories (jump.json, jump.csv, comparison.csv when present).
   std::vector<std::filesystem::path> log_dirs;
   /// Input paths in the provenance are written relative to this directory (so the

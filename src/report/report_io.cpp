@@ -22,6 +22,11 @@ auto read_typed(const fs::path& path, From from_json) {
   const Json j = read_json_file(path.string());
   return from_json(JsonField(j, path.string()));
 }
+/// The same from `parsed` when it is set (the file at `path` already parsed).
+template <class From>
+auto read_typed(const fs::path& path, const std::optional<Json>& parsed, From from_json) {
+  return parsed ? from_json(JsonField(*parsed, path.string())) : read_typed(path, from_json);
+}
 
 double field(const CsvTable& t, const CsvRow& row, std::size_t col) {
   const auto v = parse_double(row.fields[col]);
@@ -132,17 +137,28 @@ LogReport read_log(const fs::path& dir, Json& inputs, const fs::path& base) {
 std::vector<ReducedPoint> read_points(const CsvTable& t, const std::string& configuration) {
   const std::size_t cc = t.require_column("configuration");
   const std::size_t ca = t.require_column("alpha_deg");
-  const std::size_t cols[6] = {t.require_column("Cx"),   t.require_column("Cz"),
-                               t.require_column("Cm"),   t.require_column("u_Cx"),
-                               t.require_column("u_Cz"), t.require_column("u_Cm")};
+  aero::PerCoefficient<std::size_t> value_col;
+  aero::PerCoefficient<std::size_t> u_col;
+  for (const aero::Coefficient c : kReportedCoefficients) {
+    value_col[c] = t.require_column(aero::name(c));
+  }
+  for (const aero::Coefficient c : kReportedCoefficients) {
+    u_col[c] = t.require_column("u_" + std::string(aero::name(c)));
+  }
   std::vector<ReducedPoint> out;
   for (const auto& row : t.rows) {
     if (row.fields[cc] != configuration) {
       continue;
     }
-    out.push_back({field(t, row, ca), field(t, row, cols[0]), field(t, row, cols[1]),
-                   field(t, row, cols[2]), field(t, row, cols[3]), field(t, row, cols[4]),
-                   field(t, row, cols[5])});
+    ReducedPoint p;
+    p.alpha_deg = field(t, row, ca);
+    for (const aero::Coefficient c : kReportedCoefficients) {
+      p.C[c] = field(t, row, value_col[c]);
+    }
+    for (const aero::Coefficient c : kReportedCoefficients) {
+      p.u[c] = field(t, row, u_col[c]);
+    }
+    out.push_back(p);
   }
   return out;
 }
@@ -154,7 +170,7 @@ ReportData load_report_data(const ReportInputs& in) {
   Json inputs = Json::object();
   std::vector<ConfigurationReport> configurations;
   if (!in.reduction_json.empty()) {
-    const CampaignBlock c = read_typed(in.reduction_json, campaign_block_from_json);
+    const CampaignBlock c = read_typed(in.reduction_json, in.reduction, campaign_block_from_json);
     note_input(inputs, in.reduction_json, in.provenance_base);
     data.campaign = c.name;
     data.description = c.description;
@@ -185,7 +201,7 @@ ReportData load_report_data(const ReportInputs& in) {
   }
   std::optional<CsvTable> coefficients;
   if (!in.coefficients_csv.empty()) {
-    coefficients = read_csv_file(in.coefficients_csv);
+    coefficients = in.coefficients ? *in.coefficients : read_csv_file(in.coefficients_csv);
     note_input(inputs, in.coefficients_csv, in.provenance_base);
   }
   for (auto& cfg : configurations) {
