@@ -214,15 +214,15 @@ class Stepper {
     }
     // The step must resolve the body's rotation (Options::max_rotation_per_step_rad): the
     // rate at its start times its length (Dormand-Prince: the accepted length).
-    const double w_rps = here_.vel.w_WB_B.norm();
-    if (w_rps * hs > o_.max_rotation_per_step_rad) {
+    const double w_radps = here_.vel.w_WB_B.norm();
+    if (w_radps * hs > o_.max_rotation_per_step_rad) {
       throw StepRefused(
           "rotation_unresolved",
           fmt::format("the body would turn {} rad in one step (|w| = {} rad/s, h = {} s), above "
                       "max_rotation_per_step_rad = {} rad: the step no longer resolves the "
                       "rotation (RK4 amplifies it beyond 2 sqrt(2) rad per step); the jumper "
                       "spun up, stopped here",
-                      format_double(w_rps * hs, 4), format_double(w_rps, 5), format_double(hs),
+                      format_double(w_radps * hs, 4), format_double(w_radps, 5), format_double(hs),
                       format_double(o_.max_rotation_per_step_rad)));
     }
     ++steps_;
@@ -419,7 +419,7 @@ class OutputSampler {
 /// A roll or yaw rate at t = 0 above this makes the start a motion of its own (Divergence,
 /// simulate.hpp): 1e-3 rad/s, 14 times the Earth's rate, far below a jumper thrown
 /// spinning (0.1 rad/s and more).
-constexpr double kQuietStartLateralRate_rps = 1e-3;
+constexpr double kQuietStartLateralRate_radps = 1e-3;
 
 /// Running maxima, time outside the alpha range, lateral divergence, the speed table;
 /// finish() writes the end values, the means and the diagnostics.
@@ -437,7 +437,7 @@ class SummaryAccumulator {
       // The start's lateral motion (Divergence, simulate.hpp): a roll or yaw rate.
       seen_start_ = true;
       start_rotates_laterally_ =
-          std::hypot(s.air.w_WB_B.x(), s.air.w_WB_B.z()) > kQuietStartLateralRate_rps;
+          std::hypot(s.air.w_WB_B.x(), s.air.w_WB_B.z()) > kQuietStartLateralRate_radps;
     }
     const double speed = speed_of(s);
     if (speed > sum_.max_speed_mps) {

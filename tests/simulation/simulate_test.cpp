@@ -160,7 +160,7 @@ TEST(Simulate, StepThatCannotResolveTheRotationStopsTheFlight) {
   // step would turn 1.2 rad per step: refused at the first step, with the step, its start
   // and the rule; at 800 rad/s (0.8 rad per step) it flies on.
   Scenario sc = drag_drop(kCom);
-  sc.initial.w_WB_B_rps = {0.0, 0.0, 1200.0};
+  sc.initial.w_WB_B_radps = {0.0, 0.0, 1200.0};
   Options opt;
   opt.max_time_s = 0.5;
   const Result r = simulate(sc, opt);
@@ -175,11 +175,11 @@ TEST(Simulate, StepThatCannotResolveTheRotationStopsTheFlight) {
   ASSERT_FALSE(r.diagnostics.empty());
   EXPECT_EQ(r.diagnostics.front().rule, "rotation_unresolved");
   EXPECT_EQ(r.final_time_s, 0.0);
-  sc.initial.w_WB_B_rps = {0.0, 0.0, 800.0};
+  sc.initial.w_WB_B_radps = {0.0, 0.0, 800.0};
   EXPECT_EQ(simulate(sc, opt).status, Status::kMaxTime);
   // The limit is an option: raised, the 1200 rad/s body flies on too.
   opt.max_rotation_per_step_rad = 1.5;
-  sc.initial.w_WB_B_rps = {0.0, 0.0, 1200.0};
+  sc.initial.w_WB_B_radps = {0.0, 0.0, 1200.0};
   EXPECT_EQ(simulate(sc, opt).status, Status::kMaxTime);
 }
 
