@@ -13,6 +13,7 @@
 #include "atmosphere/wind.hpp"
 #include "jumplog/jumplog.hpp"
 #include "simulation/jumper_flight.hpp"
+#include "thrown_jumper.hpp"
 #include "validation/log_comparison.hpp"
 
 namespace sitfly::validation {
@@ -23,26 +24,9 @@ namespace fs = std::filesystem;
 const fs::path kModel = fs::path(SITFLY_SOURCE_DIR) / "identification" / "sitfly-2010" / "A.json";
 
 std::vector<jumplog::TrackPoint> simulated_track(const aero::Model& model, double* drift_east_m) {
-  simulation::JumperFlightSetup js;
-  js.models = {model};
-  js.model_source = kModel.string();
-  js.mass_kg = 70.0;
-  js.initial.altitude_m = 4000.0;
-  js.initial.v_WRo_W_mps = {0.0, 40.0, 0.0};
-  js.initial.psi_rad = M_PI / 2.0;
-  js.open_altitude_m = 1000.0;
-  // Thrown in trim: pitched at the static trim alpha about the CoM relative to the
-  // horizontal throw. (With the default pitch, the vertical fall's trim attitude, the
-  // flow starts at alpha = -80 deg, and the body model damps the pitch transient in
-  // ~30 s, most of the fit's window: the constant drag area over it is then that of a
-  // flight off trim, 0.90 of the trim's at seed 1; the ratio is 1 only for a flight at
-  // trim, which is what the claim is about.)
-  simulation::JumperFlight f = simulation::build_jumper_flight(js);
-  const auto& dyn = *f.scenario.dynamics;
-  f.scenario.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
-  simulation::Options o;
-  o.step_s = 2e-3;
-  const simulation::Result r = simulation::simulate(f.scenario, o);
+  // Thrown in trim (thrown_jumper.hpp): the ratio is 1 only for a flight at trim, which
+  // is what the claim is about.
+  const simulation::Result r = test_support::fly_thrown_in_trim(model);
   EXPECT_EQ(r.status, simulation::Status::kOk) << r.message;
   *drift_east_m = r.summary.drift_east_m;
   return flysight_track(r);  // what `sitfly simulate --flysight` writes

@@ -16,6 +16,7 @@
 #include "atmosphere/wind.hpp"
 #include "jumplog/jumplog.hpp"
 #include "simulation/jumper_flight.hpp"
+#include "thrown_jumper.hpp"
 #include "validation/log_comparison.hpp"
 
 namespace sitfly::validation {
@@ -34,24 +35,10 @@ atmosphere::WindProfile wind_profile() {
       "linear test wind");
 }
 
-/// Model A at 70 kg from 4000 m, thrown at 40 m/s east in trim (as in
-/// log_comparison_test.cpp), through wind_profile(), to the opening at 1000 m.
+/// Model A at 70 kg from 4000 m, thrown at 40 m/s east in trim (thrown_jumper.hpp, as
+/// in log_comparison_test.cpp), through wind_profile(), to the opening at 1000 m.
 simulation::Result fly(const aero::Model& model) {
-  simulation::JumperFlightSetup js;
-  js.models = {model};
-  js.model_source = kModel.string();
-  js.mass_kg = kMass_kg;
-  js.environment.wind = wind_profile();
-  js.initial.altitude_m = 4000.0;
-  js.initial.v_WRo_W_mps = {0.0, 40.0, 0.0};
-  js.initial.psi_rad = M_PI / 2.0;
-  js.open_altitude_m = 1000.0;
-  simulation::JumperFlight f = simulation::build_jumper_flight(js);
-  const auto& dyn = *f.scenario.dynamics;
-  f.scenario.initial.theta_rad = simulation::static_trim_alpha_rad(dyn.aero(), dyn.mass().at(0.0));
-  simulation::Options o;
-  o.step_s = 2e-3;
-  return simulation::simulate(f.scenario, o);
+  return test_support::fly_thrown_in_trim(model, wind_profile(), kMass_kg);
 }
 
 /// The simulator's own drag area per kg at a trajectory sample, as the fit defines it
