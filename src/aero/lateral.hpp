@@ -41,6 +41,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 
 #include "aero/model.hpp"
 
@@ -51,6 +52,19 @@ struct Derivatives {
   double Cy_beta = 0, Cl_beta = 0, Cn_beta = 0;
   double Clp = 0, Clr = 0, Cmq = 0, Cnp = 0, Cnr = 0;
 };
+
+/// The eight derivatives by their names (the keys of summary.json's derivatives), in
+/// the order of the struct.
+inline std::array<std::pair<const char*, double>, 8> named(const Derivatives& d) {
+  return {{{"Cy_beta", d.Cy_beta},
+           {"Cl_beta", d.Cl_beta},
+           {"Cn_beta", d.Cn_beta},
+           {"Clp", d.Clp},
+           {"Clr", d.Clr},
+           {"Cmq", d.Cmq},
+           {"Cnp", d.Cnp},
+           {"Cnr", d.Cnr}}};
+}
 
 /// Strip-estimate extents of the sit-fly body (header): l/L and b/L.
 inline constexpr double kStripPitchExtentOverL = 0.6;

@@ -125,27 +125,18 @@ int run_export(const Args& args) {
   const simulation::IdentifiedAero flown(model, aopt);
   ac.aero.derivatives = flown.derivatives();
   std::string overridden;
-  const aero::Derivatives& g = aopt.derivatives;
-  for (const auto& [key, v] : {std::pair<const char*, double>{"Cy_beta", g.Cy_beta},
-                               {"Cl_beta", g.Cl_beta},
-                               {"Cn_beta", g.Cn_beta},
-                               {"Clp", g.Clp},
-                               {"Clr", g.Clr},
-                               {"Cmq", g.Cmq},
-                               {"Cnp", g.Cnp},
-                               {"Cnr", g.Cnr}}) {
+  for (const auto& [key, v] : aero::named(aopt.derivatives)) {
     if (!std::isnan(v)) {
       overridden += (overridden.empty() ? "" : ", ") + std::string(key);
     }
   }
   ac.derivatives_source =
-      (rate_model == simulation::RateModel::kBody
-           ? fmt::format("the body's segment cross-flow model (sitfly --rate-model body) "
-                         "linearised at the static trim about the CoM, alpha = {} deg",
-                         format_double(rad_to_deg(flown.derivative_alpha_rad()), 6))
-           : fmt::format("the strip and axisymmetric estimates (sitfly --rate-model strip) at "
-                         "alpha = {} deg",
-                         format_double(rad_to_deg(flown.derivative_alpha_rad()), 6))) +
+      fmt::format("{} alpha = {} deg",
+                  rate_model == simulation::RateModel::kBody
+                      ? "the body's segment cross-flow model (sitfly --rate-model body) "
+                        "linearised at the static trim about the CoM,"
+                      : "the strip and axisymmetric estimates (sitfly --rate-model strip) at",
+                  format_double(rad_to_deg(flown.derivative_alpha_rad()), 6)) +
       (overridden.empty() ? "" : "; given explicitly: " + overridden);
   if (std::isnan(pitch_deg)) {
     const double trim = simulation::static_trim_alpha_rad(flown, ms);

@@ -22,9 +22,11 @@ std::string label(const aero::Model& m) {
 }
 
 Json derivatives_json(const Derivatives& d) {
-  return Json{{"Cy_beta", d.Cy_beta}, {"Cl_beta", d.Cl_beta}, {"Cn_beta", d.Cn_beta},
-              {"Clp", d.Clp},         {"Clr", d.Clr},         {"Cmq", d.Cmq},
-              {"Cnp", d.Cnp},         {"Cnr", d.Cnr}};
+  Json j = Json::object();
+  for (const auto& [key, v] : aero::named(d)) {
+    j[key] = v;
+  }
+  return j;
 }
 
 }  // namespace
@@ -410,12 +412,8 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
 
 Json IdentifiedAero::describe() const {
   Json given = Json::object();
-  const Derivatives& g = options_.derivatives;
-  const std::pair<const char*, double> entries[] = {
-      {"Cy_beta", g.Cy_beta}, {"Cl_beta", g.Cl_beta}, {"Cn_beta", g.Cn_beta}, {"Clp", g.Clp},
-      {"Clr", g.Clr},         {"Cmq", g.Cmq},         {"Cnp", g.Cnp},         {"Cnr", g.Cnr}};
   Json source = Json::object();
-  for (const auto& [key, v] : entries) {
+  for (const auto& [key, v] : aero::named(options_.derivatives)) {
     source[key] = !std::isnan(v)  ? "given"
                   : options_.body ? "body model (linearised at trim)"
                                   : "default estimate";
