@@ -228,7 +228,7 @@ void BM_ReadRunFile(benchmark::State& state) {
 void BM_CoverageFactor(benchmark::State& state) {
   double nu = 1.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(sitfly::reduction::student_t_coverage_factor(nu));
+    benchmark::DoNotOptimize(sitfly::student_t_coverage_factor(nu));
     nu = nu > 5000.0 ? 1.0 : nu * 1.37;
   }
 }

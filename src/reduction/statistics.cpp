@@ -89,8 +89,4 @@ double welch_satterthwaite(double u_combined, double u_type_a, double nu_type_a)
   return nu_type_a * r * r * r * r;
 }
 
-double student_t_coverage_factor(double nu, double p) {
-  return sitfly::student_t_coverage_factor(nu, p);  // common/student_t.hpp
-}
-
 }  // namespace sitfly::reduction

@@ -54,7 +54,7 @@
 #include <cstddef>
 #include <span>
 
-#include "common/student_t.hpp"  // kInfiniteDegreesOfFreedom
+#include "common/student_t.hpp"  // kInfiniteDegreesOfFreedom, student_t_coverage_factor
 
 namespace sitfly::reduction {
 
@@ -77,11 +77,5 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x);
 /// freedom and Type B terms of infinite degrees of freedom:
 /// nu_eff = nu_A (u / u_A)^4. Infinity when u_A = 0 or nu_A is infinite.
 double welch_satterthwaite(double u_combined, double u_type_a, double nu_type_a);
-
-/// Two-sided Student-t coverage factor: P(|T_nu| <= k) = p, for nu >= 1 (not
-/// necessarily an integer) or nu = infinity (then the normal quantile, k95 = 1.95996).
-/// Solved to ~1e-15 by safeguarded Newton steps on the regularized incomplete beta
-/// function, P(|T| > t) = I_{nu/(nu+t^2)}(nu/2, 1/2) (Abramowitz & Stegun 26.7.1, 26.5.27).
-double student_t_coverage_factor(double nu, double p = 0.95);
 
 }  // namespace sitfly::reduction
