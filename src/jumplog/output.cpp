@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "common/json.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "common/version.hpp"
@@ -142,8 +143,7 @@ Json jump_json(const Analysis& a, const Json& provenance) {
   }
   Json diags = Json::array();
   for (const auto& d : a.diagnostics) {
-    diags.push_back(
-        Json{{"file", d.file}, {"line", d.line}, {"rule", d.rule}, {"message", d.message}});
+    diags.push_back(diagnostic_json(d));
   }
   j["diagnostics"] = diags;
   Json inputs = Json::array();

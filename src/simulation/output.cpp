@@ -4,6 +4,7 @@
 #include <initializer_list>
 
 #include "common/atomic_write.hpp"
+#include "common/json.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 
@@ -197,7 +198,7 @@ Json summary_json(const Result& result, const Scenario& scenario, const Options&
   j["aerodynamics"] = scenario.dynamics->aero().describe();
   Json diags = Json::array();
   for (const auto& d : result.diagnostics) {
-    diags.push_back(Json{{"point", d.point}, {"rule", d.rule}, {"message", d.message}});
+    diags.push_back(diagnostic_json(d));
   }
   j["diagnostics"] = diags;
   j["provenance"] = provenance;
