@@ -201,14 +201,11 @@ double Model::value(Coefficient c, double alpha_rad) const {
   return sum;
 }
 
-Coefficients Model::evaluate(double alpha_rad) const {
-  Coefficients out;
-  out.Cx = value(Coefficient::Cx, alpha_rad);
-  out.Cy = value(Coefficient::Cy, alpha_rad);
-  out.Cz = value(Coefficient::Cz, alpha_rad);
-  out.Cl = value(Coefficient::Cl, alpha_rad);
-  out.Cm = value(Coefficient::Cm, alpha_rad);
-  out.Cn = value(Coefficient::Cn, alpha_rad);
+CoefficientValues Model::evaluate(double alpha_rad) const {
+  CoefficientValues out;
+  for (const Coefficient c : kAllCoefficients) {
+    out.C[c] = value(c, alpha_rad);
+  }
   out.in_range = !coefficients.empty();
   for (const auto& [c, m] : coefficients) {
     if (alpha_rad < m.alpha_min_rad || alpha_rad > m.alpha_max_rad) {

@@ -139,10 +139,11 @@ struct Trim {
   std::string statement;  ///< e.g. "no stable trim in [-30, 40] deg"
 };
 
-/// All six coefficients at one alpha (those not identified are 0 and flagged).
-struct Coefficients {
-  double Cx = 0, Cy = 0, Cz = 0, Cl = 0, Cm = 0, Cn = 0;
-  bool in_range = true;  ///< alpha inside the identified range of every coefficient
+/// All six coefficients at one alpha, indexed by Coefficient (those not identified are 0),
+/// and whether alpha lies inside the identified range of every coefficient.
+struct CoefficientValues {
+  PerCoefficient<double> C{};
+  bool in_range = true;
 };
 
 /// An identified configuration.
@@ -160,7 +161,7 @@ struct Model {
   /// value is clamped to the nearest end of the range (documented fallback).
   double value(Coefficient c, double alpha_rad) const;
   /// All coefficients at alpha (radians), clamped as value().
-  Coefficients evaluate(double alpha_rad) const;
+  CoefficientValues evaluate(double alpha_rad) const;
   /// 1-sigma band of the fitted mean of one coefficient at alpha (radians), from the
   /// parameter covariance by first-order propagation.
   double standard_uncertainty(Coefficient c, double alpha_rad) const;

@@ -66,4 +66,22 @@ struct PerCoefficient {
   bool operator==(const PerCoefficient&) const = default;
 };
 
+/// Element-wise sum (for a numeric T).
+template <class T>
+constexpr PerCoefficient<T> operator+(PerCoefficient<T> a, const PerCoefficient<T>& b) {
+  for (std::size_t i = 0; i < kCoefficientCount; ++i) {
+    a.values[i] += b.values[i];
+  }
+  return a;
+}
+
+/// Every coefficient times k (for a numeric T).
+template <class T>
+constexpr PerCoefficient<T> operator*(PerCoefficient<T> a, const T& k) {
+  for (T& x : a.values) {
+    x *= k;
+  }
+  return a;
+}
+
 }  // namespace sitfly

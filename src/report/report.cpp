@@ -121,8 +121,8 @@ void polar_figure(Page& page, const ReportData& data) {
       std::vector<double> x, y;
       for (int i = 0; i < kCurvePoints; ++i) {
         const auto co = cfg.model->evaluate(lo + (hi - lo) * i / (kCurvePoints - 1));
-        x.push_back(co.Cx);
-        y.push_back(co.Cz);
+        x.push_back(co.C[aero::Coefficient::Cx]);
+        y.push_back(co.C[aero::Coefficient::Cz]);
       }
       plot.line(cfg.id + " fit", x, y, col);
     }

@@ -218,35 +218,42 @@ double IdentifiedAero::Table::at(double alpha_rad) const {
   return h00 * value[i] + h10 * step * slope[i] + h01 * value[i + 1] + h11 * step * slope[i + 1];
 }
 
-aero::Coefficients IdentifiedAero::coefficients(double alpha_rad) const {
-  aero::Coefficients c;
-  if (!tabulated_) {
-    c = model_.evaluate(alpha_rad);
-    c.Cy = use_cy_ ? c.Cy : 0.0;
-    c.Cl = use_cl_ ? c.Cl : 0.0;
-    c.Cn = use_cn_ ? c.Cn : 0.0;
+aero::CoefficientValues IdentifiedAero::coefficients(double alpha_rad) const {
+  using aero::Coefficient;
+  // The lateral coefficients the adapter leaves out (lateral_decision) are 0.
+  const auto used = [this](Coefficient k) {
+    return k == Coefficient::Cy   ? use_cy_
+           : k == Coefficient::Cl ? use_cl_
+           : k == Coefficient::Cn ? use_cn_
+                                  : true;
+  };
+  aero::CoefficientValues c;
+  if (tabulated_) {
+    for (const Coefficient k : aero::kAllCoefficients) {
+      c.C[k] = used(k) ? tables_[k].at(alpha_rad) : 0.0;
+    }
+    c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
     return c;
   }
-  using aero::Coefficient;
-  c.Cx = tables_[Coefficient::Cx].at(alpha_rad);
-  c.Cy = use_cy_ ? tables_[Coefficient::Cy].at(alpha_rad) : 0.0;
-  c.Cz = tables_[Coefficient::Cz].at(alpha_rad);
-  c.Cl = use_cl_ ? tables_[Coefficient::Cl].at(alpha_rad) : 0.0;
-  c.Cm = tables_[Coefficient::Cm].at(alpha_rad);
-  c.Cn = use_cn_ ? tables_[Coefficient::Cn].at(alpha_rad) : 0.0;
-  c.in_range = alpha_rad >= range_.first && alpha_rad <= range_.second;
+  c = model_.evaluate(alpha_rad);
+  for (const Coefficient k : aero::kAllCoefficients) {
+    c.C[k] = used(k) ? c.C[k] : 0.0;
+  }
   return c;
 }
 
 IdentifiedAero::Residual IdentifiedAero::measured_residual(double alpha_rad,
-                                                           const aero::Coefficients& c, double V,
-                                                           double rho) const {
+                                                           const aero::CoefficientValues& c,
+                                                           double V, double rho) const {
   // Identified minus the body's static loads at the measured attitude (alpha, 0): wind-axis
   // (D, Side, Lift) and the moment about the air-data point (aero_loads.hpp: F.x_w = -D,
   // F.z_w = -L; header, "Body model").
   const double qS = 0.5 * rho * V * V * area_m2_;
-  const Eigen::Vector3d F_id = wind_to_body(c.Cx * qS, c.Cy * qS, c.Cz * qS, alpha_rad, 0.0);
-  const Eigen::Vector3d M_id(c.Cl * qS * length_m_, c.Cm * qS * length_m_, c.Cn * qS * length_m_);
+  const Eigen::Vector3d F_id = wind_to_body(c.C[Coefficient::Cx] * qS, c.C[Coefficient::Cy] * qS,
+                                            c.C[Coefficient::Cz] * qS, alpha_rad, 0.0);
+  const Eigen::Vector3d M_id(c.C[Coefficient::Cl] * qS * length_m_,
+                             c.C[Coefficient::Cm] * qS * length_m_,
+                             c.C[Coefficient::Cn] * qS * length_m_);
   const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
   const BodyCrossflow::Loads B0 =
       options_.body->loads(V * Eigen::Vector3d(ca, 0.0, sa), Eigen::Vector3d::Zero(), rho);
@@ -255,8 +262,9 @@ IdentifiedAero::Residual IdentifiedAero::measured_residual(double alpha_rad,
                   M_id + p_RoMrc_B_m_.cross(F_id) - B0.M_Ro_B - p_RoAir_B_.cross(R)};
 }
 
-IdentifiedAero::Residual IdentifiedAero::residual(double alpha_rad, const aero::Coefficients& c,
-                                                  double V, double rho, double bump_Cm) const {
+IdentifiedAero::Residual IdentifiedAero::residual(double alpha_rad,
+                                                  const aero::CoefficientValues& c, double V,
+                                                  double rho, double bump_Cm) const {
   if (c.in_range) {
     return measured_residual(alpha_rad, c, V, rho);
   }
@@ -300,7 +308,7 @@ void IdentifiedAero::tabulate_potential() {
   for (std::size_t j = 0; j < points; ++j) {
     double a = lo + 0.5 * h * static_cast<double>(j);
     a = a > kPi ? a - 2.0 * kPi : a;
-    const aero::Coefficients c = coefficients(a);
+    const aero::CoefficientValues c = coefficients(a);
     cm[j] = residual(a, c, V, rho, 0.0).M_air.y() / qSL;
     shape[j] = c.in_range ? 0.0 : std::sin(kPi * arc_fraction(a));
   }
@@ -347,7 +355,7 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   const AirData air = make_air_data(air_Ro.v_air_B + air_Ro.w_WB_B.cross(p_RoAir_B_), air_Ro.w_WB_B,
                                     air_Ro.density_kgm3, air_Ro.speed_of_sound_mps, air_Ro.t_s);
   const double V = air.airspeed_mps;
-  const aero::Coefficients c = coefficients(air.alpha_rad);
+  const aero::CoefficientValues c = coefficients(air.alpha_rad);
   out.in_alpha_range = c.in_range;
   if (!(V > 0.0)) {
     return out;
@@ -361,11 +369,12 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   if (!options_.body) {
     // Linear derivatives (header, "without a body").
     const Derivatives& d = derivatives_;
-    const double cy = c.Cy + d.Cy_beta * b;
-    const double cl = c.Cl + d.Cl_beta * b + d.Clp * p + d.Clr * r;
-    const double cm = c.Cm + d.Cmq * q;
-    const double cn = c.Cn + d.Cn_beta * b + d.Cnp * p + d.Cnr * r;
-    out.F_B = wind_to_body(c.Cx * qS, cy * qS, c.Cz * qS, air.alpha_rad, b);
+    const double cy = c.C[Coefficient::Cy] + d.Cy_beta * b;
+    const double cl = c.C[Coefficient::Cl] + d.Cl_beta * b + d.Clp * p + d.Clr * r;
+    const double cm = c.C[Coefficient::Cm] + d.Cmq * q;
+    const double cn = c.C[Coefficient::Cn] + d.Cn_beta * b + d.Cnp * p + d.Cnr * r;
+    out.F_B = wind_to_body(c.C[Coefficient::Cx] * qS, cy * qS, c.C[Coefficient::Cz] * qS,
+                           air.alpha_rad, b);
     const Eigen::Vector3d M_mrc(cl * qS * length_m_, cm * qS * length_m_, cn * qS * length_m_);
     out.M_Ro_B = M_mrc + p_RoMrc_B_m_.cross(out.F_B);  // transfer MRC -> Ro
     return out;
@@ -375,7 +384,7 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   // wind-axis components and turns with the wind, the body's part is recomputed in the
   // actual flow and rotation; plus the linear difference of any explicit derivative.
   const Derivatives& o = override_delta_;
-  double cl = c.Cl, cm = c.Cm, cn = c.Cn;
+  double cl = c.C[Coefficient::Cl], cm = c.C[Coefficient::Cm], cn = c.C[Coefficient::Cn];
   Eigen::Vector3d F_over = Eigen::Vector3d::Zero();
   if (has_override_) {
     // Side force along y_w; at the measured attitude y_w = y_B to first order in beta.
@@ -403,7 +412,8 @@ AeroLoads IdentifiedAero::loads(const AirData& air_Ro) const {
   const Eigen::Vector3d M_lateral(res.M_air.x(), 0.0, res.M_air.z());
   const BodyCrossflow::Loads B1 =
       options_.body->loads(air_Ro.v_air_B, air.w_WB_B, air.density_kgm3);
-  const Eigen::Vector3d M_over((cl - c.Cl) * qSL, (cm - c.Cm) * qSL, (cn - c.Cn) * qSL);
+  const Eigen::Vector3d M_over((cl - c.C[Coefficient::Cl]) * qSL, (cm - c.C[Coefficient::Cm]) * qSL,
+                               (cn - c.C[Coefficient::Cn]) * qSL);
   out.F_B = scale * Fb + B1.F_B + F_over;
   out.M_Ro_B = scale * M_lateral + qSL * M_pitch + p_RoAir_B_.cross(scale * Fb) + B1.M_Ro_B +
                M_over + p_RoMrc_B_m_.cross(F_over);

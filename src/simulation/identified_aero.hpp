@@ -205,7 +205,7 @@ class IdentifiedAero final : public AeroModel {
   double pitch_potential(double alpha_rad) const { return potential(alpha_rad); }
   double pitch_bump_Cm() const { return bump_Cm_; }
   /// The six coefficients at alpha as loads() uses them (table or exact).
-  aero::Coefficients coefficients(double alpha_rad) const;
+  aero::CoefficientValues coefficients(double alpha_rad) const;
 
  private:
   aero::Model model_;
@@ -238,10 +238,10 @@ class IdentifiedAero final : public AeroModel {
   struct Residual {
     Eigen::Vector3d DYL, M_air;
   };
-  Residual measured_residual(double alpha_rad, const aero::Coefficients& c, double V,
+  Residual measured_residual(double alpha_rad, const aero::CoefficientValues& c, double V,
                              double rho) const;
   /// The same bridged across the unmeasured arc, with the pitch bump bump_Cm sin(pi f).
-  Residual residual(double alpha_rad, const aero::Coefficients& c, double V, double rho,
+  Residual residual(double alpha_rad, const aero::CoefficientValues& c, double V, double rho,
                     double bump_Cm) const;
   /// Fraction f in [0, 1] of the unmeasured arc from the high end of the range (only
   /// meaningful outside it).

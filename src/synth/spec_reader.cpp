@@ -342,7 +342,7 @@ void read_noise(const Section& s, NoiseSpec& n) {
     const Section w = s.child(*t, "wake_std");
     w.allow({"Cx", "Cy", "Cz", "Cl", "Cm", "Cn"});
     for (const Coefficient k : kAllCoefficients) {
-      n.wake_std[index(k)] = w.non_negative(name(k), 0.0);
+      n.wake_std[k] = w.non_negative(name(k), 0.0);
     }
   }
   n.wake_time_s = s.positive("wake_time_s", n.wake_time_s);

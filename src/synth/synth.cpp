@@ -38,8 +38,8 @@ class RunWriter {
         dt_s_(1.0 / ctx.spec.acquisition.sample_rate_Hz),
         wander_(ctx.spec.noise.q_wander_rel, ctx.spec.noise.q_wander_time_s, dt_s_),
         fluctuation_(ctx.spec.noise.q_fluctuation_rel, ctx.spec.noise.q_fluctuation_time_s, dt_s_) {
-    for (int i = 0; i < 6; ++i) {
-      wake_.emplace_back(ctx.spec.noise.wake_std[i], ctx.spec.noise.wake_time_s, dt_s_);
+    for (const Coefficient k : kAllCoefficients) {
+      wake_.emplace_back(ctx.spec.noise.wake_std[k], ctx.spec.noise.wake_time_s, dt_s_);
     }
     mass_kg_ = config_.mass_kg.value_or(ctx.spec.model.mass_kg);
     cg_from_bmc_m_ = config_.cg_from_bmc_m.value_or(ctx.spec.model.cg_from_bmc_m);
@@ -96,15 +96,15 @@ class RunWriter {
       const double q_model =
           q_facility * (1.0 + fluctuation_.next(rng_)) * (1.0 + noise.q_bias_rel);
       if (run_.kind == RunKind::kWind) {
-        Coefficients wake;
-        for (int i = 0; i < 6; ++i) {
-          wake[i] = wake_[static_cast<std::size_t>(i)].next(rng_);
+        PerCoefficient<double> wake;
+        for (const Coefficient k : kAllCoefficients) {  // the spec's order, one draw each
+          wake[k] = wake_[index(k)].next(rng_);
         }
         const double alpha_flow = alpha_set_rad + deg_to_rad(spec.facility.upflow_deg);
-        const double alpha = corrected_alpha(config_.truth, alpha_flow, ctx_.wall.k_lift,
-                                             wake[index(Coefficient::Cz)]);
-        const Coefficients corrected = config_.truth.evaluate(alpha) + wake;
-        const Coefficients uncorrected = uncorrect(corrected, ctx_.wall);
+        const double alpha =
+            corrected_alpha(config_.truth, alpha_flow, ctx_.wall.k_lift, wake[Coefficient::Cz]);
+        const PerCoefficient<double> corrected = config_.truth.evaluate(alpha) + wake;
+        const PerCoefficient<double> uncorrected = uncorrect(corrected, ctx_.wall);
         loads += to_balance_axes(
             aero_loads_body(uncorrected, q_model, alpha_flow, beta_set_rad, spec.model),
             spec.balance.axes, alpha_set_rad, beta_set_rad);
@@ -204,10 +204,10 @@ std::string truth_table_csv(const Spec& spec) {
     for (long i = 0; i <= steps; ++i) {
       const double alpha_deg =
           std::round((t.alpha_min_deg + static_cast<double>(i) * t.alpha_step_deg) * 1e9) / 1e9;
-      const Coefficients v = c.truth.evaluate(deg_to_rad(alpha_deg));
+      const PerCoefficient<double> v = c.truth.evaluate(deg_to_rad(alpha_deg));
       s += c.id + "," + format_double(alpha_deg);
-      for (int k = 0; k < 6; ++k) {
-        s += "," + format_double(v[k]);
+      for (const double x : v) {
+        s += "," + format_double(x);
       }
       s += "\n";
     }

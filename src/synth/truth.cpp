@@ -28,18 +28,18 @@ double FourierSeries::derivative(double alpha_rad) const {
   return d;
 }
 
-Coefficients TruthModel::evaluate(double alpha_rad) const {
-  Coefficients c;
+PerCoefficient<double> TruthModel::evaluate(double alpha_rad) const {
+  PerCoefficient<double> c;
   for (const Coefficient k : kAllCoefficients) {
-    c[index(k)] = series[k].value(alpha_rad);
+    c[k] = series[k].value(alpha_rad);
   }
   return c;
 }
 
-Coefficients TruthModel::derivative(double alpha_rad) const {
-  Coefficients c;
+PerCoefficient<double> TruthModel::derivative(double alpha_rad) const {
+  PerCoefficient<double> c;
   for (const Coefficient k : kAllCoefficients) {
-    c[index(k)] = series[k].derivative(alpha_rad);
+    c[k] = series[k].derivative(alpha_rad);
   }
   return c;
 }

@@ -16,7 +16,8 @@
 //
 // Usage:
 //   const TruthModel& t = spec.configuration("A").truth;
-//   const Coefficients c = t.evaluate(deg_to_rad(8.0));   // c[index(Coefficient::Cm)] ~ 0 at trim
+//   const PerCoefficient<double> c = t.evaluate(deg_to_rad(8.0));   // c[Coefficient::Cm] ~ 0 at
+//   trim
 #pragma once
 
 #include <array>
@@ -28,10 +29,6 @@
 #include "common/coefficients.hpp"
 
 namespace sitfly::synth {
-
-/// The six coefficients in the spec's order Cx, Cy, Cz, Cl, Cm, Cn (dimensionless), a
-/// vector for the tunnel's arithmetic: c[index(Coefficient::Cm)] (common/coefficients.hpp).
-using Coefficients = Eigen::Matrix<double, 6, 1>;
 
 /// a_0 + sum_k (a_k cos k alpha + b_k sin k alpha), alpha in radians.
 struct FourierSeries {
@@ -48,13 +45,13 @@ struct TruthModel {
   PerCoefficient<FourierSeries> series;
 
   /// The six coefficients at the corrected flow angle alpha (radians).
-  Coefficients evaluate(double alpha_rad) const;
+  PerCoefficient<double> evaluate(double alpha_rad) const;
   /// Their derivatives with respect to alpha, per radian.
-  Coefficients derivative(double alpha_rad) const;
+  PerCoefficient<double> derivative(double alpha_rad) const;
 };
 
 /// The truth of a configuration at alpha (radians): same as model.evaluate(alpha_rad).
-inline Coefficients truth(const TruthModel& model, double alpha_rad) {
+inline PerCoefficient<double> truth(const TruthModel& model, double alpha_rad) {
   return model.evaluate(alpha_rad);
 }
 

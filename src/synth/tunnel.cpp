@@ -38,14 +38,14 @@ double corrected_alpha(const TruthModel& truth, double alpha_flow_rad, double k_
   return alpha;
 }
 
-Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wall) {
-  Coefficients qc = corrected;
+PerCoefficient<double> uncorrect(const PerCoefficient<double>& corrected,
+                                 const WallCorrections& wall) {
+  PerCoefficient<double> qc = corrected;
   // Undo Cx = Cx_qc + k Cz^2 (spec step 8; Cz itself is not changed by that step).
-  qc[index(Coefficient::Cx)] =
-      corrected[index(Coefficient::Cx)] -
-      wall.k_lift * corrected[index(Coefficient::Cz)] * corrected[index(Coefficient::Cz)];
+  qc[Coefficient::Cx] = corrected[Coefficient::Cx] -
+                        wall.k_lift * corrected[Coefficient::Cz] * corrected[Coefficient::Cz];
   // Solve x = c (1 + e + w x)^2 for x = Cx_u by Newton from x = c (1 + e)^2.
-  const double c = qc[index(Coefficient::Cx)];
+  const double c = qc[Coefficient::Cx];
   const double e = wall.eps_sb;
   const double w = wall.wake_per_Cx;
   double x = c * (1.0 + e) * (1.0 + e);
@@ -60,24 +60,23 @@ Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wal
     }
   }
   const double g = 1.0 + e + w * x;
-  Coefficients u = qc * (g * g);  // C_u = C_qc q_c / q
-  u[index(Coefficient::Cx)] = x;
+  PerCoefficient<double> u = qc * (g * g);  // C_u = C_qc q_c / q
+  u[Coefficient::Cx] = x;
   return u;
 }
 
-Vector6d aero_loads_body(const Coefficients& uncorrected, double q_Pa, double alpha_flow_rad,
-                         double beta_rad, const ModelSpec& model) {
+Vector6d aero_loads_body(const PerCoefficient<double>& uncorrected, double q_Pa,
+                         double alpha_flow_rad, double beta_rad, const ModelSpec& model) {
   const double qS = q_Pa * model.reference_area_m2;
   const double qSh = qS * model.reference_length_m;
   // The spec's D = -c1.F, Side = c2.F, Lift = -c3.F with c_i the columns of C_BT, so
   // F_B = C_BT (-D, Side, -Lift).
-  const Eigen::Vector3d wind(-uncorrected[index(Coefficient::Cx)] * qS,
-                             uncorrected[index(Coefficient::Cy)] * qS,
-                             -uncorrected[index(Coefficient::Cz)] * qS);
+  const Eigen::Vector3d wind(-uncorrected[Coefficient::Cx] * qS, uncorrected[Coefficient::Cy] * qS,
+                             -uncorrected[Coefficient::Cz] * qS);
   const Eigen::Vector3d force_B = body_from_tunnel(alpha_flow_rad, beta_rad) * wind;
-  const Eigen::Vector3d moment_mrc_B(uncorrected[index(Coefficient::Cl)] * qSh,
-                                     uncorrected[index(Coefficient::Cm)] * qSh,
-                                     uncorrected[index(Coefficient::Cn)] * qSh);
+  const Eigen::Vector3d moment_mrc_B(uncorrected[Coefficient::Cl] * qSh,
+                                     uncorrected[Coefficient::Cm] * qSh,
+                                     uncorrected[Coefficient::Cn] * qSh);
   // Inverse of spec step 5: M_mrc = M_bmc - d x F.
   const Eigen::Vector3d moment_bmc_B = moment_mrc_B + model.mrc_from_bmc_m.cross(force_B);
   Vector6d loads;

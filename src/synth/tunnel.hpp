@@ -39,14 +39,15 @@ double corrected_alpha(const TruthModel& truth, double alpha_flow_rad, double k_
 /// the corrected alpha) to the uncorrected ones C_u formed with the measured q.
 /// Cx_qc = Cx - k Cz^2, then Cx_u solves Cx_u = Cx_qc (1 + eps_sb + w Cx_u)^2 (Newton),
 /// and every C_u = C_qc (1 + eps_sb + w Cx_u)^2.
-Coefficients uncorrect(const Coefficients& corrected, const WallCorrections& wall);
+PerCoefficient<double> uncorrect(const PerCoefficient<double>& corrected,
+                                 const WallCorrections& wall);
 
 /// Aerodynamic loads about the balance moment centre in body axes from uncorrected
 /// coefficients: wind-axis D, Side, Lift at the flow angle (inverse of the spec's
 /// formulas, F_B = C_BT (-D, Side, -Lift)), moments about the MRC, then
 /// M_bmc = M_mrc + d x F (inverse of step 5).
-Vector6d aero_loads_body(const Coefficients& uncorrected, double q_Pa, double alpha_flow_rad,
-                         double beta_rad, const ModelSpec& model);
+Vector6d aero_loads_body(const PerCoefficient<double>& uncorrected, double q_Pa,
+                         double alpha_flow_rad, double beta_rad, const ModelSpec& model);
 
 /// Loads in body axes about the BMC expressed in the balance's own axes: identity for a
 /// body balance, rotation by the set attitude (C_TB = C_BT^T) for a tunnel balance.

@@ -28,14 +28,14 @@ struct PointMassRates {
 
 double pitching_moment_about_com(const aero::Model& model, const Eigen::Vector3d& p_BcmP_B_m,
                                  double stature_m, double alpha_rad) {
-  const aero::Coefficients c = model.evaluate(alpha_rad);
+  const aero::CoefficientValues c = model.evaluate(alpha_rad);
   const double ca = std::cos(alpha_rad);
   const double sa = std::sin(alpha_rad);
   // Body-axis force coefficients from drag and lift (spec "Axes and signs", beta = 0).
-  const double CX = -c.Cx * ca + c.Cz * sa;
-  const double CZ = -c.Cx * sa - c.Cz * ca;
+  const double CX = -c.C[Coefficient::Cx] * ca + c.C[Coefficient::Cz] * sa;
+  const double CZ = -c.C[Coefficient::Cx] * sa - c.C[Coefficient::Cz] * ca;
   // M_G = M_P + r x F, y component r_z F_x - r_x F_z (Etkin & Reid sec. 2.3).
-  return c.Cm + (p_BcmP_B_m.z() * CX - p_BcmP_B_m.x() * CZ) / stature_m;
+  return c.C[Coefficient::Cm] + (p_BcmP_B_m.z() * CX - p_BcmP_B_m.x() * CZ) / stature_m;
 }
 
 double terminal_velocity_mps(double mass_kg, double area_m2, double C_R,
@@ -94,17 +94,17 @@ QuasiSteadyResult predict_quasi_steady(const aero::Model& model, const FlightCas
   r.dCm_dalpha_per_rad = (cm_g(r.trim_alpha_rad + da) - cm_g(r.trim_alpha_rad - da)) / (2 * da);
 
   // Step 3: resultant, glide angle, terminal velocity table.
-  const aero::Coefficients c = model.evaluate(r.trim_alpha_rad);
-  r.Cx = c.Cx;
-  r.Cy = c.Cy;
-  r.Cz = c.Cz;
-  r.C_R = std::sqrt(c.Cx * c.Cx + c.Cy * c.Cy + c.Cz * c.Cz);
-  if (!(c.Cx > 0.0)) {
-    r.message = fmt::format("drag coefficient {:.4g} at trim is not positive", c.Cx);
+  const aero::CoefficientValues c = model.evaluate(r.trim_alpha_rad);
+  r.Cx = c.C[Coefficient::Cx];
+  r.Cy = c.C[Coefficient::Cy];
+  r.Cz = c.C[Coefficient::Cz];
+  r.C_R = std::sqrt(r.Cx * r.Cx + r.Cy * r.Cy + r.Cz * r.Cz);
+  if (!(r.Cx > 0.0)) {
+    r.message = fmt::format("drag coefficient {:.4g} at trim is not positive", r.Cx);
     return r;
   }
-  r.lift_to_drag = c.Cz / c.Cx;
-  r.glide_angle_rad = std::atan2(c.Cz, c.Cx);
+  r.lift_to_drag = r.Cz / r.Cx;
+  r.glide_angle_rad = std::atan2(r.Cz, r.Cx);
   const double cos_g = std::cos(r.glide_angle_rad);
   const double sin_g = std::sin(r.glide_angle_rad);
   const auto vt = [&](double h) {
@@ -139,8 +139,8 @@ QuasiSteadyResult predict_quasi_steady(const aero::Model& model, const FlightCas
       const double ux = s.vx_mps / V;
       const double uh = s.vh_mps / V;
       // Drag against the velocity, lift normal to it, (-uh, ux) (positive x when falling).
-      d.dvx += qS * (-c.Cx * ux - c.Cz * uh) / m;
-      d.dvh += qS * (-c.Cx * uh + c.Cz * ux) / m;
+      d.dvx += qS * (-r.Cx * ux - r.Cz * uh) / m;
+      d.dvh += qS * (-r.Cx * uh + r.Cz * ux) / m;
     }
     return d;
   };

@@ -64,7 +64,7 @@ TEST(ZeroStructure, EvaluatesToZeroWithNoBand) {
       single(z, Coefficient::Cy, Eigen::VectorXd(0), Eigen::MatrixXd(0, 0));
   EXPECT_EQ(m.value(Coefficient::Cy, 0.2), 0.0);
   EXPECT_EQ(m.standard_uncertainty(Coefficient::Cy, 0.2), 0.0);
-  EXPECT_EQ(m.evaluate(0.2).Cy, 0.0);
+  EXPECT_EQ(m.evaluate(0.2).C[Coefficient::Cy], 0.0);
 }
 
 TEST(Average, ValueAndUnconditionalBandByHand) {

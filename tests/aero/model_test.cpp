@@ -166,7 +166,7 @@ TEST(Model, ValueClampsOutsideRange) {
   EXPECT_DOUBLE_EQ(hi, 0.6);
   EXPECT_TRUE(m.evaluate(0.0).in_range);
   EXPECT_FALSE(m.evaluate(0.65).in_range);
-  EXPECT_DOUBLE_EQ(m.evaluate(0.65).Cz, 0.2);
+  EXPECT_DOUBLE_EQ(m.evaluate(0.65).C[Coefficient::Cz], 0.2);
 }
 
 TEST(Model, StandardUncertaintyByHand) {

@@ -160,11 +160,11 @@ TEST(IdentifiedAero, HermiteTableMatchesTheModelEvaluation) {
   o.table_step_deg = 0.0;
   const IdentifiedAero exact(m, o);
   for (double a = -1.0; a <= 1.2; a += 0.000731) {
-    const aero::Coefficients f = fast.coefficients(a);
-    const aero::Coefficients e = exact.coefficients(a);
-    EXPECT_NEAR(f.Cx, e.Cx, 1e-9) << a;
-    EXPECT_NEAR(f.Cz, e.Cz, 1e-9) << a;
-    EXPECT_NEAR(f.Cm, e.Cm, 1e-9) << a;
+    const aero::CoefficientValues f = fast.coefficients(a);
+    const aero::CoefficientValues e = exact.coefficients(a);
+    EXPECT_NEAR(f.C[Coefficient::Cx], e.C[Coefficient::Cx], 1e-9) << a;
+    EXPECT_NEAR(f.C[Coefficient::Cz], e.C[Coefficient::Cz], 1e-9) << a;
+    EXPECT_NEAR(f.C[Coefficient::Cm], e.C[Coefficient::Cm], 1e-9) << a;
     EXPECT_EQ(f.in_range, e.in_range) << a;
   }
 }
@@ -181,10 +181,10 @@ TEST(IdentifiedAero, LateralCoefficientsAtZeroBetaKeptOnlyWhenSignificant) {
     o.lateral_at_zero_beta = rule;
     return IdentifiedAero(m, o).coefficients(0.1);
   };
-  EXPECT_EQ(with(L::kAuto).Cl, 0.0);
-  EXPECT_NEAR(with(L::kAuto).Cn, 2e-3, 1e-15);
-  EXPECT_NEAR(with(L::kIdentified).Cl, 5e-5, 1e-15);
-  EXPECT_EQ(with(L::kZero).Cn, 0.0);
+  EXPECT_EQ(with(L::kAuto).C[Coefficient::Cl], 0.0);
+  EXPECT_NEAR(with(L::kAuto).C[Coefficient::Cn], 2e-3, 1e-15);
+  EXPECT_NEAR(with(L::kIdentified).C[Coefficient::Cl], 5e-5, 1e-15);
+  EXPECT_EQ(with(L::kZero).C[Coefficient::Cn], 0.0);
   const IdentifiedAero a(m, stature(1.7));
   EXPECT_EQ(a.describe()["lateral_at_zero_beta"]["Cl"],
             "zero: |5e-05| <= 3 u = 6e-05 at the trim alpha");

@@ -129,9 +129,9 @@ TEST(Synthesize, TruthTableHoldsTheTruth) {
   const auto& row = t.rows[100];  // alpha = 10 deg
   EXPECT_EQ(row.fields[0], "R");
   EXPECT_EQ(row.fields[1], "10");
-  const Coefficients c = spec.configurations[0].truth.evaluate(deg_to_rad(10.0));
-  for (int k = 0; k < 6; ++k) {
-    EXPECT_EQ(parse_double(row.fields[2 + static_cast<std::size_t>(k)]).value(), c[k]);
+  const PerCoefficient<double> c = spec.configurations[0].truth.evaluate(deg_to_rad(10.0));
+  for (const Coefficient k : kAllCoefficients) {
+    EXPECT_EQ(parse_double(row.fields[2 + index(k)]).value(), c[k]);
   }
 }
 
@@ -153,19 +153,18 @@ void expect_oracle_recovers_truth(const Spec& spec, const std::string& name) {
   // Readings carry 6 decimals (0.5e-6 mV/V): |L| row sums <= 250 N per mV/V give
   // <= 1.3e-4 N, i.e. <= 6e-7 in a force coefficient (qS = 245 N) per sample.
   for (const auto& p : points) {
-    const Coefficients t = spec.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg));
-    for (int k = 0; k < 6; ++k) {
+    const PerCoefficient<double> t =
+        spec.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg));
+    for (const Coefficient k : kAllCoefficients) {
       EXPECT_NEAR(p.C[k], t[k], 2e-6)
-          << name << " " << p.run << "/" << p.point << " "
-          << sitfly::name(kAllCoefficients[static_cast<std::size_t>(k)]);
+          << name << " " << p.run << "/" << p.point << " " << sitfly::name(k);
     }
     // Flow angle: set + upflow + k Cz (1e-9 deg: angles are exact in the files).
     const double k_lift = spec.facility.lift_interference_delta * spec.model.reference_area_m2 /
                           spec.facility.section_area_m2();
     EXPECT_NEAR(
         p.alpha_deg,
-        p.alpha_set_deg + spec.facility.upflow_deg + rad_to_deg(k_lift * t[index(Coefficient::Cz)]),
-        1e-6);
+        p.alpha_set_deg + spec.facility.upflow_deg + rad_to_deg(k_lift * t[Coefficient::Cz]), 1e-6);
   }
 }
 
@@ -210,7 +209,7 @@ TEST(Synthesize, NoisyOracleMeansScatterAsTheWakeNoisePredicts) {
   // of N stationary AR(1) samples: sigma^2/N [(1+phi)/(1-phi) - 2 phi (1-phi^N)/(N (1-phi)^2)],
   // phi = exp(-dt/tau) (Box & Jenkins; the sum of the autocovariances).
   Spec s = noise_free(read_spec(kRoundTrip));
-  s.noise.wake_std[index(Coefficient::Cx)] = 0.003;
+  s.noise.wake_std[Coefficient::Cx] = 0.003;
   s.noise.wake_time_s = 0.04;
   s.runs.erase(s.runs.begin() + 2);
   const fs::path dir = scratch("oracle-noisy");
@@ -218,9 +217,8 @@ TEST(Synthesize, NoisyOracleMeansScatterAsTheWakeNoisePredicts) {
   const auto points = testing::oracle_reduce(s, dir);
   double sum2 = 0.0;
   for (const auto& p : points) {
-    const double e =
-        p.C[index(Coefficient::Cx)] -
-        s.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg))[index(Coefficient::Cx)];
+    const double e = p.C[Coefficient::Cx] -
+                     s.configuration("R").truth.evaluate(deg_to_rad(p.alpha_deg))[Coefficient::Cx];
     sum2 += e * e;
   }
   const double rms = std::sqrt(sum2 / static_cast<double>(points.size()));

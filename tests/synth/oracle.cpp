@@ -142,7 +142,8 @@ std::vector<OraclePoint> oracle_reduce(const Spec& spec, const std::filesystem::
       continue;
     }
     for (const auto& p : by_run[r.id]) {
-      OraclePoint o{r.id, p.id, p.alpha_deg, 0.0, Coefficients::Zero(), 0};
+      OraclePoint o{r.id, p.id, p.alpha_deg, 0.0, {}, 0};
+      Vector6d sum = Vector6d::Zero();  // Cx..Cn in the spec's order
       const Vector6d tare =
           interpolate(by_run[r.tare], p.alpha_deg, [](const LoadPoint& x) { return x.mean_loads; });
       for (std::size_t n = 0; n < p.loads.size(); ++n) {
@@ -177,7 +178,7 @@ std::vector<OraclePoint> oracle_reduce(const Spec& spec, const std::filesystem::
             -X * std::cos(a) * std::sin(b) + Y * std::cos(b) - Z * std::sin(a) * std::sin(b);
         const double lift = X * std::sin(a) - Z * std::cos(a);
         const double q = p.q[n];
-        Coefficients c;  // step 7
+        Vector6d c;  // step 7
         c << D / (q * S), side / (q * S), lift / (q * S),
             moment[0] / (q * S * m.reference_length_m), moment[1] / (q * S * m.reference_length_m),
             moment[2] / (q * S * m.reference_length_m);
@@ -190,11 +191,13 @@ std::vector<OraclePoint> oracle_reduce(const Spec& spec, const std::filesystem::
         const double k = f.lift_interference_delta * S / C;
         const double alpha = a + k * c[index(Coefficient::Cz)];
         c[index(Coefficient::Cx)] += k * c[index(Coefficient::Cz)] * c[index(Coefficient::Cz)];
-        o.C += c;  // step 9 (means only)
+        sum += c;  // step 9 (means only)
         o.alpha_deg += rad_to_deg(alpha);
         ++o.n;
       }
-      o.C /= o.n;
+      for (const Coefficient k : kAllCoefficients) {
+        o.C[k] = sum[static_cast<Eigen::Index>(index(k))] / o.n;
+      }
       o.alpha_deg /= o.n;
       out.push_back(o);
     }

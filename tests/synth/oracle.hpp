@@ -19,7 +19,7 @@ struct OraclePoint {
   long point = 0;
   double alpha_set_deg = 0.0;
   double alpha_deg = 0.0;  ///< corrected flow angle (mean over samples)
-  Coefficients C = Coefficients::Zero();
+  PerCoefficient<double> C{};
   int n = 0;
 };
 

@@ -144,14 +144,14 @@ void round_trip(BalanceAxes axes, CalibrationForm form, const std::string& name,
     }
     ASSERT_EQ(row.fields[run_col], "R-1");
     const double alpha_deg = parse_double(row.fields[alpha_col]).value();
-    const Coefficients c = truth.evaluate(deg_to_rad(alpha_deg));
+    const PerCoefficient<double> c = truth.evaluate(deg_to_rad(alpha_deg));
     ++cov.points;
     for (std::size_t k = 0; k < 6; ++k) {
       const std::string n(sitfly::name(kAllCoefficients[k]));
       const double value = parse_double(row.fields[t.require_column(n)]).value();
       const double u = parse_double(row.fields[t.require_column("u_" + n)]).value();
       const double U95 = parse_double(row.fields[t.require_column("U95_" + n)]).value();
-      const double e = value - c[static_cast<int>(k)];
+      const double e = value - c[kAllCoefficients[k]];
       cov.covered[k] += std::abs(e) <= 2.0 * u ? 1 : 0;
       cov.covered_U95[k] += std::abs(e) <= U95 ? 1 : 0;
       cov.sum_e2[k] += e * e;

@@ -33,13 +33,13 @@ TEST(TruthModel, EvaluateOrdersCoefficientsAsTheSpec) {
   t.series[Coefficient::Cx].cos = {0.08};
   t.series[Coefficient::Cz].sin = {0.07};
   t.series[Coefficient::Cm].cos = {0.01};
-  const Coefficients c = truth(t, kPi / 2.0);
-  EXPECT_DOUBLE_EQ(c[index(Coefficient::Cx)], 0.08);
-  EXPECT_DOUBLE_EQ(c[index(Coefficient::Cz)], 0.07);
-  EXPECT_DOUBLE_EQ(c[index(Coefficient::Cm)], 0.01);
-  EXPECT_EQ(c[index(Coefficient::Cy)], 0.0);
-  EXPECT_EQ(c[index(Coefficient::Cl)], 0.0);
-  EXPECT_EQ(c[index(Coefficient::Cn)], 0.0);
+  const PerCoefficient<double> c = truth(t, kPi / 2.0);
+  EXPECT_DOUBLE_EQ(c[Coefficient::Cx], 0.08);
+  EXPECT_DOUBLE_EQ(c[Coefficient::Cz], 0.07);
+  EXPECT_DOUBLE_EQ(c[Coefficient::Cm], 0.01);
+  EXPECT_EQ(c[Coefficient::Cy], 0.0);
+  EXPECT_EQ(c[Coefficient::Cl], 0.0);
+  EXPECT_EQ(c[Coefficient::Cn], 0.0);
 }
 
 TEST(BundledTruth, EachConfigurationTrimsStablyAtAPlausibleSitFlySpeed) {
@@ -50,8 +50,8 @@ TEST(BundledTruth, EachConfigurationTrimsStablyAtAPlausibleSitFlySpeed) {
     // Trim: Cm = 0 with dCm/dalpha < 0, searched on a 0.01 deg grid in the sweep.
     double trim_deg = NAN;
     for (double a = -30.0; a < 40.0; a += 0.01) {
-      const double m0 = c.truth.evaluate(deg_to_rad(a))[index(Coefficient::Cm)];
-      const double m1 = c.truth.evaluate(deg_to_rad(a + 0.01))[index(Coefficient::Cm)];
+      const double m0 = c.truth.evaluate(deg_to_rad(a))[Coefficient::Cm];
+      const double m1 = c.truth.evaluate(deg_to_rad(a + 0.01))[Coefficient::Cm];
       if (m0 >= 0.0 && m1 < 0.0) {
         trim_deg = a;
       }
@@ -61,16 +61,16 @@ TEST(BundledTruth, EachConfigurationTrimsStablyAtAPlausibleSitFlySpeed) {
     EXPECT_LT(trim_deg, 15.0) << c.id;
     EXPECT_NE(trim_deg, previous_trim);
     previous_trim = trim_deg;
-    const Coefficients t = c.truth.evaluate(deg_to_rad(trim_deg));
-    const double c_r = std::hypot(t[index(Coefficient::Cx)], t[index(Coefficient::Cz)]);
-    const double lift_to_drag = t[index(Coefficient::Cz)] / t[index(Coefficient::Cx)];
+    const PerCoefficient<double> t = c.truth.evaluate(deg_to_rad(trim_deg));
+    const double c_r = std::hypot(t[Coefficient::Cx], t[Coefficient::Cz]);
+    const double lift_to_drag = t[Coefficient::Cz] / t[Coefficient::Cx];
     // Full scale: 70 kg, S = 0.25 (1.7/0.5)^2 = 2.89 m^2, sea-level rho = 1.225 kg/m^3.
     const double v_mps = std::sqrt(2.0 * 70.0 * kStandardGravity_mps2 / (1.225 * 2.89 * c_r));
     EXPECT_GT(v_mps, 65.0) << c.id;
     EXPECT_LT(v_mps, 75.0) << c.id;
     EXPECT_GE(lift_to_drag, 0.1) << c.id;
     EXPECT_LE(lift_to_drag, 0.2) << c.id;
-    EXPECT_EQ(t[index(Coefficient::Cy)], 0.0);  // symmetric body at beta = 0
+    EXPECT_EQ(t[Coefficient::Cy], 0.0);  // symmetric body at beta = 0
   }
 }
 

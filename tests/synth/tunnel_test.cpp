@@ -57,29 +57,29 @@ TEST(CorrectedAlpha, SolvesTheLiftInterferenceEquation) {
 }
 
 /// Spec step 8 forward: uncorrected -> corrected coefficients (alpha part aside).
-Coefficients correct(const Coefficients& u, const FacilitySpec& f, const ModelSpec& m) {
+PerCoefficient<double> correct(const PerCoefficient<double>& u, const FacilitySpec& f,
+                               const ModelSpec& m) {
   const double C = f.section_area_m2();
   const double eps_sb = f.solid_blockage_factor * m.volume_m3 / std::pow(C, 1.5);
-  const double eps_wb =
-      (f.maskell_theta / 2.0) * u[index(Coefficient::Cx)] * m.reference_area_m2 / C;
+  const double eps_wb = (f.maskell_theta / 2.0) * u[Coefficient::Cx] * m.reference_area_m2 / C;
   const double qc_over_q = std::pow(1.0 + eps_sb + eps_wb, 2);
-  Coefficients c = u / qc_over_q;
+  PerCoefficient<double> c = u * (1.0 / qc_over_q);
   const double k = f.lift_interference_delta * m.reference_area_m2 / C;
-  c[index(Coefficient::Cx)] += k * c[index(Coefficient::Cz)] * c[index(Coefficient::Cz)];
+  c[Coefficient::Cx] += k * c[Coefficient::Cz] * c[Coefficient::Cz];
   return c;
 }
 
 TEST(Uncorrect, IsTheExactInverseOfStep8) {
   const FacilitySpec f = closed_section();
   const ModelSpec m = model();
-  Coefficients truth;
-  truth << 0.085, 0.001, 0.02, -0.0004, 0.012, 0.0003;
-  const Coefficients u = uncorrect(truth, wall_corrections(f, m));
-  EXPECT_GT(u[index(Coefficient::Cx)],
-            truth[index(Coefficient::Cx)] * 1.02);  // blockage is visible: a few percent
-  const Coefficients back = correct(u, f, m);
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_NEAR(back[i], truth[i], 1e-16) << i;
+  PerCoefficient<double> truth;
+  truth.values = {0.085, 0.001, 0.02, -0.0004, 0.012, 0.0003};
+  const PerCoefficient<double> u = uncorrect(truth, wall_corrections(f, m));
+  EXPECT_GT(u[Coefficient::Cx],
+            truth[Coefficient::Cx] * 1.02);  // blockage is visible: a few percent
+  const PerCoefficient<double> back = correct(u, f, m);
+  for (const Coefficient k : kAllCoefficients) {
+    EXPECT_NEAR(back[k], truth[k], 1e-16) << sitfly::name(k);
   }
 }
 
@@ -95,8 +95,8 @@ TEST(BodyFromTunnel, FirstColumnIsTheSpecVelocityDirection) {
 
 TEST(AeroLoads, SpecFormulasAndMomentTransferRecoverTheCoefficients) {
   const ModelSpec m = model();
-  Coefficients u;
-  u << 0.09, -0.004, 0.03, 0.001, -0.02, 0.002;
+  PerCoefficient<double> u;
+  u.values = {0.09, -0.004, 0.03, 0.001, -0.02, 0.002};
   const double q = 950.0;
   const double a = deg_to_rad(25.0);
   const double b = deg_to_rad(4.0);
@@ -111,15 +111,15 @@ TEST(AeroLoads, SpecFormulasAndMomentTransferRecoverTheCoefficients) {
       -X * std::cos(a) * std::sin(b) + Y * std::cos(b) - Z * std::sin(a) * std::sin(b);
   const double lift = X * std::sin(a) - Z * std::cos(a);
   const double qS = q * m.reference_area_m2;
-  EXPECT_NEAR(D / qS, u[index(Coefficient::Cx)], 1e-15);
-  EXPECT_NEAR(side / qS, u[index(Coefficient::Cy)], 1e-15);
-  EXPECT_NEAR(lift / qS, u[index(Coefficient::Cz)], 1e-15);
+  EXPECT_NEAR(D / qS, u[Coefficient::Cx], 1e-15);
+  EXPECT_NEAR(side / qS, u[Coefficient::Cy], 1e-15);
+  EXPECT_NEAR(lift / qS, u[Coefficient::Cz], 1e-15);
   // Spec step 5: M_mrc = M_bmc - d x F.
   const Eigen::Vector3d M_mrc = F.tail<3>() - m.mrc_from_bmc_m.cross(Eigen::Vector3d(F.head<3>()));
   const double qSh = qS * m.reference_length_m;
-  EXPECT_NEAR(M_mrc[0] / qSh, u[index(Coefficient::Cl)], 1e-15);
-  EXPECT_NEAR(M_mrc[1] / qSh, u[index(Coefficient::Cm)], 1e-15);
-  EXPECT_NEAR(M_mrc[2] / qSh, u[index(Coefficient::Cn)], 1e-15);
+  EXPECT_NEAR(M_mrc[0] / qSh, u[Coefficient::Cl], 1e-15);
+  EXPECT_NEAR(M_mrc[1] / qSh, u[Coefficient::Cm], 1e-15);
+  EXPECT_NEAR(M_mrc[2] / qSh, u[Coefficient::Cn], 1e-15);
 }
 
 TEST(BalanceAxes, TunnelBalanceRotatesBackWithTheAttitude) {
