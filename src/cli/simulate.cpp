@@ -171,8 +171,8 @@ int run_simulate(const Args& args) {
   add_derivative_options(options, d);
   options.add_options()
     ("output,o", po::value(&output_arg), "output directory (required)")
-    ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV")
-    ("gnss-noise-seed", checked(&gnss_seed, integer_at_least(0)), "seeded GNSS noise on --flysight (docs/jumplog.md)");
+    ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV and DIR/SENSOR.CSV (IMU, magnetometer)")
+    ("gnss-noise-seed", checked(&gnss_seed, integer_at_least(0)), "seeded GNSS noise on --flysight's track, and sensor noise (seed + 1) on its SENSOR.CSV (docs/jumplog.md)");
   // clang-format on
   po::variables_map vm;
   if (!parse_options(args,
@@ -325,11 +325,17 @@ int run_simulate(const Args& args) {
   simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
     std::vector<jumplog::TrackPoint> track = validation::flysight_track(result);
+    std::vector<jumplog::SensorPoint> sensor = validation::flysight_sensor(result, mass_kg);
     if (vm.count("gnss-noise-seed") != 0U) {
       track = jumplog::add_gnss_noise(std::move(track), {}, gnss_seed);
+      sensor = jumplog::add_sensor_noise(std::move(sensor), {}, gnss_seed + 1);
     }
-    write_file_atomic(std::filesystem::path(flysight_arg) / "TRACK.CSV",
-                      jumplog::flysight2_track_csv(track));
+    OutputSet out;  // the two files of one unit's session, published together
+    out.stage(std::filesystem::path(flysight_arg) / "TRACK.CSV",
+              jumplog::flysight2_track_csv(track));
+    out.stage(std::filesystem::path(flysight_arg) / "SENSOR.CSV",
+              jumplog::flysight2_sensor_csv(sensor));
+    out.commit();
   }
 
   const auto& s = result.summary;

@@ -33,7 +33,18 @@ Analysis analyse(Track track, const AnalysisOptions& options) {
   if (a.events.jump) {
     const double t0 = a.events.exit.t_s + options.fit_start_after_exit_s;
     const double t1 = a.events.deployment.t_s - options.fit_end_before_deployment_s;
-    a.fit = fit_flight(track, a.rho_kgm3, t0, t1, options.fit);
+    std::vector<Eigen::Vector3d> reference;
+    if (options.lift_from_attitude && !track.imu.empty() && !track.mag.empty()) {
+      a.attitude = lift_reference(track, t0, t1, options.attitude);
+      if (a.attitude->available) {
+        reference = a.attitude->r_W;
+      } else {
+        a.diagnostics.push_back(
+            {track.source, 0, "", "no_attitude",
+             "the lift is taken in the vertical plane of the airspeed: " + a.attitude->statement});
+      }
+    }
+    a.fit = fit_flight(track, a.rho_kgm3, t0, t1, options.fit, reference);
     if (a.fit->iteration_limit_reached) {
       a.diagnostics.push_back(
           {track.source, 0, "", "fit_iteration_limit",

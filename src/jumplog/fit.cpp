@@ -18,6 +18,7 @@
 // uncertainties, docs/reduction.md).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <ceres/ceres.h>
 #include <fmt/format.h>
@@ -25,6 +26,7 @@
 
 #include "atmosphere/atmosphere.hpp"
 #include "common/number_format.hpp"
+#include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
 #include "jumplog/point_mass.hpp"
 
@@ -32,10 +34,12 @@ namespace sitfly::jumplog {
 namespace {
 
 constexpr double kMaxStep_s = 0.1;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Window {
   std::vector<double> t, h, rho, g, sigma;
   std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3d> r;  ///< lift reference per sample (NED), when from the attitude
   std::vector<double> knots;
 };
 
@@ -58,13 +62,16 @@ T at_knots(const T* values, std::size_t stride, const std::vector<double>& kn, s
   return (1.0 - f) * values[stride * (k - 1)] + f * values[stride * k];
 }
 
-/// Parameter layout: ClS/m, v0 (3), wind (north, east) at K knots, CdS/m at 1 or K knots.
+/// Parameter layout: ClS/m, v0 (3), wind (north, east) at K knots, CdS/m at 1 or K knots,
+/// and with the lift from the attitude the heading offset (rad) last.
 struct Layout {
   std::size_t knots = 0;
   std::size_t drag_knots = 1;
+  bool heading = false;
   static constexpr std::size_t kLift = 0, kV0 = 1, kWind = 4;
   std::size_t drag() const { return kWind + 2 * knots; }
-  std::size_t size() const { return drag() + drag_knots; }
+  std::size_t offset() const { return drag() + drag_knots; }
+  std::size_t size() const { return offset() + (heading ? 1 : 0); }
 };
 
 struct OutputError {
@@ -73,12 +80,22 @@ struct OutputError {
 
   template <typename T>
   Eigen::Matrix<T, 3, 1> acceleration(const T* p, const Eigen::Matrix<T, 3, 1>& v, double h,
-                                      double rho, double g) const {
+                                      double rho, double g, const Eigen::Vector3d& r) const {
     const std::size_t K = layout.knots;
     const T wn = at_knots(p + Layout::kWind, 2, w->knots, K, h);
     const T we = at_knots(p + Layout::kWind + 1, 2, w->knots, K, h);
     const T kd = at_knots(p + layout.drag(), 1, w->knots, layout.drag_knots, h);
-    return detail::point_mass_acceleration(kd, p[Layout::kLift], v, wn, we, rho, g);
+    if (!layout.heading) {
+      return detail::point_mass_acceleration(kd, p[Layout::kLift], v, wn, we, rho, g);
+    }
+    // The reference turned about the local vertical by the heading offset (magnetic to
+    // true north and the unit's mounting): R_z(delta) r.
+    using std::cos;
+    using std::sin;
+    const T& delta = p[layout.offset()];
+    const Eigen::Matrix<T, 3, 1> rt(cos(delta) * r.x() - sin(delta) * r.y(),
+                                    sin(delta) * r.x() + cos(delta) * r.y(), T(r.z()));
+    return detail::point_mass_acceleration_toward(kd, p[Layout::kLift], v, wn, we, rt, rho, g);
   }
 
   template <typename T>
@@ -96,7 +113,10 @@ struct OutputError {
           return x[j - 1] + (x[j] - x[j - 1]) * (tau / span);
         };
         const auto f = [&](const Eigen::Matrix<T, 3, 1>& x, double tau) {
-          return acceleration(p, x, lerp(w->h, tau), lerp(w->rho, tau), lerp(w->g, tau));
+          const Eigen::Vector3d r =
+              layout.heading ? Eigen::Vector3d(w->r[j - 1] + (w->r[j] - w->r[j - 1]) * (tau / span))
+                             : Eigen::Vector3d::Zero();
+          return acceleration(p, x, lerp(w->h, tau), lerp(w->rho, tau), lerp(w->g, tau), r);
         };
         for (int s = 0; s < steps; ++s) {
           // Classical RK4 (Hairer, Norsett & Wanner, Solving ODEs I, II.1).
@@ -116,14 +136,115 @@ struct OutputError {
   }
 };
 
+/// One Ceres solve of the output-error problem from `start` with the parameters `held`
+/// fixed, and its covariance (J^T J)^-1 of the weighted residuals at the optimum, by
+/// SVD of the Jacobian of the free parameters (held ones get zero variance); refused
+/// when the smallest singular value is below 1e-8 of the largest.
+struct Attempt {
+  bool ok = false;
+  bool iteration_limit = false;
+  std::string failure;  ///< why not ok
+  std::vector<double> p;
+  Eigen::MatrixXd cov;
+  double cost = 0.0;
+  int iterations = 0;
+};
+
+Attempt solve(const OutputError& model, std::size_t n, const std::vector<double>& start,
+              const std::vector<int>& held, const FitOptions& options, const std::string& what) {
+  Attempt a;
+  a.p = start;
+  const auto np = static_cast<int>(start.size());
+  ceres::Problem problem;
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<OutputError, 8>(new OutputError(model));
+  cost->AddParameterBlock(np);
+  cost->SetNumResiduals(static_cast<int>(3 * n));
+  problem.AddResidualBlock(cost, nullptr, a.p.data());
+  if (!held.empty()) {
+    problem.SetManifold(a.p.data(), new ceres::SubsetManifold(np, held));
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = 1e-10;
+  so.parameter_tolerance = 1e-10;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  a.iterations = static_cast<int>(summary.iterations.size());
+  a.cost = summary.final_cost;
+  if (summary.termination_type == ceres::NO_CONVERGENCE) {
+    a.iteration_limit = true;
+    a.failure = fmt::format(
+        "iteration_limit: Ceres stopped at the iteration limit ({} iterations, "
+        "FitOptions::max_iterations) with {}: {}",
+        options.max_iterations, what, summary.message);
+    return a;
+  }
+  if (summary.termination_type != ceres::CONVERGENCE ||
+      !std::all_of(a.p.begin(), a.p.end(), [](double x) { return std::isfinite(x); })) {
+    a.failure =
+        fmt::format("not_converged: Ceres did not converge with {}: {}", what, summary.message);
+    return a;
+  }
+  ceres::CRSMatrix crs;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
+  // Ceres gives the Jacobian in the tangent space: without the held columns.
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (int k = crs.rows[static_cast<std::size_t>(row)];
+         k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+      J(row, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+    }
+  }
+  std::vector<Eigen::Index> free_cols;
+  for (int c = 0; c < np; ++c) {
+    if (std::find(held.begin(), held.end(), c) == held.end()) {
+      free_cols.push_back(c);
+    }
+  }
+  if (static_cast<int>(free_cols.size()) != crs.num_cols) {
+    a.failure = "internal: the Jacobian's columns do not match the free parameters";
+    return a;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  if (!(sv.size() > 0 && sv.minCoeff() > 1e-8 * sv.maxCoeff())) {
+    a.failure = fmt::format(
+        "rank_deficient: the Jacobian with {} is rank deficient (singular values {} .. {}): the "
+        "parameters are not separable on this stretch",
+        what, format_double(sv.maxCoeff(), 3), format_double(sv.minCoeff(), 3));
+    return a;
+  }
+  const Eigen::MatrixXd Vs = svd.matrixV() * sv.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd cf = Vs * Vs.transpose();
+  a.cov = Eigen::MatrixXd::Zero(np, np);
+  for (std::size_t i = 0; i < free_cols.size(); ++i) {
+    for (std::size_t k = 0; k < free_cols.size(); ++k) {
+      a.cov(free_cols[i], free_cols[k]) =
+          cf(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
+    }
+  }
+  a.ok = true;
+  return a;
+}
+
+/// Azimuth (rad from north) of the horizontal part of a NED vector.
+double azimuth_rad(const Eigen::Vector3d& x) {
+  return std::atan2(x.y(), x.x());
+}
+
 }  // namespace
 
 FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
-                     double t_end_s, const FitOptions& options) {
+                     double t_end_s, const FitOptions& options,
+                     const std::vector<Eigen::Vector3d>& lift_reference_W) {
   FitResult r;
   r.t_start_s = t_start_s;
   r.t_end_s = t_end_s;
   Window w;
+  std::size_t without_reference = 0;
   for (std::size_t i = 0; i < track.samples.size(); ++i) {
     const GnssSample& s = track.samples[i];
     if (!s.usable() || s.t_s < t_start_s || s.t_s > t_end_s || !std::isfinite(rho_kgm3[i])) {
@@ -136,6 +257,12 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     w.v.push_back(s.v_W_mps);
     const double sigma = std::isfinite(s.sacc_mps) ? s.sacc_mps : 0.5;
     w.sigma.push_back(std::max(sigma, options.min_speed_sigma_mps));
+    if (!lift_reference_W.empty()) {
+      const Eigen::Vector3d ref =
+          i < lift_reference_W.size() ? lift_reference_W[i] : Eigen::Vector3d::Zero();
+      without_reference += ref.allFinite() && ref.norm() > 0.0 ? 0 : 1;
+      w.r.push_back(ref);
+    }
   }
   const std::size_t n = w.t.size();
   r.samples = static_cast<int>(n);
@@ -175,125 +302,145 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   // stopped at the iteration limit or failed), again with ClS/m held at 0. Both are
   // reported: lift_held_reason, and iteration_limit_reached when an attempt stopped at
   // max_iterations (a fit that had not finished, not a lift shown to be absent).
-  std::vector<double> p;
-  Eigen::MatrixXd cov(np, np);
-  std::string failure;
-  for (const bool lift_free : {true, false}) {
-    if (!lift_free) {
-      r.lift_held_reason = failure;
+  Attempt best = solve(model, n, start, {}, options, "the lift area free");
+  r.iterations = best.iterations;
+  r.iteration_limit_reached = best.iteration_limit;
+  if (!best.ok) {
+    r.lift_held_reason = best.failure;
+    best = solve(model, n, start, {static_cast<int>(Layout::kLift)}, options,
+                 "the lift area held at 0");
+    r.iterations += best.iterations;
+    r.iteration_limit_reached = r.iteration_limit_reached || best.iteration_limit;
+    if (!best.ok) {
+      r.message = r.lift_held_reason == best.failure
+                      ? best.failure
+                      : fmt::format("{}; then {}", r.lift_held_reason, best.failure);
+      return r;
     }
-    p = start;
-    ceres::Problem problem;
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<OutputError, 8>(new OutputError(model));
-    cost->AddParameterBlock(np);
-    cost->SetNumResiduals(static_cast<int>(3 * n));
-    problem.AddResidualBlock(cost, nullptr, p.data());
-    if (!lift_free) {
-      problem.SetManifold(p.data(),
-                          new ceres::SubsetManifold(np, {static_cast<int>(Layout::kLift)}));
-    }
-    ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = options.max_iterations;
-    so.function_tolerance = 1e-10;
-    so.parameter_tolerance = 1e-10;
-    so.num_threads = 1;
-    so.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    r.iterations += static_cast<int>(summary.iterations.size());
-    if (summary.termination_type == ceres::NO_CONVERGENCE) {
-      r.iteration_limit_reached = true;
-      failure = fmt::format(
-          "iteration_limit: Ceres stopped at the iteration limit ({} iterations, "
-          "FitOptions::max_iterations) with the lift area {}: {}",
-          options.max_iterations, lift_free ? "free" : "held at 0", summary.message);
-      continue;
-    }
-    if (summary.termination_type != ceres::CONVERGENCE ||
-        !std::all_of(p.begin(), p.end(), [](double x) { return std::isfinite(x); })) {
-      failure = fmt::format("not_converged: Ceres did not converge with the lift area {}: {}",
-                            lift_free ? "free" : "held at 0", summary.message);
-      continue;
-    }
-    // Covariance (J^T J)^-1 of the weighted residuals at the optimum, by SVD of the
-    // Jacobian (of the free parameters; a held ClS/m gets zero variance);
-    // refused when the smallest singular value is below 1e-8 of the largest.
-    ceres::CRSMatrix crs;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
-    // Ceres gives the Jacobian in the tangent space: without the held column.
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-    for (int row = 0; row < crs.num_rows; ++row) {
-      for (int k = crs.rows[static_cast<std::size_t>(row)];
-           k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
-        J(row, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
-      }
-    }
-    std::vector<Eigen::Index> free_cols;
-    for (Eigen::Index c = 0; c < np; ++c) {
-      if (lift_free || c != static_cast<Eigen::Index>(Layout::kLift)) {
-        free_cols.push_back(c);
-      }
-    }
-    if (static_cast<int>(free_cols.size()) != crs.num_cols) {
-      failure = "internal: the Jacobian's columns do not match the free parameters";
-      continue;
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
-    const Eigen::VectorXd& sv = svd.singularValues();
-    if (!(sv.size() > 0 && sv.minCoeff() > 1e-8 * sv.maxCoeff())) {
-      failure = fmt::format(
-          "rank_deficient: the Jacobian with the lift area {} is rank deficient (singular "
-          "values {} .. {}): the parameters are not separable on this stretch",
-          lift_free ? "free" : "held at 0", format_double(sv.maxCoeff(), 3),
-          format_double(sv.minCoeff(), 3));
-      continue;
-    }
-    const Eigen::MatrixXd Vs = svd.matrixV() * sv.cwiseInverse().asDiagonal();
-    const Eigen::MatrixXd cf = Vs * Vs.transpose();
-    cov.setZero();
-    for (std::size_t a = 0; a < free_cols.size(); ++a) {
-      for (std::size_t b = 0; b < free_cols.size(); ++b) {
-        cov(free_cols[a], free_cols[b]) =
-            cf(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
-      }
-    }
-    r.lift_identified = lift_free;
-    failure.clear();
-    break;
   }
-  if (!failure.empty()) {
-    r.message = r.lift_held_reason == failure
-                    ? failure
-                    : fmt::format("{}; then {}", r.lift_held_reason, failure);
-    return r;
+  r.lift_identified = r.lift_held_reason.empty();
+  Layout used = layout;
+  // The lift from the attitude (jumplog.hpp): the same problem with e_L toward the unit's
+  // reference direction, turned by a fitted heading offset. The offset is started at
+  // four quarter turns (the lift, with its sign free, makes a half turn equivalent) from
+  // the vertical-plane fit's lift; the converged, full-rank solve of least cost is kept,
+  // and when none is, the vertical-plane fit stands, with the reason.
+  if (!lift_reference_W.empty()) {
+    if (without_reference > 0) {
+      r.lift_direction_statement = fmt::format(
+          "no attitude at {} of the window's {} samples: lift in the vertical plane of the "
+          "airspeed",
+          without_reference, n);
+    } else if (!r.lift_identified) {
+      r.lift_direction_statement = "the lift is not identified in the vertical plane (" +
+                                   r.lift_held_reason +
+                                   "): its direction is not fitted from the attitude";
+    } else {
+      Layout hl = layout;
+      hl.heading = true;
+      const OutputError heading_model{&w, hl};
+      // The offset that points the reference along the fitted glide at mid-window.
+      const std::size_t mid = n / 2;
+      Eigen::Vector3d v_a = w.v[mid];
+      const Eigen::Vector2d wind_mid = [&] {
+        WindKnots k;
+        k.altitude_m = w.knots;
+        for (std::size_t i = 0; i < layout.knots; ++i) {
+          k.wind_NE_mps.emplace_back(best.p[Layout::kWind + 2 * i],
+                                     best.p[Layout::kWind + 2 * i + 1]);
+        }
+        return k.at(w.h[mid]);
+      }();
+      v_a.x() -= wind_mid.x();
+      v_a.y() -= wind_mid.y();
+      const double delta0 = azimuth_rad(v_a) - azimuth_rad(w.r[mid]);
+      Attempt chosen;
+      std::string failures;
+      int iterations = 0;
+      for (int quarter = 0; quarter < 4; ++quarter) {
+        std::vector<double> s = best.p;
+        s.push_back(delta0 + quarter * kPi / 2.0);
+        s[Layout::kLift] = std::abs(best.p[Layout::kLift]);
+        const Attempt a = solve(heading_model, n, s, {}, options, "the lift from the attitude");
+        iterations += a.iterations;
+        if (a.ok && (!chosen.ok || a.cost < chosen.cost)) {
+          chosen = a;
+        } else if (!a.ok && failures.empty()) {
+          failures = a.failure;
+        }
+      }
+      r.iterations += iterations;
+      if (chosen.ok) {
+        best = chosen;
+        used = hl;
+        if (best.p[Layout::kLift] < 0.0) {  // (-ClS, delta + pi) is the same lift
+          best.p[Layout::kLift] = -best.p[Layout::kLift];
+          best.p[hl.offset()] += kPi;
+          best.cov.row(Layout::kLift) *= -1.0;
+          best.cov.col(Layout::kLift) *= -1.0;
+        }
+        best.p[hl.offset()] = std::remainder(best.p[hl.offset()], 2.0 * kPi);
+        r.lift_direction = "attitude";
+        r.lift_direction_statement =
+            "lift toward the unit's reference direction turned by its attitude, heading offset "
+            "fitted";
+      } else {
+        r.lift_direction_statement =
+            "the fit with the lift from the attitude failed from every start (" + failures +
+            "): lift in the vertical plane of the airspeed";
+      }
+    }
   }
-  // Residual check at the optimum: chi2 and the lag-1 autocorrelation.
+  const std::vector<double>& p = best.p;
+  Eigen::MatrixXd cov = best.cov;
+  const OutputError final_model{&w, used};
+  // Residual check at the optimum: chi2 and the residuals' autocorrelation.
   std::vector<double> res(3 * n);
   const double* pp = p.data();
-  model(&pp, res.data());
+  final_model(&pp, res.data());
   double chi2 = 0.0;
   for (const double x : res) {
     chi2 += x * x;
   }
-  const double dof = static_cast<double>(3 * n) - np + (r.lift_identified ? 0 : 1);
+  const double dof =
+      static_cast<double>(3 * n) - static_cast<double>(used.size()) + (r.lift_identified ? 0 : 1);
   r.chi2_per_dof = chi2 / dof;
-  double num = 0.0, den = 0.0;
-  for (std::size_t c = 0; c < 3; ++c) {
-    for (std::size_t j = 0; j < n; ++j) {
-      den += res[3 * j + c] * res[3 * j + c];
-      if (j > 0) {
-        num += res[3 * j + c] * res[3 * (j - 1) + c];
+  // Autocorrelation of the weighted residuals at lag k, pooled over the three components.
+  const auto rho = [&](std::size_t k) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t j = 0; j < n; ++j) {
+        den += res[3 * j + c] * res[3 * j + c];
+        if (j >= k) {
+          num += res[3 * j + c] * res[3 * (j - k) + c];
+        }
       }
     }
+    return den > 0 ? num / den : 0.0;
+  };
+  r.lag1_autocorrelation = rho(1);
+  // The integrated autocorrelation time tau = 1 + 2 sum_k rho_k by Geyer's initial
+  // monotone sequence (Geyer 1992, Statistical Science 7(4), 473-483): the pair sums
+  // Gamma_m = rho_2m + rho_2m+1 are added while positive and made non-increasing, tau =
+  // -1 + 2 sum Gamma_m. The variance of a mean of autocorrelated residuals is tau times
+  // that of white ones (for an AR(1) series tau = (1 + r1) / (1 - r1)); capped at 40.
+  double tau = -1.0;
+  double last = kInfinity;
+  for (std::size_t m = 0; 2 * m + 1 < n / 2; ++m) {
+    const double gamma = std::min(last, (m == 0 ? 1.0 : rho(2 * m)) + rho(2 * m + 1));
+    if (!(gamma > 0.0)) {
+      break;
+    }
+    tau += 2.0 * gamma;
+    last = gamma;
   }
-  r.lag1_autocorrelation = den > 0 ? num / den : 0.0;
-  const double r1 = std::clamp(r.lag1_autocorrelation, 0.0, 0.95);
-  r.covariance_scale = std::max(1.0, r.chi2_per_dof) * (1.0 + r1) / (1.0 - r1);
+  r.autocorrelation_time = std::clamp(tau, 1.0, 40.0);
+  r.covariance_scale = std::max(1.0, r.chi2_per_dof) * r.autocorrelation_time;
   r.residual_statement = fmt::format(
-      "chi2/dof = {}, lag-1 autocorrelation of the residuals {}: covariance scaled by {}{}{}",
+      "chi2/dof = {}, lag-1 autocorrelation of the residuals {}, integrated autocorrelation "
+      "time {} samples: covariance scaled by {}{}{}",
       format_double(r.chi2_per_dof, 4), format_double(r.lag1_autocorrelation, 3),
-      format_double(r.covariance_scale, 4),
+      format_double(r.autocorrelation_time, 3), format_double(r.covariance_scale, 4),
       r.chi2_per_dof > 4.0 ? "; the point-mass model does not explain the velocities to their "
                              "stated accuracy (a jumper changing position?)"
                            : "",
@@ -306,6 +453,10 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   };
   r.lift_area_per_kg_m2pkg = p[Layout::kLift];
   r.u_lift_area_per_kg_m2pkg = std::sqrt(std::max(0.0, var(Layout::kLift)));
+  if (used.heading) {
+    r.heading_offset_rad = p[used.offset()];
+    r.u_heading_offset_rad = std::sqrt(std::max(0.0, var(used.offset())));
+  }
   r.v0_W_mps = Eigen::Vector3d(p[Layout::kV0], p[Layout::kV0 + 1], p[Layout::kV0 + 2]);
   r.wind.altitude_m = w.knots;
   for (std::size_t k = 0; k < layout.knots; ++k) {
@@ -314,7 +465,8 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     r.u_wind_NE_mps.emplace_back(std::sqrt(var(i)), std::sqrt(var(i + 1)));
   }
   // Drag: per band (knots) and its mean over the window's samples, u from g^T C g.
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(np);
+  const auto npu = static_cast<Eigen::Index>(used.size());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(npu);
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t k = 0; k < layout.drag_knots; ++k) {
       std::vector<double> unit(layout.drag_knots, 0.0);
@@ -323,7 +475,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
           at_knots(unit.data(), 1, w.knots, layout.drag_knots, w.h[j]) / static_cast<double>(n);
     }
   }
-  const Eigen::Map<const Eigen::VectorXd> pv(p.data(), np);
+  const Eigen::Map<const Eigen::VectorXd> pv(p.data(), npu);
   r.drag_area_per_kg_m2pkg = g.dot(pv);
   r.u_drag_area_per_kg_m2pkg = std::sqrt(g.dot(cov * g));
   for (std::size_t k = 0; k < layout.drag_knots; ++k) {

@@ -22,6 +22,15 @@
 //   CdS = 2 m a_D / (rho V^2),  a_D = -a_aero . v_a / V      (drag area)
 //   ClS = 2 m a_L / (rho V^2),  a_L = |a_aero + a_D v_a / V| (lift area)
 //
+// Lift from the attitude: a jumper who glides and turns (a sit-flyer yawing in the
+// fall) turns its horizontal airspeed, which the vertical-plane e_L can turn only through
+// the wind, so the fit would invent a wind shear. With the unit's attitude (FlySight 2's
+// $IMU and $MAG, heading.cpp) the lift is taken toward a direction fixed in the unit,
+// r_D, turned into NED by the attitude C_WD(t) and about the vertical by a constant
+// heading offset delta (the magnetic declination and the unit's mounting, fitted):
+// e_L = unit component of R_z(delta) C_WD r_D perpendicular to v_a. A trimmed jumper's
+// lift is fixed in its body, so the turn of the glide is measured, not a wind.
+//
 // and the sea-level-equivalent vertical speed v_D sqrt(rho / rho0), rho0 = 1.225 kg/m^3
 // (US 1976 at 0 m): at terminal speed v_D^2 rho is constant, so this is the speed the
 // same jumper would fall at in sea-level air. Without a mass only CdS/m and ClS/m are
@@ -39,6 +48,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "common/error.hpp"
 #include "common/json.hpp"
+#include "common/units.hpp"
 
 namespace sitfly::jumplog {
 
@@ -80,6 +90,24 @@ struct BaroSample {
   double sensor_temperature_K = 0.0;  ///< inside the unit: reads warm (not used for rho)
 };
 
+/// One $IMU row of FlySight 2's SENSOR.CSV on the track's time axis, in the unit's axes D:
+/// the angular rate and the specific force (what the accelerometer reads: the
+/// acceleration minus gravity, so +1 g up at rest).
+struct ImuSample {
+  long line = 0;
+  double t_s = 0.0;
+  Eigen::Vector3d w_D_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_D_mps2 = Eigen::Vector3d::Zero();
+};
+
+/// One $MAG row of FlySight 2's SENSOR.CSV on the track's time axis: the magnetic field
+/// in the unit's axes D, gauss (as written: not calibrated).
+struct MagSample {
+  long line = 0;
+  double t_s = 0.0;
+  Eigen::Vector3d B_D_gauss = Eigen::Vector3d::Zero();
+};
+
 enum class Format { kFlySight1, kFlySight2 };
 std::string_view name(Format format);  ///< "flysight1", "flysight2"
 
@@ -94,6 +122,8 @@ struct Track {
   std::string start_time_utc;  ///< time of the first row, as written
   std::vector<GnssSample> samples;
   std::vector<BaroSample> baro;   ///< empty without a synchronised SENSOR.CSV
+  std::vector<ImuSample> imu;     ///< the same
+  std::vector<MagSample> mag;     ///< the same
   std::vector<InputFile> inputs;  ///< every file read, with its SHA-256
   std::vector<Diagnostic> diagnostics;
 };
@@ -218,6 +248,41 @@ std::vector<AirSample> air_data(const Track& track, const std::vector<double>& r
 Events find_events(const Track& track, const std::vector<double>& rho_kgm3,
                    const EventOptions& options = {});
 
+// ---- attitude (attitude.cpp) ----------------------------------------------------------
+
+struct AttitudeOptions {
+  /// Of the GNSS accelerations and the sensors' means. TRIAD's heading error is the tilt
+  /// error of the GNSS specific force times ~tan(dip): a long window (docs/jumplog.md
+  /// gives the trade-off measured against the exit transient).
+  double smoothing_half_window_s = 5.0;
+  /// Largest 5-95 % range of |B| over the window relative to its median (an uncalibrated
+  /// magnetometer's hard-iron offset makes |B| change as the unit turns).
+  double max_field_spread = 0.15;
+  /// Samples whose specific force is within this of vertical and gravity_tolerance of g
+  /// measure the magnetic dip.
+  double vertical_tolerance_rad = 5.0 * kPi / 180.0;
+  double gravity_tolerance = 0.05;
+};
+
+/// The unit's lift reference direction in NED at each track sample (jumplog.hpp, "Lift
+/// from the attitude"; attitude.cpp for the TRIAD and its checks).
+struct LiftReference {
+  bool available = false;
+  std::string statement;                          ///< what was done, or why there is no attitude
+  std::vector<Eigen::Vector3d> r_W;               ///< per track sample; zero where there is none
+  Eigen::Vector3d r_D = Eigen::Vector3d::Zero();  ///< the reference in the unit's axes
+  double dip_rad = 0.0;                           ///< the magnetic dip measured on the log
+  double field_spread = 0.0;                      ///< of |B| (AttitudeOptions::max_field_spread)
+  int samples = 0;                                ///< with an attitude
+};
+
+/// The attitude C_WD by TRIAD at the usable samples of [t_start_s, t_end_s] covered by
+/// $IMU and $MAG rows, and r_W = C_WD r_D; `available` false (with the reason) without
+/// the rows, with an uncalibrated-looking field or without a steady stretch to measure the
+/// dip on.
+LiftReference lift_reference(const Track& track, double t_start_s, double t_end_s,
+                             const AttitudeOptions& options = {});
+
 // ---- identification ------------------------------------------------------------------
 
 struct FitOptions {
@@ -254,9 +319,17 @@ struct FitResult {
   std::vector<Eigen::Vector2d> u_wind_NE_mps;  ///< 1-sigma per knot
   double chi2_per_dof = 0.0;                   ///< of the weighted residuals
   double lag1_autocorrelation = 0.0;
+  /// Integrated autocorrelation time of the residuals, samples (fit.cpp; 1 for white).
+  double autocorrelation_time = 1.0;
   double covariance_scale = 1.0;  ///< applied to Ceres' covariance (residual check)
   std::string residual_statement;
   int iterations = 0;
+  /// "vertical_plane" (e_L in the vertical plane of v_a) or "attitude" (toward the unit's
+  /// reference direction, header); why in lift_direction_statement.
+  std::string lift_direction = "vertical_plane";
+  std::string lift_direction_statement;
+  /// With the lift from the attitude: the fitted heading offset delta, rad, and its u.
+  double heading_offset_rad = 0.0, u_heading_offset_rad = 0.0;
 };
 
 /// Output-error fit (Klein & Morelli, "Aircraft System Identification", AIAA 2006,
@@ -264,8 +337,13 @@ struct FitResult {
 /// [t_start_s, t_end_s], weighted by 1/sAcc: CdS/m (constant or per band), ClS/m, the
 /// initial velocity and the horizontal wind at knots every wind_knot_spacing_m.
 /// Covariance by ceres::Covariance, scaled by the residual check (fit.cpp).
+/// `lift_reference_W` (empty, or one per track sample; zero where unknown): the unit's
+/// reference direction in NED per sample, C_WD r_D; when every window sample has one and
+/// the vertical-plane fit identifies the lift, the lift is taken from the attitude
+/// (header) with the heading offset fitted.
 FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
-                     double t_end_s, const FitOptions& options = {});
+                     double t_end_s, const FitOptions& options = {},
+                     const std::vector<Eigen::Vector3d>& lift_reference_W = {});
 
 // ---- the whole analysis and its outputs (analysis.cpp, output.cpp) -------------------
 
@@ -277,6 +355,9 @@ struct AnalysisOptions {
   /// The fit window: [exit + this, deployment - fit_end_before_deployment_s].
   double fit_start_after_exit_s = 2.0;
   double fit_end_before_deployment_s = 1.0;
+  /// With $IMU and $MAG rows: the lift from the unit's attitude (header).
+  bool lift_from_attitude = true;
+  AttitudeOptions attitude;
 };
 
 struct Analysis {
@@ -286,7 +367,9 @@ struct Analysis {
   std::vector<double> rho_kgm3;
   Events events;
   std::optional<FitResult> fit;  ///< when there is a jump (ok or not)
-  std::vector<AirSample> air;    ///< with the identified wind (none: calm air)
+  /// The attitude over the fit window (with $IMU and $MAG rows and lift_from_attitude).
+  std::optional<LiftReference> attitude;
+  std::vector<AirSample> air;  ///< with the identified wind (none: calm air)
   std::optional<double> mass_kg;
   std::vector<Diagnostic> diagnostics;  ///< the reader's, then the analysis'
 };
@@ -354,6 +437,30 @@ struct NoiseModel {
 };
 std::vector<TrackPoint> add_gnss_noise(std::vector<TrackPoint> track, const NoiseModel& noise,
                                        std::uint64_t seed);
+/// One instant of the unit's sensors as FlySight 2's SENSOR.CSV carries them ($IMU, $MAG),
+/// in the unit's axes D: what a simulator writes beside its TRACK.CSV.
+struct SensorPoint {
+  double t_s = 0.0;
+  Eigen::Vector3d w_D_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_D_mps2 = Eigen::Vector3d::Zero();  ///< specific force (ImuSample)
+  Eigen::Vector3d B_D_gauss = Eigen::Vector3d::Zero();
+};
+
+/// White Gaussian noise per component after FlySight 2's sensors' data sheets (ST
+/// LSM6DSO IMU: gyro 3.8 mdps/sqrt(Hz), accelerometer 70 ug/sqrt(Hz), so ~0.04 deg/s and
+/// ~0.7 mg over a ~100 Hz band; ST LIS3MDL magnetometer: 3.2-4.1 mgauss RMS), rounded up.
+/// Seeded as add_gnss_noise.
+struct SensorNoise {
+  double gyro_radps = 0.05 * kPi / 180.0;
+  double accel_mps2 = 0.001 * kStandardGravity_mps2;
+  double mag_gauss = 0.004;
+};
+std::vector<SensorPoint> add_sensor_noise(std::vector<SensorPoint> sensor, const SensorNoise& noise,
+                                          std::uint64_t seed);
+/// FlySight 2 SENSOR.CSV text ($IMU and $MAG rows, $TIME rows once a second tying the
+/// uptime to GPS time), times from `start_utc` as flysight2_track_csv.
+std::string flysight2_sensor_csv(const std::vector<SensorPoint>& sensor,
+                                 const std::string& start_utc = "2026-01-01T12:00:00.000Z");
 /// FlySight 2 TRACK.CSV text ($FLYS header, $GNSS rows, CRLF as the unit writes it),
 /// times from `start_utc` (ISO 8601, e.g. "2026-01-01T12:00:00.000Z").
 std::string flysight2_track_csv(const std::vector<TrackPoint>& track,

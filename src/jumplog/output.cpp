@@ -68,6 +68,8 @@ Json jump_json(const Analysis& a, const Json& provenance) {
                   {"rows", a.track.samples.size()},
                   {"usable_rows", usable},
                   {"barometer_rows", a.track.baro.size()},
+                  {"imu_rows", a.track.imu.size()},
+                  {"magnetometer_rows", a.track.mag.size()},
                   {"density", a.density_source == DensitySource::kBaro
                                   ? "US 1976 at hMSL scaled by the BARO pressure ratio"
                                   : "US 1976 at hMSL"},
@@ -95,6 +97,17 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     j["steady"] = nullptr;
   }
   j["mass_kg"] = a.mass_kg ? Json(*a.mass_kg) : Json(nullptr);
+  if (a.attitude) {
+    const LiftReference& at = *a.attitude;
+    j["attitude"] = Json{{"available", at.available},
+                         {"statement", at.statement},
+                         {"samples", at.samples},
+                         {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
+                         {"field_spread", at.field_spread},
+                         {"reference_D", to_json_array(at.r_D)}};
+  } else {
+    j["attitude"] = nullptr;
+  }
   if (a.fit && a.fit->ok) {
     const FitResult& f = *a.fit;
     Json id;
@@ -110,6 +123,14 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     id["lift_held_reason"] = f.lift_identified ? Json(nullptr) : Json(f.lift_held_reason);
     id["drag_conditional_on_zero_lift"] = !f.lift_identified;
     id["iteration_limit_reached"] = f.iteration_limit_reached;
+    // The lift's direction: in the vertical plane of the airspeed, or from the attitude
+    // with the fitted heading offset (jumplog.hpp, "Lift from the attitude").
+    id["lift_direction"] = f.lift_direction;
+    id["lift_direction_statement"] = f.lift_direction_statement;
+    id["heading_offset_deg"] =
+        f.lift_direction == "attitude" ? Json(rad_to_deg(f.heading_offset_rad)) : Json(nullptr);
+    id["u_heading_offset_deg"] =
+        f.lift_direction == "attitude" ? Json(rad_to_deg(f.u_heading_offset_rad)) : Json(nullptr);
     // Vertical terminal speed in sea-level air of the identified drag alone:
     // g = 1/2 rho0 v^2 CdS/m.
     id["sea_level_terminal_speed_mps"] =
@@ -134,6 +155,7 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     id["wind"] = wind;
     id["chi2_per_dof"] = f.chi2_per_dof;
     id["lag1_autocorrelation"] = f.lag1_autocorrelation;
+    id["autocorrelation_time"] = f.autocorrelation_time;
     id["covariance_scale"] = f.covariance_scale;
     id["residual_check"] = f.residual_statement;
     id["iterations"] = f.iterations;

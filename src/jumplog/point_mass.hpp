@@ -33,4 +33,26 @@ Eigen::Matrix<T, 3, 1> point_mass_acceleration(const T& k_drag, const T& k_lift,
   return acc;
 }
 
+/// The same with the lift toward a reference direction r (NED, any length): e_L is the
+/// unit component of r perpendicular to v_a, e_L = (r - (r.u) u) / |r - (r.u) u|, u =
+/// v_a / V (jumplog.hpp, "Lift from the attitude"); r is the unit's body-fixed
+/// reference direction turned into NED by the attitude and by the heading offset.
+template <typename T>
+Eigen::Matrix<T, 3, 1> point_mass_acceleration_toward(const T& k_drag, const T& k_lift,
+                                                      const Eigen::Matrix<T, 3, 1>& v,
+                                                      const T& wind_n, const T& wind_e,
+                                                      const Eigen::Matrix<T, 3, 1>& r,
+                                                      double rho_kgm3, double g_mps2) {
+  using std::sqrt;
+  const Eigen::Matrix<T, 3, 1> va(v[0] - wind_n, v[1] - wind_e, v[2]);
+  const T V = sqrt(va.squaredNorm());
+  const Eigen::Matrix<T, 3, 1> u = va / V;
+  const Eigen::Matrix<T, 3, 1> n = r - r.dot(u) * u;
+  const T half_rho_V = 0.5 * rho_kgm3 * V;
+  Eigen::Matrix<T, 3, 1> acc =
+      -half_rho_V * k_drag * va + (half_rho_V * V * k_lift) * n / sqrt(n.squaredNorm());
+  acc[2] += g_mps2;
+  return acc;
+}
+
 }  // namespace sitfly::jumplog::detail

@@ -23,6 +23,7 @@
 #include "common/number_format.hpp"
 #include "common/sha256.hpp"
 #include "common/text.hpp"
+#include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
 #include "jumplog/utc_time.hpp"
 
@@ -431,7 +432,8 @@ class Reader {
   std::string first_time_;
 };
 
-/// $BARO rows of SENSOR.CSV on the track's time axis, through its $TIME rows.
+/// $BARO, $IMU and $MAG rows of SENSOR.CSV on the track's time axis, through its $TIME
+/// rows.
 void read_sensor(std::string_view text, const std::string& source, long long track_utc0_us,
                  const ReadOptions& options, Track& track) {
   std::map<std::string, std::vector<std::string>, std::less<>> columns;
@@ -439,11 +441,22 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
     double uptime_s, gps_s;
   };
   std::vector<Sync> sync;
+  /// One row of a record: its line, uptime and the named fields' values.
   struct Raw {
     long line;
-    double uptime_s, p, t;
+    double uptime_s;
+    std::array<double, 6> x;
   };
-  std::vector<Raw> baro;
+  // The fields read of each record (after `time`); BARO's temperature may be absent.
+  struct Record {
+    std::string_view name;
+    std::vector<std::string_view> fields;
+    std::size_t required;
+    std::vector<Raw> rows;
+  };
+  std::array<Record, 3> records = {{{"BARO", {"pressure", "temperature"}, 1, {}},
+                                    {"IMU", {"wx", "wy", "wz", "ax", "ay", "az"}, 6, {}},
+                                    {"MAG", {"x", "y", "z"}, 3, {}}}};
   long bad = 0;
   long first_bad = 0;
   const auto col = [&](std::string_view rec, std::string_view name) -> int {
@@ -458,7 +471,7 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
     }
     return -1;
   };
-  int bt = -1, bp = -1, btemp = -1, tt = -1, ttow = -1, tweek = -1;
+  int tt = -1, ttow = -1, tweek = -1;
   for (const Line& line : split_lines(text)) {
     auto f = split_fields(line.text);
     if (f.empty()) {
@@ -468,7 +481,6 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
     f.erase(f.begin());
     if (rec == "COL" && !f.empty()) {
       columns[std::string(f[0])] = std::vector<std::string>(f.begin() + 1, f.end());
-      bt = col("BARO", "time"), bp = col("BARO", "pressure"), btemp = col("BARO", "temperature");
       tt = col("TIME", "time"), ttow = col("TIME", "tow"), tweek = col("TIME", "week");
       continue;
     }
@@ -476,37 +488,51 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
       return i >= 0 && static_cast<std::size_t>(i) < f.size() &&
              number(f[static_cast<std::size_t>(i)], v);
     };
-    if (rec == "BARO" && bt >= 0 && bp >= 0) {
-      Raw r{line.number, 0, 0, kNaN};
-      if (!get(bt, r.uptime_s) || !get(bp, r.p) || (btemp >= 0 && !get(btemp, r.t))) {
-        first_bad = bad++ == 0 ? line.number : first_bad;
-        continue;
-      }
-      baro.push_back(r);
-    } else if (rec == "TIME" && tt >= 0 && ttow >= 0 && tweek >= 0) {
+    if (rec == "TIME" && tt >= 0 && ttow >= 0 && tweek >= 0) {
       double up = 0, tow = 0, week = 0;
       if (!get(tt, up) || !get(ttow, tow) || !get(tweek, week)) {
         first_bad = bad++ == 0 ? line.number : first_bad;
         continue;
       }
       sync.push_back({up, week * 604800.0 + tow});
+      continue;
+    }
+    for (Record& r : records) {
+      if (rec != r.name || col(r.name, "time") < 0) {
+        continue;
+      }
+      Raw raw{line.number, 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+      bool ok = get(col(r.name, "time"), raw.uptime_s);
+      for (std::size_t k = 0; k < r.fields.size(); ++k) {
+        const int c = col(r.name, r.fields[k]);
+        if (c < 0) {
+          ok = ok && k >= r.required;
+        } else {
+          ok = ok && get(c, raw.x[k]);
+        }
+      }
+      if (!ok) {
+        first_bad = bad++ == 0 ? line.number : first_bad;
+        continue;
+      }
+      r.rows.push_back(raw);
     }
   }
   if (bad > 0) {
     track.diagnostics.push_back(
         {source, first_bad, "", "bad_sensor_row",
-         fmt::format("{} $BARO/$TIME row(s) with a field that is not a number (first here, or "
-                     "cut mid-write): left out",
+         fmt::format("{} $BARO/$IMU/$MAG/$TIME row(s) with a field that is not a number or a "
+                     "column missing (first here, or cut mid-write): left out",
                      bad)});
   }
-  if (baro.empty()) {
+  if (std::all_of(records.begin(), records.end(), [](const Record& r) { return r.rows.empty(); })) {
     return;
   }
   if (sync.size() < 2) {
     track.diagnostics.push_back(
         {source, 0, "", "no_time_sync",
-         "fewer than two $TIME rows: the barometer cannot be put on the GNSS time axis; density "
-         "from US 1976"});
+         "fewer than two $TIME rows: the barometer, IMU and magnetometer cannot be put on the "
+         "GNSS time axis; density from US 1976, no attitude"});
     return;
   }
   // gps = a + b uptime by least squares over the $TIME rows.
@@ -523,19 +549,32 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
     sug += (s.uptime_s - mu) * (s.gps_s - mg);
   }
   if (!(suu > 0)) {
-    track.diagnostics.push_back(
-        {source, 0, "", "no_time_sync", "the $TIME rows share one uptime: density from US 1976"});
+    track.diagnostics.push_back({source, 0, "", "no_time_sync",
+                                 "the $TIME rows share one uptime: density from US 1976, no "
+                                 "attitude"});
     return;
   }
   const double b = sug / suu;
   // GPS epoch 1980-01-06T00:00:00 = 315964800 s Unix; UTC = GPS - leap seconds.
   constexpr double kGpsEpochUnix_s = 315964800.0;
   const double utc0_s = static_cast<double>(track_utc0_us) * 1e-6;
-  track.baro.reserve(baro.size());
-  for (const Raw& r : baro) {
-    const double gps_s = mg + b * (r.uptime_s - mu);
-    const double t_s = kGpsEpochUnix_s + gps_s - options.gps_minus_utc_s - utc0_s;
-    track.baro.push_back({r.line, t_s, r.p, r.t + 273.15});
+  const auto track_time = [&](double uptime_s) {
+    const double gps_s = mg + b * (uptime_s - mu);
+    return kGpsEpochUnix_s + gps_s - options.gps_minus_utc_s - utc0_s;
+  };
+  track.baro.reserve(records[0].rows.size());
+  for (const Raw& r : records[0].rows) {
+    track.baro.push_back({r.line, track_time(r.uptime_s), r.x[0], r.x[1] + 273.15});
+  }
+  // FlySight 2 units: deg/s and g (standard gravity) for $IMU, gauss for $MAG.
+  constexpr double kDeg_rad = kPi / 180.0;
+  for (const Raw& r : records[1].rows) {
+    track.imu.push_back({r.line, track_time(r.uptime_s),
+                         Eigen::Vector3d(r.x[0], r.x[1], r.x[2]) * kDeg_rad,
+                         Eigen::Vector3d(r.x[3], r.x[4], r.x[5]) * kStandardGravity_mps2});
+  }
+  for (const Raw& r : records[2].rows) {
+    track.mag.push_back({r.line, track_time(r.uptime_s), Eigen::Vector3d(r.x[0], r.x[1], r.x[2])});
   }
 }
 

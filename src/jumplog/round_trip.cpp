@@ -175,4 +175,58 @@ std::string flysight2_track_csv(const std::vector<TrackPoint>& track,
   return out;
 }
 
+std::vector<SensorPoint> add_sensor_noise(std::vector<SensorPoint> sensor, const SensorNoise& noise,
+                                          std::uint64_t seed) {
+  synth::Rng rng(seed);
+  for (SensorPoint& p : sensor) {
+    for (int c = 0; c < 3; ++c) {
+      p.w_D_radps[c] += noise.gyro_radps * rng.normal();
+      p.f_D_mps2[c] += noise.accel_mps2 * rng.normal();
+      p.B_D_gauss[c] += noise.mag_gauss * rng.normal();
+    }
+  }
+  return sensor;
+}
+
+std::string flysight2_sensor_csv(const std::vector<SensorPoint>& sensor,
+                                 const std::string& start_utc) {
+  const auto t0 = detail::parse_utc_us(start_utc);
+  if (!t0) {
+    throw Error(
+        fmt::format("FlySight 2 sensor log: start time '{}' is not ISO 8601 UTC", start_utc));
+  }
+  // Uptime = track time + kUptime0_s; $TIME rows (GPS week and time of week, GPS = UTC +
+  // ReadOptions::gps_minus_utc_s's default 0, the unit's own convention) once a second.
+  constexpr double kUptime0_s = 100.0;
+  constexpr double kGpsEpochUnix_s = 315964800.0;
+  constexpr double kWeek_s = 604800.0;
+  std::string out =
+      "$FLYS,1\r\n$VAR,FIRMWARE_VER,sitfly-simulated\r\n$VAR,DEVICE_ID,sitfly\r\n"
+      "$VAR,SESSION_ID,simulated\r\n"
+      "$COL,MAG,time,x,y,z,temperature\r\n$UNIT,MAG,s,gauss,gauss,gauss,deg C\r\n"
+      "$COL,IMU,time,wx,wy,wz,ax,ay,az,temperature\r\n"
+      "$UNIT,IMU,s,deg/s,deg/s,deg/s,g,g,g,deg C\r\n"
+      "$COL,TIME,time,tow,week\r\n$UNIT,TIME,s,s,\r\n$DATA\r\n";
+  out.reserve(out.size() + sensor.size() * 120);
+  double next_sync_s = sensor.empty() ? 0.0 : std::floor(sensor.front().t_s);
+  for (const SensorPoint& p : sensor) {
+    while (next_sync_s <= p.t_s) {
+      const double gps_s = static_cast<double>(*t0) * 1e-6 + next_sync_s - kGpsEpochUnix_s;
+      const double week = std::floor(gps_s / kWeek_s);
+      fmt::format_to(std::back_inserter(out), "$TIME,{:.3f},{:.3f},{:.0f}\r\n",
+                     next_sync_s + kUptime0_s, gps_s - week * kWeek_s, week);
+      next_sync_s += 1.0;
+    }
+    const double up = p.t_s + kUptime0_s;
+    const Eigen::Vector3d w_dps = p.w_D_radps * (180.0 / kPi);
+    const Eigen::Vector3d f_g = p.f_D_mps2 / kStandardGravity_mps2;
+    fmt::format_to(std::back_inserter(out),
+                   "$IMU,{:.3f},{:.3f},{:.3f},{:.3f},{:.5f},{:.5f},{:.5f},25.00\r\n", up, w_dps.x(),
+                   w_dps.y(), w_dps.z(), f_g.x(), f_g.y(), f_g.z());
+    fmt::format_to(std::back_inserter(out), "$MAG,{:.3f},{:.4f},{:.4f},{:.4f},25.0\r\n", up,
+                   p.B_D_gauss.x(), p.B_D_gauss.y(), p.B_D_gauss.z());
+  }
+  return out;
+}
+
 }  // namespace sitfly::jumplog

@@ -252,8 +252,10 @@ TEST(JumpAirData, BarometricDensityIsTheStandardScaledByTheDaysPressureRatio) {
 TEST(JumpFit, NoiselessTrackGivesTheTruth) {
   const PointMassFlight f = sitfly_jump();
   const auto track = fly_point_mass(f);
-  const Analysis a = analyse(parse_track(flysight2_track_csv(track), "perfect.csv", {}),
-                             AnalysisOptions{{}, {1000.0, 0.05, false, 100}, true, 80.0});
+  AnalysisOptions o;
+  o.fit = {1000.0, 0.05, false, 100};
+  o.mass_kg = 80.0;
+  const Analysis a = analyse(parse_track(flysight2_track_csv(track), "perfect.csv", {}), o);
   ASSERT_TRUE(a.fit && a.fit->ok) << (a.fit ? a.fit->message : "no fit");
   EXPECT_NEAR(a.fit->drag_area_per_kg_m2pkg, f.drag_area_per_kg_m2pkg, 2e-3 * 0.004);
   EXPECT_NEAR(a.fit->lift_area_per_kg_m2pkg, f.lift_area_per_kg_m2pkg, 2e-2 * 0.001);

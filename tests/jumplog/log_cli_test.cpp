@@ -221,8 +221,9 @@ namespace sitfly {
 namespace {
 
 TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
-  // `sitfly simulate --flysight DIR` writes the 6-DOF flight as a FlySight 2 TRACK.CSV;
-  // `sitfly log` reads it back: the drop (at rest, 3000 m), the log ending in freefall,
+  // `sitfly simulate --flysight DIR` writes the 6-DOF flight as a FlySight 2 TRACK.CSV
+  // and SENSOR.CSV ($IMU, $MAG, $TIME); `sitfly log` reads both back (the attitude from
+  // the unit's sensors): the drop (at rest, 3000 m), the log ending in freefall,
   // and a drag area that balances the weight at the end of the fall, CdS = 2 m g /
   // (rho V^2) (within 5 %: the 6-DOF jumper glides and still slows there). The seeded
   // noise makes the same bytes for the same seed.
@@ -237,6 +238,11 @@ TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
             0);
   const std::string track = cli_test::read_all(dir / "fs" / "TRACK.CSV");
   ASSERT_EQ(track.rfind("$FLYS,1\r\n", 0), 0U);
+  const std::string sensor = cli_test::read_all(dir / "fs" / "SENSOR.CSV");
+  ASSERT_EQ(sensor.rfind("$FLYS,1\r\n", 0), 0U);
+  EXPECT_NE(sensor.find("\r\n$IMU,"), std::string::npos);
+  EXPECT_NE(sensor.find("\r\n$MAG,"), std::string::npos);
+  EXPECT_NE(sensor.find("\r\n$TIME,"), std::string::npos);
   const auto r = run_sitfly({"log", (dir / "fs" / "TRACK.CSV").string(), "-o",
                              (dir / "log").string(), "--mass", "70", "--drag", "constant"});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -244,6 +250,10 @@ TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
   EXPECT_NEAR(j["exit"]["altitude_m"].get<double>(), 3000.0, 5.0);
   EXPECT_NEAR(j["exit"]["t_s"].get<double>(), 0.0, 0.3);
   EXPECT_NE(j["statement"].get<std::string>().find("the log ends in freefall"), std::string::npos);
+  EXPECT_GT(j["log"]["imu_rows"].get<long>(), 100);
+  EXPECT_EQ(j["log"]["imu_rows"], j["log"]["magnetometer_rows"]);
+  ASSERT_TRUE(j["attitude"].is_object());
+  EXPECT_TRUE(j["attitude"]["available"].get<bool>()) << j["attitude"].dump();
   const auto s = read_json(dir / "sim" / "summary.json");
   const auto& last = s["speed_at"].back();
   const double h = last["altitude_m"].get<double>();
@@ -258,6 +268,7 @@ TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
                 .status,
             0);
   EXPECT_EQ(cli_test::read_all(dir / "fs" / "TRACK.CSV"), track);
+  EXPECT_EQ(cli_test::read_all(dir / "fs" / "SENSOR.CSV"), sensor);
 }
 
 }  // namespace

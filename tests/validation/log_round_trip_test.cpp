@@ -64,9 +64,10 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // aerodynamic force against the CoM's airspeed at every trajectory sample (10 Hz, the
   // track's rows) inside the fit's window [exit + 2 s, deployment - 1 s], averaged.
   //
+  // GNSS only (no SENSOR.CSV: the lift in the vertical plane of the airspeed).
   // Drag: the identified CdS/m must hold the truth within 2 stated u in at least 44 of 50
   // (p = 0.954: P(fewer than 44) < 1 %), with the z-scores' RMS in [0.6, 1.4]. Measured:
-  // 45/50, z RMS 1.05. The exit transient does not bias it: the thrown jumper exits in
+  // 47/50, z RMS 0.98. The exit transient does not bias it: the thrown jumper exits in
   // trim, and the simulator's CdS/m over the window spans 0.003342-0.003387 m^2/kg; its
   // mean is 0.15 u (u ~0.27 %) above that of the window's second half (the steady fall),
   // checked below (< 1.5 u). Run time ~1.5 s (RelWithDebInfo): one flight, 50 fits.
@@ -76,11 +77,12 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // turns from 106 to 127 deg over the window. The point mass's airspeed keeps its
   // direction except where the wind changes with altitude, so the fit turns it with a
   // wind shear that is not there: chi2/dof ~1.0 with the north wind 10-16 m/s off at the
-  // lower knots (measured: 155 of 600 lower-knot components within 2 u, z RMS 16). Only
+  // lower knots (measured: 160 of 600 lower-knot components within 2 u, z RMS 15.7). Only
   // the top knot, where the aircraft's known velocity fixes the airspeed's direction, is
-  // covered, and only just: 88 of 100 components, on the binomial bound.
-  // Asserted as such (the bias, and its cause in the flight), so that a fit that models
-  // the glide's heading makes this test fail and turns it into the coverage test.
+  // covered, and only just: 89 of 100 components, on the binomial bound.
+  // Asserted as such (the bias, and its cause in the flight): from GNSS velocities alone
+  // a turning glide and a wind shear are the same data. With the unit's IMU and
+  // magnetometer the fit measures the turn: the next test is the coverage test.
   const aero::Model model = aero::read_model_json(kModel);
   const atmosphere::WindProfile wind = wind_profile();
   const simulation::Result flight = fly(model);
@@ -155,6 +157,84 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   EXPECT_GT(turn_rad * 180.0 / M_PI, 15.0);
   EXPECT_LT(lower_in, lower_n / 2);
   EXPECT_GT(rms_lower, 5.0);
+}
+
+TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySeeds) {
+  // The same flight with the unit's SENSOR.CSV (validation::flysight_sensor: a unit at the
+  // CoM in body axes, its IMU and magnetometer through a mid-latitude field), GNSS noise
+  // (seed) and sensor noise (seed + 1000) per seed, analysed as `sitfly log` does: the lift
+  // from the attitude (jumplog.hpp; docs/jumplog.md), the heading offset fitted.
+  //
+  // Drag area: within 2 u in at least 44 of 50 (p = 0.954: P(fewer) < 1 %). Wind: every
+  // knot's components (7 knots x 2 x 50 = 700) within 2 u in at least 655 (the binomial
+  // 1 % bound for p = 0.954 is 655; the knots of one seed are correlated, which widens
+  // the count's spread, so the bound is if anything strict), and z RMS in [0.7, 1.3].
+  // Measured: drag 48/50, z RMS 0.83; wind 658/700 (94.0 %), z RMS 0.985 (top knot, in
+  // the exit transient, 89/100). Run time ~4.5 s: 50 analyses of 5 fits each.
+  const aero::Model model = aero::read_model_json(kModel);
+  const atmosphere::WindProfile wind = wind_profile();
+  const simulation::Result flight = fly(model);
+  ASSERT_EQ(flight.status, simulation::Status::kOk) << flight.message;
+  const std::vector<jumplog::TrackPoint> track = flysight_track(flight);
+  const std::vector<jumplog::SensorPoint> sensor = flysight_sensor(flight, kMass_kg);
+  ASSERT_EQ(sensor.size(), flight.trajectory.size());
+  jumplog::AnalysisOptions ao;
+  ao.mass_kg = kMass_kg;
+  ao.fit.drag_per_band = false;
+  constexpr int kSeeds = 50;
+  int drag_in = 0, wind_in = 0, wind_n = 0, top_in = 0;
+  double z2_drag = 0.0, z2_wind = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE(seed);
+    const auto s = static_cast<std::uint64_t>(seed);
+    const jumplog::Analysis a = jumplog::analyse(
+        jumplog::parse_track(
+            jumplog::flysight2_track_csv(jumplog::add_gnss_noise(track, {}, s)), "TRACK.CSV", {},
+            jumplog::flysight2_sensor_csv(jumplog::add_sensor_noise(sensor, {}, s + 1000)),
+            "SENSOR.CSV"),
+        ao);
+    ASSERT_TRUE(a.attitude && a.attitude->available)
+        << (a.attitude ? a.attitude->statement : "no attitude");
+    ASSERT_TRUE(a.fit && a.fit->ok) << (a.fit ? a.fit->message : "no fit");
+    const jumplog::FitResult& r = *a.fit;
+    ASSERT_EQ(r.lift_direction, "attitude") << r.lift_direction_statement;
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& x : flight.trajectory) {
+      if (x.t_s >= r.t_start_s && x.t_s <= r.t_end_s) {
+        sum += drag_area_per_kg(x, wind);
+        ++count;
+      }
+    }
+    ASSERT_GT(count, 300);
+    const double zd = (r.drag_area_per_kg_m2pkg - sum / count) / r.u_drag_area_per_kg_m2pkg;
+    z2_drag += zd * zd;
+    drag_in += std::abs(zd) <= 2.0 ? 1 : 0;
+    ASSERT_EQ(r.wind.altitude_m.size(), 7U);
+    for (std::size_t k = 0; k < r.wind.altitude_m.size(); ++k) {
+      const Eigen::Vector3d w = wind.at(r.wind.altitude_m[k]);
+      for (int c = 0; c < 2; ++c) {
+        const double z = (r.wind.wind_NE_mps[k][c] - w[c]) / r.u_wind_NE_mps[k][c];
+        const bool in = std::abs(z) <= 2.0;
+        wind_in += in ? 1 : 0;
+        top_in += in && k + 1 == r.wind.altitude_m.size() ? 1 : 0;
+        ++wind_n;
+        z2_wind += z * z;
+      }
+    }
+  }
+  const double rms_drag = std::sqrt(z2_drag / kSeeds);
+  const double rms_wind = std::sqrt(z2_wind / wind_n);
+  std::cout << fmt::format(
+      "6-DOF round trip with the unit's sensors over {} seeds: CdS/m within 2u in {}/{}, z RMS "
+      "{:.3f}; wind within 2u in {}/{} (top knot {}/{}), z RMS {:.3f}\n",
+      kSeeds, drag_in, kSeeds, rms_drag, wind_in, wind_n, top_in, 2 * kSeeds, rms_wind);
+  EXPECT_GE(drag_in, 44);
+  EXPECT_GT(rms_drag, 0.6);
+  EXPECT_LT(rms_drag, 1.4);
+  EXPECT_GE(wind_in, 655);
+  EXPECT_GT(rms_wind, 0.7);
+  EXPECT_LT(rms_wind, 1.3);
 }
 
 }  // namespace
