@@ -6,7 +6,7 @@
 namespace sitfly::reduction {
 
 Eigen::Matrix3d wind_axis_rows(double alpha_rad, double beta_rad) {
-  const Eigen::Matrix3d R = rotation_body_from_tunnel(alpha_rad, beta_rad);
+  const Eigen::Matrix3d R = body_from_tunnel(alpha_rad, beta_rad);
   Eigen::Matrix3d W;
   W.row(0) = -R.col(0).transpose();  // D = -(R_BT^T F)_x
   W.row(1) = R.col(1).transpose();   // Side = (R_BT^T F)_y

@@ -55,7 +55,7 @@ inline SampleReduction::Output SampleReduction::evaluate(const Vector6d& net_loa
   if (alpha_set_rad != cached_alpha_ || beta_set_rad != cached_beta_) {
     cached_alpha_ = alpha_set_rad;
     cached_beta_ = beta_set_rad;
-    R_BT_ = rotation_body_from_tunnel(alpha_set_rad, beta_set_rad);  // model attitude
+    R_BT_ = body_from_tunnel(alpha_set_rad, beta_set_rad);           // model attitude
     W_ = wind_axis_rows(alpha_set_rad + upflow_rad_, beta_set_rad);  // step 6: flow angle
   }
   Vector6d F = tunnel_axes_ ? rotate_loads(R_BT_, net_loads) : net_loads;  // step 5

@@ -115,7 +115,7 @@ Vector6d analytic_weight_tare(double mass_kg, const Eigen::Vector3d& cg_from_bmc
                               double alpha_rad, double beta_rad, campaign::BalanceAxes axes) {
   const Eigen::Vector3d weight_T(0.0, 0.0, mass_kg * kStandardGravity_mps2);
   auto loads = [&](double a, double b) {
-    const Eigen::Matrix3d R_BT = rotation_body_from_tunnel(a, b);
+    const Eigen::Matrix3d R_BT = body_from_tunnel(a, b);
     Vector6d w;
     if (axes == campaign::BalanceAxes::kBody) {
       const Eigen::Vector3d F_B = R_BT * weight_T;

@@ -9,30 +9,22 @@
 //   - the model's velocity through the air in B is V (cos a cos b, sin b, sin a cos b);
 //   - loads F = (X, Y, Z, L, M, N) in N and N*m, exerted on the model.
 //
-// Attitude. R_BT(a, b) (tunnel components -> body components) is the flight-mechanics
-// wind-to-body matrix (Etkin & Reid, "Dynamics of Flight", eq. 4.4,1 / Stevens & Lewis
-// eq. 2.3-2), with the tunnel axes in the role of wind axes:
-//
-//            | cos a cos b   -cos a sin b   -sin a |
-//   R_BT  =  |      sin b          cos b       0   |
-//            | sin a cos b   -sin a sin b    cos a |
-//
-// Its first column is (cos a cos b, sin b, sin a cos b): the upstream direction seen
-// from the body, as the spec requires. Physically: the model is yawed by -beta about
-// the (vertical) tunnel z axis and then pitched by alpha about its own y axis, so the
-// body y axis stays horizontal and gravity stays in the body x-z plane.
+// Attitude: R_BT(a, b) (tunnel components -> body components) is common/tunnel_axes.hpp's
+// body_from_tunnel, the one rotation of the reduction, the virtual tunnel and the
+// simulator. Its first column is (cos a cos b, sin b, sin a cos b): the upstream
+// direction seen from the body, as the spec requires. Physically: the model is yawed by
+// -beta about the (vertical) tunnel z axis and then pitched by alpha about its own y
+// axis, so the body y axis stays horizontal and gravity stays in the body x-z plane.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "campaign/campaign.hpp"
+#include "common/tunnel_axes.hpp"  // body_from_tunnel: R_BT
 
 namespace sitfly::reduction {
 
 using campaign::Vector6d;
-
-/// R_BT(alpha, beta), see the header comment.
-Eigen::Matrix3d rotation_body_from_tunnel(double alpha_rad, double beta_rad);
 
 /// Rotate forces and moments (about the same point) with R.
 inline Vector6d rotate_loads(const Eigen::Matrix3d& R, const Vector6d& loads) {

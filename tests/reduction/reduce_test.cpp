@@ -211,7 +211,7 @@ TEST(Reduce, TunnelAxisBalanceIsRotatedIntoBodyAxes) {
   F_B << -49, 3, -24.5, 0.5, 6.125, -1;
   const double a = deg_to_rad(8.0);
   const double b = deg_to_rad(10.0);
-  const Eigen::Matrix3d R = rotation_body_from_tunnel(a, b);
+  const Eigen::Matrix3d R = body_from_tunnel(a, b);
   Vector6d F_T;
   F_T << R.transpose() * F_B.head<3>(), R.transpose() * F_B.tail<3>();
   w.points[2].raw = arr(F_T);

@@ -82,9 +82,8 @@ void expect_composition(campaign::BalanceAxes axes) {
   const double b = deg_to_rad(-4.0);
   const double q = 950.0;
   const double up = deg_to_rad(0.3);
-  Vector6d F = axes == campaign::BalanceAxes::kTunnel
-                   ? rotate_loads(rotation_body_from_tunnel(a, b), net)
-                   : net;
+  Vector6d F =
+      axes == campaign::BalanceAxes::kTunnel ? rotate_loads(body_from_tunnel(a, b), net) : net;
   F = transfer_moments(F, c.model.mrc_from_bmc_m);
   const WallGeometry g{c.facility.test_section, c.facility.section_area_m2(), c.model.volume_m3,
                        c.model.reference_area_m2, c.facility.corrections};

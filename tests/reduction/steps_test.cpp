@@ -320,7 +320,7 @@ TEST(Tare, AnalyticWeightTunnelAxes) {
 TEST(Axes, RotationMatchesTheSpecVelocity) {
   const double a = 0.4;
   const double b = -0.25;
-  const Eigen::Matrix3d R = rotation_body_from_tunnel(a, b);
+  const Eigen::Matrix3d R = body_from_tunnel(a, b);
   EXPECT_TRUE((R * R.transpose()).isIdentity(1e-15));
   EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
   const Eigen::Vector3d v(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
@@ -338,7 +338,7 @@ TEST(Axes, RotationMatchesTheSpecVelocity) {
 
 TEST(Axes, TunnelLoadsRotatedIntoBodyAxes) {
   // alpha = 90 deg: tunnel drag force (-X_T) points along body -z... R_BT e_x = (0,0,1).
-  const Eigen::Matrix3d R = rotation_body_from_tunnel(kPi / 2, 0.0);
+  const Eigen::Matrix3d R = body_from_tunnel(kPi / 2, 0.0);
   const Vector6d F_T = v6(-10, 0, 0, 0, 2, 0);
   const Vector6d F_B = rotate_loads(R, F_T);
   EXPECT_TRUE(F_B.isApprox(v6(0, 0, -10, 0, 2, 0), 1e-12)) << F_B.transpose();
