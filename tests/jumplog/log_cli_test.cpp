@@ -74,8 +74,18 @@ TEST_F(LogCli, FullJumpsAreReadAndAnalysed) {
 TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   TempDir dir("log-fs2");
   const auto track = fs2_dir() / "TRACK.CSV";
-  ASSERT_EQ(run_sitfly({"log", track.string(), "-o", (dir / "out").string()}).status, 0);
+  const auto run = run_sitfly({"log", track.string(), "-o", (dir / "out").string()});
+  ASSERT_EQ(run.status, 0) << run.err;
   const auto j = read_json(dir / "out" / "jump.json");
+  // The unit's magnetometer is not calibrated (|B| spans 0.56 of its median in the
+  // freefall): no attitude, the lift in the vertical plane, said on stderr and in jump.json.
+  EXPECT_GT(j["log"]["imu_rows"].get<int>(), 20000);
+  EXPECT_GT(j["log"]["magnetometer_rows"].get<int>(), 20000);
+  EXPECT_FALSE(j["attitude"]["available"].get<bool>());
+  EXPECT_GT(j["attitude"]["field_spread"].get<double>(), 0.15);
+  EXPECT_NE(run.err.find("hard-iron offset?): no attitude (no_attitude)"), std::string::npos)
+      << run.err;
+  EXPECT_EQ(j["identified"]["lift_direction"], "vertical_plane");
   ASSERT_EQ(j["provenance"]["inputs"].size(), 2U);
   EXPECT_EQ(j["provenance"]["inputs"][1]["sha256"], sha256_hex_of_file(fs2_dir() / "SENSOR.CSV"));
   EXPECT_GT(j["log"]["barometer_rows"].get<int>(), 20000);
