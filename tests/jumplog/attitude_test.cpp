@@ -77,7 +77,7 @@ TEST(FlySightSensor, ImuAndMagnetometerRowsAreReadInSiOnTheTrackTime) {
   }
 }
 
-TEST(Attitude, TriadRecoversTheUnitsRotationAndTheDip) {
+TEST(LogAttitude, TriadRecoversTheUnitsRotationAndTheDip) {
   const Track t = read(sensors(0.02, Eigen::Vector3d::Zero()));
   const LiftReference r = lift_reference(t, 5.0, 55.0);
   ASSERT_TRUE(r.available) << r.statement;
@@ -99,7 +99,7 @@ TEST(Attitude, TriadRecoversTheUnitsRotationAndTheDip) {
   EXPECT_GT(checked, 490);
 }
 
-TEST(Attitude, AMagnetometerWhoseFieldChangesAsTheUnitTurnsIsRefused) {
+TEST(LogAttitude, AMagnetometerWhoseFieldChangesAsTheUnitTurnsIsRefused) {
   // A hard-iron offset of 0.25 gauss in the unit's axes along a direction that is
   // horizontal in the fall: as the unit turns once round in the window, the field's
   // horizontal 0.17 gauss sweeps it and |B| spans ~0.47-0.63 gauss.
@@ -114,7 +114,7 @@ TEST(Attitude, AMagnetometerWhoseFieldChangesAsTheUnitTurnsIsRefused) {
   }
 }
 
-TEST(Attitude, WithoutTheSensorRowsThereIsNone) {
+TEST(LogAttitude, WithoutTheSensorRowsThereIsNone) {
   const Track t = parse_track(flysight2_track_csv(steady_fall()), "TRACK.CSV", {});
   const LiftReference r = lift_reference(t, 5.0, 55.0);
   EXPECT_FALSE(r.available);
