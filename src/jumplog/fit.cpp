@@ -478,6 +478,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   const Eigen::Map<const Eigen::VectorXd> pv(p.data(), npu);
   r.drag_area_per_kg_m2pkg = g.dot(pv);
   r.u_drag_area_per_kg_m2pkg = std::sqrt(g.dot(cov * g));
+  r.cov_drag_lift_per_kg2 = g.dot(cov.col(static_cast<Eigen::Index>(Layout::kLift)));
   for (std::size_t k = 0; k < layout.drag_knots; ++k) {
     r.drag_band_per_kg_m2pkg.push_back(p[layout.drag() + k]);
     r.u_drag_band_per_kg_m2pkg.push_back(std::sqrt(var(layout.drag() + k)));

@@ -304,6 +304,9 @@ struct FitResult {
   double drag_area_per_kg_m2pkg = 0.0, u_drag_area_per_kg_m2pkg = 0.0;
   std::vector<double> drag_band_per_kg_m2pkg, u_drag_band_per_kg_m2pkg;  ///< at the knots
   double lift_area_per_kg_m2pkg = 0.0, u_lift_area_per_kg_m2pkg = 0.0;
+  /// Covariance of the (mean) drag area and the lift area, (m^2/kg)^2: the fit trades one
+  /// for the other at the same vertical speed, so the two are strongly anti-correlated.
+  double cov_drag_lift_per_kg2 = 0.0;
   /// false: held at 0, and the drag area (and its u) is then conditional on l = 0: it
   /// carries the lift's share of the force. Why is lift_held_reason.
   bool lift_identified = false;

@@ -118,6 +118,7 @@ Json jump_json(const Analysis& a, const Json& provenance) {
     id["u_drag_area_per_kg_m2pkg"] = f.u_drag_area_per_kg_m2pkg;
     id["lift_area_per_kg_m2pkg"] = f.lift_area_per_kg_m2pkg;
     id["u_lift_area_per_kg_m2pkg"] = f.u_lift_area_per_kg_m2pkg;
+    id["cov_drag_lift_per_kg2"] = f.cov_drag_lift_per_kg2;
     // Held at 0: the drag area carries the lift's share and its u is conditional on l = 0.
     id["lift_identified"] = f.lift_identified;
     id["lift_held_reason"] = f.lift_identified ? Json(nullptr) : Json(f.lift_held_reason);

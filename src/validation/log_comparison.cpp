@@ -192,8 +192,13 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
   const SteadyDescent f = steady_descent(fit.drag_area_per_kg_m2pkg, fit.lift_area_per_kg_m2pkg,
                                          atmosphere::kSeaLevelDensity_kgm3, g0);
   c.flight_steady_mps = f.v_mps;
-  c.u_flight_steady_mps =
-      std::hypot(f.dv_dd * fit.u_drag_area_per_kg_m2pkg, f.dv_dl * fit.u_lift_area_per_kg_m2pkg);
+  // First order with the fit's covariance of (d, l): u_v^2 = a^2 u_d^2 + b^2 u_l^2 + 2 a b
+  // cov(d, l), a = dv/dd, b = dv/dl (GUM 5.2.2). The two are strongly anti-correlated
+  // (the fit trades drag for lift at the same descent), so leaving cov out overstates u_v.
+  c.u_flight_steady_mps = std::sqrt(std::max(
+      0.0, f.dv_dd * f.dv_dd * fit.u_drag_area_per_kg_m2pkg * fit.u_drag_area_per_kg_m2pkg +
+               f.dv_dl * f.dv_dl * fit.u_lift_area_per_kg_m2pkg * fit.u_lift_area_per_kg_m2pkg +
+               2.0 * f.dv_dd * f.dv_dl * fit.cov_drag_lift_per_kg2));
   c.tunnel_steady_mps = tunnel_steady_mps(q, c.mass_kg);
   {
     // The tunnel's own uncertainty through the same formula at d = Cx S / m, l = Cz S / m.

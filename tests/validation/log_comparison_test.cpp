@@ -68,6 +68,7 @@ TEST(LogComparison, SimulatedLogGivesRatioOneAndTheSimulatedMassOverTwentySeeds)
   ao.mass_kg = 70.0;
   constexpr int kSeeds = 20;
   int lift_held = 0, ratio_in = 0, mass_in = 0, identified = 0;
+  double z2_flight = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     const auto noisy = jumplog::add_gnss_noise(truth, {}, static_cast<std::uint64_t>(seed));
@@ -92,13 +93,27 @@ TEST(LogComparison, SimulatedLogGivesRatioOneAndTheSimulatedMassOverTwentySeeds)
               << " mass " << *c.matching_mass_kg << " +- " << c.u_matching_mass_kg << "\n";
     ratio_in += std::abs(c.drag_area_ratio - 1.0) <= 2.0 * c.u_drag_area_ratio ? 1 : 0;
     mass_in += std::abs(*c.matching_mass_kg - 70.0) <= 2.0 * c.u_matching_mass_kg ? 1 : 0;
+    // The flight's part of the mass's u alone, 2 m u_v / v (v ~ sqrt(m)): the tunnel's
+    // part is the same model in every seed, so only the flight's shows as scatter.
+    const double u_flight_kg =
+        2.0 * *c.matching_mass_kg * c.u_flight_steady_mps / c.flight_steady_mps;
+    const double z = (*c.matching_mass_kg - 70.0) / u_flight_kg;
+    z2_flight += z * z;
   }
+  // The scatter of the matching mass against its flight part: z RMS in [0.6, 1.5] (20
+  // seeds: the RMS of 20 unit normals is 1 +- 0.16). Measured 0.93; without the fit's
+  // drag-lift covariance the flight's u was ~3x too large (z RMS ~0.3).
+  const double rms_flight = std::sqrt(z2_flight / std::max(identified, 1));
+  std::cout << "matching mass against its flight part: z RMS " << rms_flight << "\n";
+  EXPECT_GT(rms_flight, 0.6);
+  EXPECT_LT(rms_flight, 1.5);
   // 2-u intervals (about 95 %): at least 18 of 20 must hold the truth. Measured (CoM
   // velocities, the defaults of add_gnss_noise; thrown in trim, body rate model): the
   // lift identified in 20 of 20; the ratio 0.962-1.020 (mean 0.994, u 0.016-0.018) holds
-  // 1 in 18 of 20, the matching mass 69.5-70.7 kg (u 1.24-1.38 kg) holds 70 kg in 20 of
-  // 20. (At 18 of 20 the ratio sits on the bound: a 95 % interval misses 2 of 20 with
-  // probability 0.19, 3 or more with 0.075.)
+  // 1 in 18 of 20, the matching mass 69.5-70.7 kg (u 0.39-0.46 kg: its flight part with
+  // the fit's drag-lift covariance, which anti-correlates them) holds 70 kg in 20 of 20. (At 18 of
+  // 20 the ratio sits on the bound: a 95 % interval misses 2 of 20 with probability 0.19, 3 or more
+  // with 0.075.)
   EXPECT_LE(lift_held, 2);
   EXPECT_GE(ratio_in, kSeeds - 2);
   EXPECT_GE(mass_in, kSeeds - 2);
