@@ -7,15 +7,16 @@
 //
 // Parameters p: CdS/m, ClS/m (m^2/kg), v0 (NED, m/s, the velocity at the first sample of
 // the window), and the horizontal wind at K knots equally spaced over the window's
-// altitude range (at most wind_knot_spacing_m apart), linear between them. Integration:
-// RK4 from sample to sample (steps of at most 0.1 s), altitude and density linear in
+// altitude range (at most wind_knot_spacing_m apart), linear between them; with the lift
+// from the attitude, the heading offset (jumplog.hpp). Integration: RK4 from sample to
+// sample (steps of at most 0.1 s), altitude, density and the lift reference linear in
 // time between samples.
 //
 // Residual check: GNSS velocity errors are correlated in time and a real jumper is not
-// a constant point mass, so the covariance is scaled by s = max(1, chi2/dof) (1 + r1) /
-// (1 - r1) for a lag-1 autocorrelation r1 > 0 of the weighted residuals (the effective
-// sample size of an AR(1) series, N (1 - r1) / (1 + r1); as for the tunnel's Type A
-// uncertainties, docs/reduction.md).
+// a constant point mass, so the covariance is scaled by s = max(1, chi2/dof) tau, tau the
+// integrated autocorrelation time of the weighted residuals by Geyer's initial monotone
+// sequence (the effective sample size is N / tau; for an AR(1) series tau = (1 + r1) /
+// (1 - r1), the factor of the tunnel's Type A uncertainties, docs/reduction.md).
 #include <algorithm>
 #include <cmath>
 #include <limits>

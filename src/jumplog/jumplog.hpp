@@ -339,7 +339,7 @@ struct FitResult {
 /// ch. 6) of the point-mass model to the GNSS velocities of the usable samples in
 /// [t_start_s, t_end_s], weighted by 1/sAcc: CdS/m (constant or per band), ClS/m, the
 /// initial velocity and the horizontal wind at knots every wind_knot_spacing_m.
-/// Covariance by ceres::Covariance, scaled by the residual check (fit.cpp).
+/// Covariance (J^T J)^-1 by SVD of the Jacobian, scaled by the residual check (fit.cpp).
 /// `lift_reference_W` (empty, or one per track sample; zero where unknown): the unit's
 /// reference direction in NED per sample, C_WD r_D; when every window sample has one and
 /// the vertical-plane fit identifies the lift, the lift is taken from the attitude
