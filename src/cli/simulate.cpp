@@ -325,7 +325,8 @@ int run_simulate(const Args& args) {
   simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
     std::vector<jumplog::TrackPoint> track = validation::flysight_track(result);
-    std::vector<jumplog::SensorPoint> sensor = validation::flysight_sensor(result, mass_kg);
+    std::vector<jumplog::SensorPoint> sensor =
+        validation::flysight_sensor(result, mp0.mass_kg);  // the flown mass
     if (vm.count("gnss-noise-seed") != 0U) {
       track = jumplog::add_gnss_noise(std::move(track), {}, gnss_seed);
       sensor = jumplog::add_sensor_noise(std::move(sensor), {}, gnss_seed + 1);
