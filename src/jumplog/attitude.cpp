@@ -104,6 +104,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   // as the unit turns. The field's magnitude must hold within max_field_spread (its 5-95 %
   // range relative to the median) for its direction to be trusted.
   std::vector<double> magnitude;
+  magnitude.reserve(pairs.size());
   for (const Pair& p : pairs) {
     magnitude.push_back(p.B_D.norm());
   }

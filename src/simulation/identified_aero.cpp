@@ -303,7 +303,7 @@ void IdentifiedAero::tabulate_potential() {
   const double lo = range_.first;
   const int cells = 360;
   const double h = 2.0 * kPi / cells;
-  const auto points = static_cast<std::size_t>(2 * cells + 1);  // knots and midpoints
+  const auto points = 2 * static_cast<std::size_t>(cells) + 1;  // knots and midpoints
   std::vector<double> cm(points), shape(points);
   for (std::size_t j = 0; j < points; ++j) {
     double a = lo + 0.5 * h * static_cast<double>(j);
