@@ -7,6 +7,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
+#include "jumplog/median.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -70,9 +71,7 @@ std::optional<double> barometric_pressure_ratio(const Track& track) {
   if (ratios.size() < kMinSamples) {
     return std::nullopt;
   }
-  std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
-                   ratios.end());
-  return ratios[ratios.size() / 2];
+  return detail::median(ratios);
 }
 
 std::vector<double> densities(const Track& track, DensitySource source, double* pressure_ratio) {

@@ -21,6 +21,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
+#include "jumplog/median.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -51,12 +52,6 @@ Eigen::Matrix3d triad(const Eigen::Vector3d& primary, const Eigen::Vector3d& sec
   t.col(1) = t.col(0).cross(secondary).normalized();
   t.col(2) = t.col(0).cross(t.col(1));
   return t;
-}
-
-double median(std::vector<double> x) {
-  const auto mid = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
-  std::nth_element(x.begin(), mid, x.end());
-  return *mid;
 }
 
 }  // namespace
@@ -103,17 +98,16 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   // The magnetometer is not calibrated on the unit: a hard-iron offset makes |B_D| change
   // as the unit turns. The field's magnitude must hold within max_field_spread (its 5-95 %
   // range relative to the median) for its direction to be trusted.
-  std::vector<double> magnitude;
-  magnitude.reserve(pairs.size());
+  std::vector<double> sorted;
+  sorted.reserve(pairs.size());
   for (const Pair& p : pairs) {
-    magnitude.push_back(p.B_D.norm());
+    sorted.push_back(p.B_D.norm());
   }
-  std::vector<double> sorted = magnitude;
   std::sort(sorted.begin(), sorted.end());
   const auto pct = [&](double q) {
     return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
   };
-  const double B_median = median(magnitude);
+  const double B_median = sorted[sorted.size() / 2];  // detail::median's, of a sorted sample
   out.field_spread =
       B_median > 0.0 ? (pct(0.95) - pct(0.05)) / B_median : std::numeric_limits<double>::infinity();
   if (!(out.field_spread <= options.max_field_spread)) {
@@ -142,7 +136,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
         sin_dip.size(), format_double(options.vertical_tolerance_rad * 180.0 / kPi, 3));
     return out;
   }
-  out.dip_rad = std::asin(std::clamp(median(sin_dip), -1.0, 1.0));
+  out.dip_rad = std::asin(std::clamp(detail::median(sin_dip), -1.0, 1.0));
   const Eigen::Vector3d B_W(std::cos(out.dip_rad), 0.0, std::sin(out.dip_rad));
   // The reference: the unit's axis least aligned with the mean specific force, made
   // perpendicular to it (in a steady fall a horizontal direction fixed in the unit).

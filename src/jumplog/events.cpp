@@ -10,6 +10,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
+#include "jumplog/median.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -35,13 +36,6 @@ double log_density_slope_pm(const atmosphere::Us1976& air, double h_m) {
   const double lo = std::max(h_m - 50.0, atmosphere::Us1976::kMinAltitude_m);
   const double hi = std::min(h_m + 50.0, atmosphere::Us1976::kMaxAltitude_m);
   return std::log(air.at(hi).density_kgm3 / air.at(lo).density_kgm3) / (hi - lo);
-}
-
-/// The median of `x` (the upper one of an even count; x is reordered).
-double median(std::vector<double>& x) {
-  const auto mid = x.begin() + static_cast<long>(x.size() / 2);
-  std::nth_element(x.begin(), mid, x.end());
-  return *mid;
 }
 
 }  // namespace
@@ -114,7 +108,7 @@ Events find_events(const Track& track, const std::vector<double>& rho_kgm3, cons
     aircraft_seen = !before[2].empty();
     if (aircraft_seen) {
       for (int c = 0; c < 3; ++c) {
-        ev.exit_velocity_W_mps[c] = median(before[static_cast<std::size_t>(c)]);
+        ev.exit_velocity_W_mps[c] = detail::median(before[static_cast<std::size_t>(c)]);
       }
       v_p = std::min(ev.exit_velocity_W_mps.z(), o.exit_speed_mps - 1.0);
     }

@@ -25,6 +25,7 @@
 #include "common/text.hpp"
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
+#include "jumplog/median.hpp"
 #include "jumplog/utc_time.hpp"
 
 namespace sitfly::jumplog {
@@ -366,9 +367,7 @@ class Reader {
       }
     }
     if (!steps.empty()) {
-      std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
-                       steps.end());
-      const double median = steps[steps.size() / 2];
+      const double median = detail::median(steps);
       prev = kNaN;
       for (auto& s : out) {
         if (!s.usable()) {
