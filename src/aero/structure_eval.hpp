@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 namespace sitfly::aero {
@@ -48,7 +49,8 @@ T evaluate_structure(const Structure& structure, Coefficient c, const T* p, cons
   switch (structure.kind) {
     case StructureKind::kFourier: {
       T sum = p[0];
-      for (int k = 1; k <= structure.order; ++k) {
+      // ptrdiff_t: the coefficient index 2k is a pointer offset (no int product widened).
+      for (std::ptrdiff_t k = 1; k <= structure.order; ++k) {
         const T ka = T(static_cast<double>(k)) * alpha_rad;
         sum += p[2 * k - 1] * cos(ka) + p[2 * k] * sin(ka);
       }
