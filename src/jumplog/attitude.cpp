@@ -9,12 +9,19 @@
 // fall); the secondary the magnetic field, the magnetometer's B_D against B_W = (cos I, 0,
 // sin I) in a magnetic NED frame of dip I. Both sensors are averaged over the GNSS
 // smoother's window (the same time scale as a_W).
+//
+// A magnetometer whose field magnitude changes as the unit turns carries a hard-iron
+// offset (the unit's own magnetised parts). It is fitted on the window's rows when the
+// unit turned about more than one axis there, and removed (fit_hard_iron); the corrected
+// field must then hold its magnitude. Soft iron (a scaled, skewed sphere) is not fitted.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 
 #include <fmt/format.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "atmosphere/atmosphere.hpp"
@@ -55,6 +62,125 @@ Eigen::Matrix3d triad(const Eigen::Vector3d& primary, const Eigen::Vector3d& sec
 }
 
 }  // namespace
+
+HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, double t_end_s,
+                          const AttitudeOptions& options) {
+  HardIronFit out;
+  std::vector<Eigen::Vector3d> m;
+  for (const MagSample& r : mag) {
+    if (r.t_s >= t_start_s && r.t_s <= t_end_s && r.B_D_gauss.allFinite()) {
+      m.push_back(r.B_D_gauss);
+    }
+  }
+  out.rows = static_cast<int>(m.size());
+  if (m.size() < 10) {
+    out.statement = fmt::format("{} magnetometer row(s) in the window (fewer than 10)", m.size());
+    return out;
+  }
+  // Linear least squares (AN4246's four-element model): [2 m^T 1] (b, c) = |m|^2, with
+  // c = r^2 - |b|^2. Normal equations, solved by LDLT (4x4).
+  Eigen::Matrix4d N = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d v = Eigen::Vector4d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& x : m) {
+    const Eigen::Vector4d a(2.0 * x.x(), 2.0 * x.y(), 2.0 * x.z(), 1.0);
+    N += a * a.transpose();
+    v += a * x.squaredNorm();
+    mean += x;
+  }
+  mean /= static_cast<double>(m.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& x : m) {
+    scatter += (x - mean) * (x - mean).transpose();
+  }
+  scatter /= static_cast<double>(m.size());
+  const Eigen::Vector4d p = Eigen::LDLT<Eigen::Matrix4d>(N).solve(v);
+  out.offset_D_gauss = p.head<3>();
+  const double r2 = p(3) + out.offset_D_gauss.squaredNorm();
+  out.radius_gauss = r2 > 0.0 ? std::sqrt(r2) : 0.0;
+  // The algebraic fit has noise in its regressors (2 m), which biases b by ~sigma^2 over
+  // the rows' spread (Kasa's bias). It starts Gauss-Newton on the geometric residuals
+  // e_i = |m_i - b| - r (Chernov, "Circular and Linear Regression", 2010, ch. 4), whose
+  // covariance s^2 (J^T J)^-1 is b's standard uncertainty (GUM, least squares; the
+  // rows' noise independent).
+  Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
+  double ssr = 0.0;
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    JtJ.setZero();
+    Eigen::Vector4d Jte = Eigen::Vector4d::Zero();
+    ssr = 0.0;
+    for (const Eigen::Vector3d& x : m) {
+      const Eigen::Vector3d d = x - out.offset_D_gauss;
+      const double dn = d.norm();
+      if (!(dn > 0.0)) {
+        continue;  // a row at the centre has no direction (and no bearing on b)
+      }
+      const double e = dn - out.radius_gauss;
+      Eigen::Vector4d J;
+      J << -d / dn, -1.0;
+      JtJ += J * J.transpose();
+      Jte += J * e;
+      ssr += e * e;
+    }
+    const Eigen::Vector4d step = JtJ.ldlt().solve(-Jte);
+    if (!step.allFinite()) {
+      break;
+    }
+    out.offset_D_gauss += step.head<3>();
+    out.radius_gauss += step(3);
+    if (step.norm() < 1e-12) {
+      break;
+    }
+  }
+  // The turns: the rows' smallest principal standard deviation. A unit turned about one
+  // axis puts its rows on a circle, whose offset along that axis the sphere cannot give.
+  const double smallest_var =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues().minCoeff();
+  out.turn =
+      out.radius_gauss > 0.0 ? std::sqrt(std::max(smallest_var, 0.0)) / out.radius_gauss : 0.0;
+  const double s2 = ssr / static_cast<double>(m.size() - 4);
+  const Eigen::Matrix4d cov = s2 * JtJ.ldlt().solve(Eigen::Matrix4d::Identity());
+  out.u_offset_D_gauss = cov.diagonal().head<3>().cwiseMax(0.0).cwiseSqrt();
+  const double u_max = out.u_offset_D_gauss.maxCoeff();
+  const bool turned = out.radius_gauss > 0.0 && out.turn >= options.min_calibration_turn;
+  const bool determined =
+      turned && std::isfinite(u_max) && u_max <= options.max_hard_iron_u * out.radius_gauss;
+  out.observable = determined;
+  {
+    std::vector<double> r;
+    r.reserve(m.size());
+    for (const Eigen::Vector3d& x : m) {
+      r.push_back((x - out.offset_D_gauss).norm());
+    }
+    std::sort(r.begin(), r.end());
+    const auto pct = [&](double q) {
+      return r[static_cast<std::size_t>(q * static_cast<double>(r.size() - 1))];
+    };
+    const double med = r[r.size() / 2];
+    out.residual_spread =
+        med > 0.0 ? (pct(0.95) - pct(0.05)) / med : std::numeric_limits<double>::infinity();
+  }
+  if (!turned) {
+    out.statement = fmt::format(
+        "the unit did not turn enough to fit a hard-iron offset on its {} rows (smallest "
+        "principal spread {} of the field, below {})",
+        m.size(), format_double(out.turn, 3), format_double(options.min_calibration_turn, 3));
+  } else if (!determined) {
+    out.statement = fmt::format(
+        "the hard-iron offset fitted on {} rows is not determined (u {} gauss, above {} of "
+        "the field {} gauss)",
+        m.size(), format_double(u_max, 3), format_double(options.max_hard_iron_u, 3),
+        format_double(out.radius_gauss, 4));
+  } else {
+    out.statement = fmt::format(
+        "hard-iron offset ({}, {}, {}) gauss (u {}) fitted on {} rows, field {} gauss, "
+        "|B| spread of the rows {}",
+        format_double(out.offset_D_gauss.x(), 4), format_double(out.offset_D_gauss.y(), 4),
+        format_double(out.offset_D_gauss.z(), 4), format_double(u_max, 2), m.size(),
+        format_double(out.radius_gauss, 4), format_double(out.residual_spread, 3));
+  }
+  return out;
+}
 
 LiftReference lift_reference(const Track& track, double t_start_s, double t_end_s,
                              const AttitudeOptions& options) {
@@ -98,25 +224,66 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   // The magnetometer is not calibrated on the unit: a hard-iron offset makes |B_D| change
   // as the unit turns. The field's magnitude must hold within max_field_spread (its 5-95 %
   // range relative to the median) for its direction to be trusted.
-  std::vector<double> sorted;
-  sorted.reserve(pairs.size());
-  for (const Pair& p : pairs) {
-    sorted.push_back(p.B_D.norm());
-  }
-  std::sort(sorted.begin(), sorted.end());
-  const auto pct = [&](double q) {
-    return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
+  const auto spread = [&](const Eigen::Vector3d& offset, double* median) {
+    std::vector<double> sorted;
+    sorted.reserve(pairs.size());
+    for (const Pair& p : pairs) {
+      sorted.push_back((p.B_D - offset).norm());
+    }
+    std::sort(sorted.begin(), sorted.end());
+    const auto pct = [&](double q) {
+      return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
+    };
+    *median = sorted[sorted.size() / 2];  // detail::median's, of a sorted sample
+    return *median > 0.0 ? (pct(0.95) - pct(0.05)) / *median
+                         : std::numeric_limits<double>::infinity();
   };
-  const double B_median = sorted[sorted.size() / 2];  // detail::median's, of a sorted sample
-  out.field_spread =
-      B_median > 0.0 ? (pct(0.95) - pct(0.05)) / B_median : std::numeric_limits<double>::infinity();
+  double B_median = 0.0;
+  out.field_spread = spread(Eigen::Vector3d::Zero(), &B_median);
+  out.field_spread_as_written = out.field_spread;
+  std::string calibration;
   if (!(out.field_spread <= options.max_field_spread)) {
-    out.statement = fmt::format(
+    // A hard-iron offset, fitted on the window's raw rows (the means above are linear in
+    // B_D, so removing b from them removes it from every row).
+    const std::string as_written = fmt::format(
         "the magnetometer's field magnitude spans {} of its median {} gauss over the window "
-        "(above {}: an uncalibrated hard-iron offset?): no attitude",
+        "(above {}: an uncalibrated hard-iron offset?)",
         format_double(out.field_spread, 3), format_double(B_median, 4),
         format_double(options.max_field_spread, 3));
-    return out;
+    out.hard_iron = fit_hard_iron(track.mag, t_start_s, t_end_s, options);
+    const HardIronFit& h = *out.hard_iron;
+    if (h.turn >= options.min_calibration_turn &&
+        !(h.residual_spread <= options.max_field_spread)) {
+      out.statement = fmt::format(
+          "{}; no sphere holds the rows: about the closest (offset ({}, {}, {}) gauss, field {} "
+          "gauss) |B| spans {}, above {} (a soft-iron distortion, or a field that changed?): "
+          "no attitude",
+          as_written, format_double(h.offset_D_gauss.x(), 4),
+          format_double(h.offset_D_gauss.y(), 4), format_double(h.offset_D_gauss.z(), 4),
+          format_double(h.radius_gauss, 4), format_double(h.residual_spread, 3),
+          format_double(options.max_field_spread, 3));
+      return out;
+    }
+    if (!h.observable) {
+      out.statement = fmt::format("{}; {}: no attitude", as_written, h.statement);
+      return out;
+    }
+    out.field_spread = spread(out.hard_iron->offset_D_gauss, &B_median);
+    if (!(out.field_spread <= options.max_field_spread)) {
+      // The rows lie on the sphere, their means over the window do not: the unit turns
+      // within the smoothing window, and the means are not one attitude's.
+      out.statement = fmt::format(
+          "{}; with the {}, the field's means over the +-{} s window still span {}: the unit "
+          "turns within the window, no attitude",
+          as_written, out.hard_iron->statement, format_double(options.smoothing_half_window_s, 3),
+          format_double(out.field_spread, 3));
+      return out;
+    }
+    for (Pair& p : pairs) {
+      p.B_D -= out.hard_iron->offset_D_gauss;
+    }
+    calibration = fmt::format(" after the {} (|B| spread as written {})", out.hard_iron->statement,
+                              format_double(out.field_spread_as_written, 3));
   }
   // The dip: where f_W is up (within the tolerances, a steady fall or the unit at rest),
   // f_D . B_D / (|f_D| |B_D|) = f_W . B_W / (|f_W| |B_W|) = -sin I.
@@ -160,10 +327,10 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   out.available = true;
   out.statement = fmt::format(
       "attitude by TRIAD at {} samples (specific force from the IMU and the GNSS "
-      "accelerations, then the magnetic field of dip {} deg; |B| spread {}); reference: the "
+      "accelerations, then the magnetic field of dip {} deg; |B| spread {}{}); reference: the "
       "unit's {} axis made perpendicular to the mean specific force",
       pairs.size(), format_double(out.dip_rad * 180.0 / kPi, 4), format_double(out.field_spread, 3),
-      "xyz"[axis]);
+      calibration, "xyz"[axis]);
   return out;
 }
 

@@ -104,7 +104,21 @@ Json jump_json(const Analysis& a, const Json& provenance) {
                          {"samples", at.samples},
                          {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
                          {"field_spread", at.field_spread},
+                         {"field_spread_as_written", at.field_spread_as_written},
                          {"reference_D", to_json_array(at.r_D)}};
+    if (at.hard_iron) {
+      const HardIronFit& h = *at.hard_iron;
+      j["attitude"]["hard_iron"] = Json{{"observable", h.observable},
+                                        {"statement", h.statement},
+                                        {"offset_D_gauss", to_json_array(h.offset_D_gauss)},
+                                        {"u_offset_D_gauss", to_json_array(h.u_offset_D_gauss)},
+                                        {"field_gauss", h.radius_gauss},
+                                        {"turn", h.turn},
+                                        {"residual_spread", h.residual_spread},
+                                        {"rows", h.rows}};
+    } else {
+      j["attitude"]["hard_iron"] = nullptr;
+    }
   } else {
     j["attitude"] = nullptr;
   }

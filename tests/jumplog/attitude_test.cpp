@@ -1,9 +1,13 @@
 // The unit's attitude from SENSOR.CSV (attitude.cpp): the $IMU and $MAG rows read on the
 // track's time axis in SI, and TRIAD recovering a known rotation of the unit, the dip,
-// and refusing a magnetometer whose field magnitude changes as the unit turns.
+// and refusing a magnetometer whose field magnitude changes as the unit turns, unless a
+// hard-iron offset can be fitted (the unit turned about two axes) and removed.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <random>
 
 #include <Eigen/Geometry>
 
@@ -41,18 +45,43 @@ Eigen::Matrix3d unit_attitude(double t_s, double yaw_rate_radps) {
          M;
 }
 
+/// The unit turning about the vertical and rocking about its roll axis (amplitude
+/// `roll_rad`, period 50 s): C_WD(t) = R_z(0.5 + yaw_rate t) R_x(roll sin(2 pi t / 50)) M.
+Eigen::Matrix3d rocking_attitude(double t_s, double yaw_rate_radps, double roll_rad) {
+  return Eigen::AngleAxisd(0.5 + yaw_rate_radps * t_s, Eigen::Vector3d::UnitZ())
+             .toRotationMatrix() *
+         Eigen::AngleAxisd(roll_rad * std::sin(2.0 * kPi * t_s / 50.0), Eigen::Vector3d::UnitX())
+             .toRotationMatrix() *
+         mounting();
+}
+
 /// The sensors of that unit in the steady fall: the specific force is up (-g e_D), the
-/// field (cos I, 0, sin I) 0.5 gauss; `hard_iron` added to the field in the unit's axes.
-std::vector<SensorPoint> sensors(double yaw_rate_radps, const Eigen::Vector3d& hard_iron) {
+/// field (cos I, 0, sin I) 0.5 gauss; `hard_iron` added to the field in the unit's axes,
+/// the field distorted by `soft_iron` and given white noise of `noise_gauss` per axis
+/// (seeded; Box-Muller on mt19937_64, the same draws on every platform).
+std::vector<SensorPoint> sensors(double yaw_rate_radps, const Eigen::Vector3d& hard_iron,
+                                 double roll_rad = 0.0,
+                                 const Eigen::Matrix3d& soft_iron = Eigen::Matrix3d::Identity(),
+                                 double noise_gauss = 0.0, std::uint64_t seed = 1) {
   std::vector<SensorPoint> s;
+  std::mt19937_64 rng(seed);
+  const auto normal = [&rng] {
+    const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+    const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+  };
   const Eigen::Vector3d B_W = 0.5 * Eigen::Vector3d(std::cos(kDip_rad), 0.0, std::sin(kDip_rad));
   for (int i = 0; i <= 600; ++i) {
     const double t = 0.1 * i;
-    const Eigen::Matrix3d C_WD = unit_attitude(t, yaw_rate_radps);
+    const Eigen::Matrix3d C_WD = rocking_attitude(t, yaw_rate_radps, roll_rad);
+    Eigen::Vector3d noise;
+    for (int k = 0; k < 3; ++k) {
+      noise[k] = noise_gauss * normal();
+    }
     const double g = atmosphere::gravity_mps2(3000.0 - 50.0 * t);
     s.push_back({t, Eigen::Vector3d(0.0, 0.0, yaw_rate_radps),
                  C_WD.transpose() * Eigen::Vector3d(0.0, 0.0, -g),
-                 C_WD.transpose() * B_W + hard_iron});
+                 soft_iron * (C_WD.transpose() * B_W) + hard_iron + noise});
   }
   return s;
 }
@@ -112,6 +141,107 @@ TEST(LogAttitude, AMagnetometerWhoseFieldChangesAsTheUnitTurnsIsRefused) {
   for (const auto& x : r.r_W) {
     EXPECT_EQ(x, Eigen::Vector3d::Zero());
   }
+}
+
+// A unit that turns about the vertical and rocks +-0.7 rad about its roll axis over the
+// window: its rows cover the sphere enough for the hard-iron offset (0.25 gauss, larger
+// than the field's horizontal part) to be fitted, and the attitude with the offset
+// removed is the calibrated unit's.
+TEST(LogAttitude, AHardIronOffsetIsFittedAndRemovedWhenTheUnitTurnedAboutTwoAxes) {
+  const Eigen::Vector3d offset(0.15, -0.2, 0.05);
+  const double yaw = 2.0 * kPi / 50.0;
+  const Track calibrated = read(sensors(yaw, Eigen::Vector3d::Zero(), 1.2));
+  const Track offset_unit = read(sensors(yaw, offset, 1.2));
+  const LiftReference ref = lift_reference(calibrated, 5.0, 55.0);
+  const LiftReference r = lift_reference(offset_unit, 5.0, 55.0);
+  ASSERT_TRUE(ref.available) << ref.statement;
+  EXPECT_FALSE(ref.hard_iron) << "a calibrated unit is not re-calibrated";
+  ASSERT_TRUE(r.available) << r.statement;
+  ASSERT_TRUE(r.hard_iron);
+  EXPECT_TRUE(r.hard_iron->observable);
+  EXPECT_GT(r.field_spread_as_written, AttitudeOptions{}.max_field_spread);
+  EXPECT_LT(r.field_spread, 0.05);
+  // The rows are written to 1e-4 gauss: the offset to a few 1e-5.
+  EXPECT_LT((r.hard_iron->offset_D_gauss - offset).norm(), 1e-4)
+      << r.hard_iron->offset_D_gauss.transpose();
+  EXPECT_NEAR(r.hard_iron->radius_gauss, 0.5, 1e-4);
+  EXPECT_LT(r.hard_iron->residual_spread, 1e-3);
+  EXPECT_NE(r.statement.find("after the hard-iron offset"), std::string::npos) << r.statement;
+  EXPECT_NEAR(r.dip_rad, ref.dip_rad, 1e-4);
+  EXPECT_LT((r.r_D - ref.r_D).norm(), 1e-12);
+  int checked = 0;
+  for (std::size_t i = 0; i < r.r_W.size(); ++i) {
+    if (ref.r_W[i] != Eigen::Vector3d::Zero()) {
+      EXPECT_LT((r.r_W[i] - ref.r_W[i]).norm(), 1e-3) << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 490);
+}
+
+// The same offset on a unit that turns about the vertical only: its rows lie on a circle,
+// whose offset along the turn's axis no sphere gives. Refused, and why.
+TEST(LogAttitude, AHardIronOffsetIsNotFittedOnAUnitTurnedAboutOneAxis) {
+  const Track t = read(sensors(2.0 * kPi / 50.0, Eigen::Vector3d(0.15, -0.2, 0.05)));
+  const LiftReference r = lift_reference(t, 5.0, 55.0);
+  EXPECT_FALSE(r.available);
+  ASSERT_TRUE(r.hard_iron);
+  EXPECT_FALSE(r.hard_iron->observable);
+  EXPECT_LT(r.hard_iron->turn, AttitudeOptions{}.min_calibration_turn);
+  EXPECT_NE(r.statement.find("did not turn enough"), std::string::npos) << r.statement;
+}
+
+// A field that changed within the window (the offset steps by 0.21 gauss at t = 30 s, as
+// when the unit's surroundings change): no one sphere holds the rows, their |B| spread
+// about the fitted one stays above the bound, and the attitude is refused.
+TEST(LogAttitude, AFieldThatChangedIsRefusedAfterTheHardIronFit) {
+  auto s = sensors(2.0 * kPi / 50.0, Eigen::Vector3d(0.15, -0.2, 0.05), 1.2);
+  for (auto& p : s) {
+    if (p.t_s >= 30.0) {
+      p.B_D_gauss += Eigen::Vector3d(0.12, 0.12, -0.12);
+    }
+  }
+  const LiftReference r = lift_reference(read(s), 5.0, 55.0);
+  EXPECT_FALSE(r.available);
+  ASSERT_TRUE(r.hard_iron);
+  EXPECT_GT(r.hard_iron->residual_spread, AttitudeOptions{}.max_field_spread);
+  EXPECT_NE(r.statement.find("or a field that changed?): no attitude"), std::string::npos)
+      << r.statement;
+}
+
+// The offset's standard uncertainty is the scatter of the fitted offset over noise
+// realisations. 100 seeds of 3 mgauss white noise per axis (the LIS3MDL's order at its
+// 80 Hz rate): each component within 2 u of the truth in at least 90 % of the 300 cases
+// (expected 95.4 %; 90 % is 3.8 binomial standard deviations below) and the z RMS in
+// [0.8, 1.2] (its standard deviation over 300 cases is ~0.04): a u too large or too
+// small fails.
+TEST(LogAttitude, TheHardIronOffsetsUncertaintyCoversItsScatterOverAHundredSeeds) {
+  const Eigen::Vector3d offset(0.15, -0.2, 0.05);
+  int within = 0;
+  int n = 0;
+  double z2 = 0.0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const auto s = sensors(2.0 * kPi / 50.0, offset, 1.2, Eigen::Matrix3d::Identity(), 3e-3, seed);
+    std::vector<MagSample> mag;
+    for (const auto& p : s) {
+      mag.push_back({0, p.t_s, p.B_D_gauss});
+    }
+    const HardIronFit h = fit_hard_iron(mag, 5.0, 55.0);
+    ASSERT_TRUE(h.observable) << h.statement;
+    for (int k = 0; k < 3; ++k) {
+      const double z = (h.offset_D_gauss[k] - offset[k]) / h.u_offset_D_gauss[k];
+      within += std::abs(z) <= 2.0 ? 1 : 0;
+      z2 += z * z;
+      ++n;
+    }
+  }
+  const double z_rms = std::sqrt(z2 / n);
+  EXPECT_EQ(n, 300);
+  EXPECT_GE(within, 270) << "of " << n;
+  EXPECT_GT(z_rms, 0.8);
+  EXPECT_LT(z_rms, 1.2);
+  std::cout << "hard-iron offset within 2 u in " << within << " of " << n << ", z RMS " << z_rms
+            << "\n";
 }
 
 TEST(LogAttitude, WithoutTheSensorRowsThereIsNone) {

@@ -78,12 +78,21 @@ TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = read_json(dir / "out" / "jump.json");
   // The unit's magnetometer is not calibrated (|B| spans 0.56 of its median in the
-  // freefall): no attitude, the lift in the vertical plane, said on stderr and in jump.json.
+  // freefall). The unit turns about every axis there, so a hard-iron offset is fitted and
+  // its rows then lie on a sphere (|B| spread ~0.03); but it turns within the +-5 s
+  // window, so the sensors' means still span ~0.24 and are not one attitude's: no
+  // attitude, the lift in the vertical plane, said on stderr and in jump.json.
   EXPECT_GT(j["log"]["imu_rows"].get<int>(), 20000);
   EXPECT_GT(j["log"]["magnetometer_rows"].get<int>(), 20000);
   EXPECT_FALSE(j["attitude"]["available"].get<bool>());
+  EXPECT_GT(j["attitude"]["field_spread_as_written"].get<double>(), 0.5);
   EXPECT_GT(j["attitude"]["field_spread"].get<double>(), 0.15);
-  EXPECT_NE(run.err.find("hard-iron offset?): no attitude (no_attitude)"), std::string::npos)
+  ASSERT_TRUE(j["attitude"]["hard_iron"].is_object());
+  EXPECT_TRUE(j["attitude"]["hard_iron"]["observable"].get<bool>());
+  EXPECT_LT(j["attitude"]["hard_iron"]["residual_spread"].get<double>(), 0.15);
+  EXPECT_NEAR(j["attitude"]["hard_iron"]["field_gauss"].get<double>(), 0.55, 0.05);
+  EXPECT_NE(run.err.find("the unit turns within the window, no attitude (no_attitude)"),
+            std::string::npos)
       << run.err;
   EXPECT_EQ(j["identified"]["lift_direction"], "vertical_plane");
   ASSERT_EQ(j["provenance"]["inputs"].size(), 2U);
