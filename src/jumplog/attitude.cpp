@@ -146,20 +146,12 @@ HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, d
   const bool determined =
       turned && std::isfinite(u_max) && u_max <= options.max_hard_iron_u * out.radius_gauss;
   out.observable = determined;
-  {
-    std::vector<double> r;
-    r.reserve(m.size());
-    for (const Eigen::Vector3d& x : m) {
-      r.push_back((x - out.offset_D_gauss).norm());
-    }
-    std::sort(r.begin(), r.end());
-    const auto pct = [&](double q) {
-      return r[static_cast<std::size_t>(q * static_cast<double>(r.size() - 1))];
-    };
-    const double med = r[r.size() / 2];
-    out.residual_spread =
-        med > 0.0 ? (pct(0.95) - pct(0.05)) / med : std::numeric_limits<double>::infinity();
+  std::vector<double> radii;
+  radii.reserve(m.size());
+  for (const Eigen::Vector3d& x : m) {
+    radii.push_back((x - out.offset_D_gauss).norm());
   }
+  out.residual_spread = detail::relative_spread(radii);
   if (!turned) {
     out.statement = fmt::format(
         "the unit did not turn enough to fit a hard-iron offset on its {} rows (smallest "
@@ -225,18 +217,12 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   // as the unit turns. The field's magnitude must hold within max_field_spread (its 5-95 %
   // range relative to the median) for its direction to be trusted.
   const auto spread = [&](const Eigen::Vector3d& offset, double* median) {
-    std::vector<double> sorted;
-    sorted.reserve(pairs.size());
+    std::vector<double> magnitudes;
+    magnitudes.reserve(pairs.size());
     for (const Pair& p : pairs) {
-      sorted.push_back((p.B_D - offset).norm());
+      magnitudes.push_back((p.B_D - offset).norm());
     }
-    std::sort(sorted.begin(), sorted.end());
-    const auto pct = [&](double q) {
-      return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
-    };
-    *median = sorted[sorted.size() / 2];  // detail::median's, of a sorted sample
-    return *median > 0.0 ? (pct(0.95) - pct(0.05)) / *median
-                         : std::numeric_limits<double>::infinity();
+    return detail::relative_spread(magnitudes, median);
   };
   double B_median = 0.0;
   out.field_spread = spread(Eigen::Vector3d::Zero(), &B_median);

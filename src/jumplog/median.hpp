@@ -1,9 +1,11 @@
 // The median of a sample, as the jumplog stage takes it (events, air data, the reader's
-// gap rule, the attitude). Private to the jumplog stage.
+// gap rule, the attitude), and the sample's 5-95 % range relative to it (the attitude's
+// field-magnitude rules). Private to the jumplog stage.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace sitfly::jumplog::detail {
@@ -13,6 +15,21 @@ inline double median(std::vector<double>& x) {
   const auto mid = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
   std::nth_element(x.begin(), mid, x.end());
   return *mid;
+}
+
+/// The 5-95 % range of `x`, non-empty, relative to its median (x is sorted; the
+/// percentiles are the order statistics at floor(q (n - 1))); infinity when the median is
+/// not positive. `*median_out`, when given, receives the median.
+inline double relative_spread(std::vector<double>& x, double* median_out = nullptr) {
+  std::sort(x.begin(), x.end());
+  const auto at = [&](double q) {
+    return x[static_cast<std::size_t>(q * static_cast<double>(x.size() - 1))];
+  };
+  const double med = x[x.size() / 2];  // median()'s, of a sorted sample
+  if (median_out != nullptr) {
+    *median_out = med;
+  }
+  return med > 0.0 ? (at(0.95) - at(0.05)) / med : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace sitfly::jumplog::detail
