@@ -152,11 +152,19 @@ HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, d
     radii.push_back((x - out.offset_D_gauss).norm());
   }
   out.residual_spread = detail::relative_spread(radii);
+  // The statement names the first rule broken (AttitudeOptions), or the fit.
   if (!turned) {
     out.statement = fmt::format(
         "the unit did not turn enough to fit a hard-iron offset on its {} rows (smallest "
         "principal spread {} of the field, below {})",
         m.size(), format_double(out.turn, 3), format_double(options.min_calibration_turn, 3));
+  } else if (!(out.residual_spread <= options.max_field_spread)) {
+    out.statement = fmt::format(
+        "no sphere holds the rows: about the closest (offset ({}, {}, {}) gauss, field {} "
+        "gauss) |B| spans {}, above {} (a soft-iron distortion, or a field that changed?)",
+        format_double(out.offset_D_gauss.x(), 4), format_double(out.offset_D_gauss.y(), 4),
+        format_double(out.offset_D_gauss.z(), 4), format_double(out.radius_gauss, 4),
+        format_double(out.residual_spread, 3), format_double(options.max_field_spread, 3));
   } else if (!determined) {
     out.statement = fmt::format(
         "the hard-iron offset fitted on {} rows is not determined (u {} gauss, above {} of "
@@ -164,6 +172,7 @@ HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, d
         m.size(), format_double(u_max, 3), format_double(options.max_hard_iron_u, 3),
         format_double(out.radius_gauss, 4));
   } else {
+    out.usable = true;
     out.statement = fmt::format(
         "hard-iron offset ({}, {}, {}) gauss (u {}) fitted on {} rows, field {} gauss, "
         "|B| spread of the rows {}",
@@ -238,37 +247,25 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
         format_double(options.max_field_spread, 3));
     out.hard_iron = fit_hard_iron(track.mag, t_start_s, t_end_s, options);
     const HardIronFit& h = *out.hard_iron;
-    if (h.turn >= options.min_calibration_turn &&
-        !(h.residual_spread <= options.max_field_spread)) {
-      out.statement = fmt::format(
-          "{}; no sphere holds the rows: about the closest (offset ({}, {}, {}) gauss, field {} "
-          "gauss) |B| spans {}, above {} (a soft-iron distortion, or a field that changed?): "
-          "no attitude",
-          as_written, format_double(h.offset_D_gauss.x(), 4),
-          format_double(h.offset_D_gauss.y(), 4), format_double(h.offset_D_gauss.z(), 4),
-          format_double(h.radius_gauss, 4), format_double(h.residual_spread, 3),
-          format_double(options.max_field_spread, 3));
-      return out;
-    }
-    if (!h.observable) {
+    if (!h.usable) {
       out.statement = fmt::format("{}; {}: no attitude", as_written, h.statement);
       return out;
     }
-    out.field_spread = spread(out.hard_iron->offset_D_gauss, &B_median);
+    out.field_spread = spread(h.offset_D_gauss, &B_median);
     if (!(out.field_spread <= options.max_field_spread)) {
       // The rows lie on the sphere, their means over the window do not: the unit turns
       // within the smoothing window, and the means are not one attitude's.
       out.statement = fmt::format(
           "{}; with the {}, the field's means over the +-{} s window still span {}: the unit "
           "turns within the window, no attitude",
-          as_written, out.hard_iron->statement, format_double(options.smoothing_half_window_s, 3),
+          as_written, h.statement, format_double(options.smoothing_half_window_s, 3),
           format_double(out.field_spread, 3));
       return out;
     }
     for (Pair& p : pairs) {
-      p.B_D -= out.hard_iron->offset_D_gauss;
+      p.B_D -= h.offset_D_gauss;
     }
-    calibration = fmt::format(" after the {} (|B| spread as written {})", out.hard_iron->statement,
+    calibration = fmt::format(" after the {} (|B| spread as written {})", h.statement,
                               format_double(out.field_spread_as_written, 3));
   }
   // The dip: where f_W is up (within the tolerances, a steady fall or the unit at rest),

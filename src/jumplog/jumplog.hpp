@@ -271,12 +271,14 @@ struct AttitudeOptions {
   double gravity_tolerance = 0.05;
 };
 
-/// A magnetometer's hard-iron offset: |B_D - b| = r for every row, fitted linearly
-/// (|m|^2 = 2 m.b + (r^2 - |b|^2), linear in b and r^2 - |b|^2: the four-element
-/// calibration of Ozyagcilar, NXP application note AN4246, 2015, without soft iron).
+/// A magnetometer's hard-iron offset: |B_D - b| = r for every row. Started by the linear
+/// fit |m|^2 = 2 m.b + (r^2 - |b|^2) (the four-element calibration of Ozyagcilar, NXP
+/// application note AN4246, 2015, without soft iron), refined by Gauss-Newton on the
+/// geometric residuals |m - b| - r (attitude.cpp).
 struct HardIronFit {
   bool observable = false;  ///< the turns determine b (AttitudeOptions' two rules)
-  std::string statement;
+  bool usable = false;      ///< observable, and the rows lie on the sphere
+  std::string statement;    ///< the first rule broken, or the fit
   Eigen::Vector3d offset_D_gauss = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_offset_D_gauss = Eigen::Vector3d::Zero();  ///< standard uncertainty of b
   double radius_gauss = 0.0;                                   ///< the field's magnitude
@@ -286,8 +288,8 @@ struct HardIronFit {
 };
 
 /// The hard-iron fit over the $MAG rows with t in [t_start_s, t_end_s]. `observable`
-/// says that the turns determine b; whether a sphere describes the rows (no soft iron, a
-/// steady field) is residual_spread against AttitudeOptions::max_field_spread.
+/// says that the turns determine b; `usable` adds that a sphere describes the rows (no
+/// soft iron, a steady field: residual_spread within AttitudeOptions::max_field_spread).
 HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, double t_end_s,
                           const AttitudeOptions& options = {});
 
