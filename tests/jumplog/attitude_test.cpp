@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
-#include <random>
 
 #include <Eigen/Geometry>
 
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
+#include "synth/random.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -58,25 +58,20 @@ Eigen::Matrix3d rocking_attitude(double t_s, double yaw_rate_radps, double roll_
 /// The sensors of that unit in the steady fall: the specific force is up (-g e_D), the
 /// field (cos I, 0, sin I) 0.5 gauss; `hard_iron` added to the field in the unit's axes,
 /// the field distorted by `soft_iron` and given white noise of `noise_gauss` per axis
-/// (seeded; Box-Muller on mt19937_64, the same draws on every platform).
+/// (seeded: synth::Rng, the same draws on every platform).
 std::vector<SensorPoint> sensors(double yaw_rate_radps, const Eigen::Vector3d& hard_iron,
                                  double roll_rad = 0.0,
                                  const Eigen::Matrix3d& soft_iron = Eigen::Matrix3d::Identity(),
                                  double noise_gauss = 0.0, std::uint64_t seed = 1) {
   std::vector<SensorPoint> s;
-  std::mt19937_64 rng(seed);
-  const auto normal = [&rng] {
-    const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
-    const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-  };
+  synth::Rng rng(seed);
   const Eigen::Vector3d B_W = 0.5 * Eigen::Vector3d(std::cos(kDip_rad), 0.0, std::sin(kDip_rad));
   for (int i = 0; i <= 600; ++i) {
     const double t = 0.1 * i;
     const Eigen::Matrix3d C_WD = rocking_attitude(t, yaw_rate_radps, roll_rad);
     Eigen::Vector3d noise;
     for (int k = 0; k < 3; ++k) {
-      noise[k] = noise_gauss * normal();
+      noise[k] = noise_gauss * rng.normal();
     }
     const double g = atmosphere::gravity_mps2(3000.0 - 50.0 * t);
     s.push_back({t, Eigen::Vector3d(0.0, 0.0, yaw_rate_radps),
