@@ -9,6 +9,12 @@ add_test(NAME Architecture.CheckerCatchesPlantedViolations
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Architecture.IncludesAndLinksFollowTheTable
                      Architecture.CheckerCatchesPlantedViolations PROPERTIES LABELS architecture)
+# scripts/check-function-length against planted sources (the tree itself is checked by .ci/run).
+add_test(NAME Architecture.FunctionLengthCheckerMeasuresPlantedFunctions
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Architecture.FunctionLengthCheckerMeasuresPlantedFunctions
+                     PROPERTIES LABELS architecture)
 # scripts/mutate's outcomes (kill with the test named, timeout, crash, dirty tree).
 add_test(NAME Scripts.MutateTellsTimeoutsAndCrashesFromKills
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mutate_test.py
