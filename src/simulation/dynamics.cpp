@@ -242,6 +242,97 @@ Sample Dynamics::sample(double t_s, const StateVector& x) const {
   return s;
 }
 
+// The motion of the body at (t, x): position, attitude, momenta and the velocities
+// they give (derivative's first step).
+struct Dynamics::Kinematics {
+  Eigen::Vector3d p_W;
+  Eigen::Quaterniond q;
+  Eigen::Matrix3d R;  // R_WB
+  Eigen::Vector3d P;
+  Eigen::Vector3d H;
+  Eigen::Vector3d Pp;  // P less the limbs' part
+  Eigen::Vector3d Hp;
+  Eigen::Vector3d w;
+  Eigen::Vector3d v;
+  Eigen::Vector3d com_W;  // R * CoM offset from Ro
+};
+
+// The environment of the body: air at Ro, gravity at the CoM (header).
+struct Dynamics::Surroundings {
+  double altitude_m = 0.0;
+  atmosphere::AirState atm;
+  AirData air;
+  double g = 0.0;  // reported magnitude (round Earth: only when a sample is asked for)
+  Eigen::Vector3d g_B = Eigen::Vector3d::Zero();
+  double cm_altitude_m = 0.0;  // flat Earth only
+  wgs84::InertialPoint round;  // round Earth only
+};
+
+Dynamics::Surroundings Dynamics::flat_surroundings(double t_s, const Kinematics& k) const {
+  Surroundings e;
+  e.altitude_m = -k.p_W.z();
+  e.atm = environment_.atmosphere->at(e.altitude_m);
+  Eigen::Vector3d v_air = k.v;
+  if (!environment_.wind.empty()) {
+    v_air -= k.R.transpose() * environment_.wind.at(e.altitude_m);
+  }
+  if (mode_ == Mode::kLongitudinal) {
+    v_air.y() = 0.0;
+  }
+  e.air = make_air_data(v_air, k.w, e.atm.density_kgm3, e.atm.speed_of_sound_mps, t_s);
+  // Gravity at the CoM (paper eq. 16): g_B = R^T (0, 0, g) = g * (row 2 of R)^T.
+  e.cm_altitude_m = e.altitude_m - k.com_W.z();
+  e.g = environment_.gravity == GravityModel::kConstant ? environment_.constant_gravity_mps2
+                                                        : atmosphere::gravity_mps2(e.cm_altitude_m);
+  e.g_B = e.g * k.R.row(2).transpose();
+  return e;
+}
+
+Dynamics::Surroundings Dynamics::round_surroundings(double t_s, const Kinematics& k,
+                                                    bool report_g) const {
+  Surroundings e;
+  e.round = wgs84::locate_inertial(t_s, k.p_W);
+  e.altitude_m = e.round.geodetic.height_m;
+  e.atm = environment_.atmosphere->at(e.altitude_m);
+  const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
+  Eigen::Vector3d v_air_I = omega_I.cross(k.p_W);  // the air moves with the Earth
+  if (!environment_.wind.empty()) {
+    v_air_I += e.round.R_IN * environment_.wind.at(e.altitude_m);
+  }
+  const Eigen::Vector3d R_T_omega = k.R.transpose() * omega_I;
+  e.air = make_air_data(k.v - k.R.transpose() * v_air_I, k.w - R_T_omega, e.atm.density_kgm3,
+                        e.atm.speed_of_sound_mps, t_s);
+  Eigen::Vector3d g_I = Eigen::Vector3d::Zero();
+  switch (environment_.gravity) {
+    case GravityModel::kJ2:
+      g_I = wgs84::gravitation_j2(k.p_W + k.com_W);
+      break;
+    case GravityModel::kInverseSquare:
+      g_I = wgs84::gravitation_point_mass(k.p_W + k.com_W);
+      break;
+    case GravityModel::kConstant: {
+      // g0 is gravity as a plumb line feels it on the Earth (standard gravity, CGPM
+      // 1901: gravitation plus the centrifugal term), along the ellipsoid normal, the
+      // direction of normal gravity (Hofmann-Wellenhof & Moritz, "Physical Geodesy",
+      // 2nd ed., sec. 2.7 and 2.8: g = grad(V + Phi), Phi = Omega^2 (x^2 + y^2) / 2).
+      // The state is inertial, where the centrifugal term appears from the rotation by
+      // itself, so the gravitation is g0 down minus the centrifugal acceleration:
+      // g_grav = g0 n_down + Omega x (Omega x r).
+      const Eigen::Vector3d r_cm = k.p_W + k.com_W;
+      g_I = environment_.constant_gravity_mps2 * e.round.R_IN.col(2) +
+            wgs84::kOmega_radps * wgs84::kOmega_radps * Eigen::Vector3d(-r_cm.x(), -r_cm.y(), 0.0);
+      break;
+    }
+  }
+  e.g_B = k.R.transpose() * g_I;
+  if (report_g) {
+    // Reported only (a square root per derivative otherwise); constant: the g0 felt.
+    e.g = environment_.gravity == GravityModel::kConstant ? environment_.constant_gravity_mps2
+                                                          : g_I.norm();
+  }
+  return e;
+}
+
 StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) const {
   MassTerms local;
   const MassTerms* mt = constant_terms_.get();
@@ -249,99 +340,38 @@ StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) 
     local = mass_terms(t_s);
     mt = &local;
   }
-  const Eigen::Vector3d p_W = packed::p_WRo_W(x);
-  const Eigen::Quaterniond q = packed::q_WB(x);
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();  // R_WB
-  const Eigen::Vector3d P = packed::P_B(x);
-  const Eigen::Vector3d H = packed::H_Ro_B(x);
+  Kinematics k;
+  k.p_W = packed::p_WRo_W(x);
+  k.q = packed::q_WB(x);
+  k.R = k.q.normalized().toRotationMatrix();
+  k.P = packed::P_B(x);
+  k.H = packed::H_Ro_B(x);
 
   // Velocities from momenta (Schur complement of the 6x6 mass matrix, header).
-  const Eigen::Vector3d Pp = P - mt->S_rate;
-  const Eigen::Vector3d Hp = H - mt->h_rel;
-  const Eigen::Vector3d w = mt->J_c_inv * (Hp - mt->S.cross(Pp) / mt->m);
-  const Eigen::Vector3d v = (Pp + mt->S.cross(w)) / mt->m;
+  k.Pp = k.P - mt->S_rate;
+  k.Hp = k.H - mt->h_rel;
+  k.w = mt->J_c_inv * (k.Hp - mt->S.cross(k.Pp) / mt->m);
+  k.v = (k.Pp + mt->S.cross(k.w)) / mt->m;
+  k.com_W = k.R * mt->com;
 
-  // The environment of the body: air at Ro, gravity at the CoM (header).
-  double altitude_m = 0.0;
-  atmosphere::AirState atm;
-  AirData air;
-  double g = 0.0;
-  Eigen::Vector3d g_B = Eigen::Vector3d::Zero();
-  double cm_altitude_m = 0.0;
-  const Eigen::Vector3d com_W = R * mt->com;
-  wgs84::InertialPoint round;
-  if (environment_.earth == EarthModel::kFlat) {
-    altitude_m = -p_W.z();
-    atm = environment_.atmosphere->at(altitude_m);
-    Eigen::Vector3d v_air = v;
-    if (!environment_.wind.empty()) {
-      v_air -= R.transpose() * environment_.wind.at(altitude_m);
-    }
-    if (mode_ == Mode::kLongitudinal) {
-      v_air.y() = 0.0;
-    }
-    air = make_air_data(v_air, w, atm.density_kgm3, atm.speed_of_sound_mps, t_s);
-    // Gravity at the CoM (paper eq. 16): g_B = R^T (0, 0, g) = g * (row 2 of R)^T.
-    cm_altitude_m = altitude_m - com_W.z();
-    g = environment_.gravity == GravityModel::kConstant ? environment_.constant_gravity_mps2
-                                                        : atmosphere::gravity_mps2(cm_altitude_m);
-    g_B = g * R.row(2).transpose();
-  } else {
-    round = wgs84::locate_inertial(t_s, p_W);
-    altitude_m = round.geodetic.height_m;
-    atm = environment_.atmosphere->at(altitude_m);
-    const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
-    Eigen::Vector3d v_air_I = omega_I.cross(p_W);  // the air moves with the Earth
-    if (!environment_.wind.empty()) {
-      v_air_I += round.R_IN * environment_.wind.at(altitude_m);
-    }
-    const Eigen::Vector3d R_T_omega = R.transpose() * omega_I;
-    air = make_air_data(v - R.transpose() * v_air_I, w - R_T_omega, atm.density_kgm3,
-                        atm.speed_of_sound_mps, t_s);
-    Eigen::Vector3d g_I = Eigen::Vector3d::Zero();
-    switch (environment_.gravity) {
-      case GravityModel::kJ2:
-        g_I = wgs84::gravitation_j2(p_W + com_W);
-        break;
-      case GravityModel::kInverseSquare:
-        g_I = wgs84::gravitation_point_mass(p_W + com_W);
-        break;
-      case GravityModel::kConstant: {
-        // g0 is gravity as a plumb line feels it on the Earth (standard gravity, CGPM
-        // 1901: gravitation plus the centrifugal term), along the ellipsoid normal, the
-        // direction of normal gravity (Hofmann-Wellenhof & Moritz, "Physical Geodesy",
-        // 2nd ed., sec. 2.7 and 2.8: g = grad(V + Phi), Phi = Omega^2 (x^2 + y^2) / 2).
-        // The state is inertial, where the centrifugal term appears from the rotation by
-        // itself, so the gravitation is g0 down minus the centrifugal acceleration:
-        // g_grav = g0 n_down + Omega x (Omega x r).
-        const Eigen::Vector3d r_cm = p_W + com_W;
-        g_I =
-            environment_.constant_gravity_mps2 * round.R_IN.col(2) +
-            wgs84::kOmega_radps * wgs84::kOmega_radps * Eigen::Vector3d(-r_cm.x(), -r_cm.y(), 0.0);
-        break;
-      }
-    }
-    g_B = R.transpose() * g_I;
-    if (out != nullptr) {
-      // Reported only (a square root per derivative otherwise); constant: the g0 felt.
-      g = environment_.gravity == GravityModel::kConstant ? environment_.constant_gravity_mps2
-                                                          : g_I.norm();
-    }
-  }
-  const AeroLoads aero = aero_->loads(air);
+  const Surroundings e = environment_.earth == EarthModel::kFlat
+                             ? flat_surroundings(t_s, k)
+                             : round_surroundings(t_s, k, out != nullptr);
+  const AeroLoads aero = aero_->loads(e.air);
 
-  const Eigen::Vector3d F = aero.F_B + mt->m * g_B;
-  const Eigen::Vector3d M = aero.M_Ro_B + mt->S.cross(g_B);
+  const Eigen::Vector3d F = aero.F_B + mt->m * e.g_B;
+  const Eigen::Vector3d M = aero.M_Ro_B + mt->S.cross(e.g_B);
 
   StateVector dx;
-  Eigen::Vector3d P_dot = F - w.cross(P);               // paper eq. 5, momentum form
-  Eigen::Vector3d H_dot = M - w.cross(H) - v.cross(P);  // paper eq. 6 about moving Ro
+  const Eigen::Vector3d& w = k.w;
+  Eigen::Vector3d P_dot = F - w.cross(k.P);                   // paper eq. 5, momentum form
+  Eigen::Vector3d H_dot = M - w.cross(k.H) - k.v.cross(k.P);  // paper eq. 6 about moving Ro
   if (mode_ == Mode::kLongitudinal) {
     P_dot.y() = 0.0;
     H_dot.x() = 0.0;
     H_dot.z() = 0.0;
   }
-  packed::p_WRo_W(dx) = R * v;
+  packed::p_WRo_W(dx) = k.R * k.v;
   // dq/dt = 1/2 q (x) (0, w): scalar -1/2 q_v.w, vector 1/2 (q_w w + q_v x w).
   const Eigen::Vector3d qv = packed::q_WB_vec(x);
   packed::q_WB_wxyz(dx) << -0.5 * qv.dot(w), 0.5 * (packed::q_WB_w(x) * w + qv.cross(w));
@@ -349,61 +379,68 @@ StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) 
   packed::H_Ro_B(dx) = H_dot;
 
   if (out != nullptr) {
-    Sample& s = *out;
-    s.t_s = t_s;
-    s.state = State::from_vector(x);
-    s.vel = {v, w};
-    s.air = air;
-    s.atmosphere = atm;
-    s.mach = air.airspeed_mps / atm.speed_of_sound_mps;
-    s.gravity_mps2 = g;
-    s.aero = aero;
-    s.altitude_m = altitude_m;
-    s.kinetic_energy_J = 0.5 * (v.dot(Pp) + w.dot(Hp));
-    s.P_W = R * P;
-    s.H_O_W = R * H + p_W.cross(R * P);
-    if (environment_.earth == EarthModel::kFlat) {
-      s.v_Bcm_W = R * P / mt->m;
-      s.euler_rad = euler_zyx_rad(q);
-      s.potential_energy_J =
-          environment_.gravity == GravityModel::kConstant
-              ? mt->m * g * cm_altitude_m
-              : mt->m * kStandardGravity_mps2 * atmosphere::geopotential_altitude_m(cm_altitude_m);
-      s.north_m = p_W.x();
-      s.east_m = p_W.y();
-      // Tangent plane at the drop point, local radii.
-      s.latitude_rad = environment_.latitude_rad + s.north_m / origin_meridian_radius_m_;
-      s.longitude_rad = environment_.longitude_rad + s.east_m / origin_parallel_radius_m_;
-      s.v_WRo_N_mps = R * v;
-      s.v_ERo_B_mps = v;
-    } else {
-      const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
-      const Eigen::Matrix3d R_NI = round.R_IN.transpose();
-      const Eigen::Vector3d p_cm = p_W + com_W;
-      s.v_Bcm_W = R_NI * (R * P / mt->m - omega_I.cross(p_cm));
-      s.euler_rad = euler_zyx_rad(Eigen::Quaterniond(R_NI * R));
-      switch (environment_.gravity) {
-        case GravityModel::kJ2:
-          s.potential_energy_J = mt->m * wgs84::potential_j2(p_cm);
-          break;
-        case GravityModel::kInverseSquare:
-          s.potential_energy_J = mt->m * wgs84::potential_point_mass(p_cm);
-          break;
-        case GravityModel::kConstant:  // m g h of the CoM, h along the local normal at Ro
-          s.potential_energy_J = mt->m * g * (altitude_m - (R_NI * com_W).z());
-          break;
-      }
-      s.latitude_rad = round.geodetic.latitude_rad();
-      s.longitude_rad = round.geodetic.longitude_rad();
-      s.north_m = (s.latitude_rad - environment_.latitude_rad) * origin_meridian_radius_m_;
-      s.east_m = std::remainder(s.longitude_rad - environment_.longitude_rad, 2.0 * kPi) *
-                 origin_parallel_radius_m_;
-      const Eigen::Vector3d v_rel_I = R * v - omega_I.cross(p_W);
-      s.v_WRo_N_mps = R_NI * v_rel_I;
-      s.v_ERo_B_mps = R.transpose() * v_rel_I;
-    }
+    fill_sample(*out, t_s, x, *mt, k, e, aero);
   }
   return dx;
+}
+
+void Dynamics::fill_sample(Sample& s, double t_s, const StateVector& x, const MassTerms& mt,
+                           const Kinematics& k, const Surroundings& e,
+                           const AeroLoads& aero) const {
+  const Eigen::Matrix3d& R = k.R;
+  const Eigen::Vector3d& p_W = k.p_W;
+  s.t_s = t_s;
+  s.state = State::from_vector(x);
+  s.vel = {k.v, k.w};
+  s.air = e.air;
+  s.atmosphere = e.atm;
+  s.mach = e.air.airspeed_mps / e.atm.speed_of_sound_mps;
+  s.gravity_mps2 = e.g;
+  s.aero = aero;
+  s.altitude_m = e.altitude_m;
+  s.kinetic_energy_J = 0.5 * (k.v.dot(k.Pp) + k.w.dot(k.Hp));
+  s.P_W = R * k.P;
+  s.H_O_W = R * k.H + p_W.cross(R * k.P);
+  if (environment_.earth == EarthModel::kFlat) {
+    s.v_Bcm_W = R * k.P / mt.m;
+    s.euler_rad = euler_zyx_rad(k.q);
+    s.potential_energy_J =
+        environment_.gravity == GravityModel::kConstant
+            ? mt.m * e.g * e.cm_altitude_m
+            : mt.m * kStandardGravity_mps2 * atmosphere::geopotential_altitude_m(e.cm_altitude_m);
+    s.north_m = p_W.x();
+    s.east_m = p_W.y();
+    // Tangent plane at the drop point, local radii.
+    s.latitude_rad = environment_.latitude_rad + s.north_m / origin_meridian_radius_m_;
+    s.longitude_rad = environment_.longitude_rad + s.east_m / origin_parallel_radius_m_;
+    s.v_WRo_N_mps = R * k.v;
+    s.v_ERo_B_mps = k.v;
+    return;
+  }
+  const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
+  const Eigen::Matrix3d R_NI = e.round.R_IN.transpose();
+  const Eigen::Vector3d p_cm = p_W + k.com_W;
+  s.v_Bcm_W = R_NI * (R * k.P / mt.m - omega_I.cross(p_cm));
+  s.euler_rad = euler_zyx_rad(Eigen::Quaterniond(R_NI * R));
+  switch (environment_.gravity) {
+    case GravityModel::kJ2:
+      s.potential_energy_J = mt.m * wgs84::potential_j2(p_cm);
+      break;
+    case GravityModel::kInverseSquare:
+      s.potential_energy_J = mt.m * wgs84::potential_point_mass(p_cm);
+      break;
+    case GravityModel::kConstant:  // m g h of the CoM, h along the local normal at Ro
+      s.potential_energy_J = mt.m * e.g * (e.altitude_m - (R_NI * k.com_W).z());
+      break;
+  }
+  s.latitude_rad = e.round.geodetic.latitude_rad();
+  s.longitude_rad = e.round.geodetic.longitude_rad();
+  s.north_m = (s.latitude_rad - environment_.latitude_rad) * origin_meridian_radius_m_;
+  s.east_m = std::remainder(s.longitude_rad - environment_.longitude_rad, 2.0 * kPi) *
+             origin_parallel_radius_m_;
+  const Eigen::Vector3d v_rel_I = R * k.v - omega_I.cross(p_W);
+  s.v_WRo_N_mps = R_NI * v_rel_I;
+  s.v_ERo_B_mps = R.transpose() * v_rel_I;
 }
 
 double Dynamics::altitude_m(double t_s, const StateVector& x) const {

@@ -254,8 +254,15 @@ class Dynamics {
 
  private:
   struct MassTerms;
+  struct Kinematics;
+  struct Surroundings;
   MassTerms mass_terms(double t_s) const;
-  /// Round Earth at (t, p_I): geodetic position of Ro and R_IN there.
+  // derivative's steps: the air and gravity the body meets (flat or round Earth), and
+  // the sample's derived quantities.
+  Surroundings flat_surroundings(double t_s, const Kinematics& k) const;
+  Surroundings round_surroundings(double t_s, const Kinematics& k, bool report_g) const;
+  void fill_sample(Sample& s, double t_s, const StateVector& x, const MassTerms& mt,
+                   const Kinematics& k, const Surroundings& e, const AeroLoads& aero) const;
 
   MassModel mass_;
   std::shared_ptr<const AeroModel> aero_;
