@@ -22,6 +22,7 @@
 #include "simulation/body_crossflow.hpp"
 #include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::simulation {
 namespace {

@@ -26,6 +26,7 @@
 #include "simulation/flight_request.hpp"
 #include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::cli {
 

@@ -4,8 +4,21 @@
 # core (dynamics, Earth models, integrators, events, scenario files, outputs) needs only
 # body's mass_properties.hpp (header only) and the atmosphere; compressibility.cpp the
 # drag rise with Mach over any AeroModel.
-set(_sim_sources aero_loads.cpp check_case.cpp check_case_io.cpp compressibility.cpp dynamics.cpp
-                 earth.cpp simulate.cpp output.cpp)
+set(_sim_sources
+    aero_loads.cpp
+    check_case.cpp
+    check_case_io.cpp
+    compressibility.cpp
+    dynamics.cpp
+    earth.cpp
+    events.cpp
+    flight_summary.cpp
+    integrators.cpp
+    output.cpp
+    output_sampling.cpp
+    simulate.cpp
+    stepper.cpp
+    trim.cpp)
 set(_sim_deps sitfly_atmosphere sitfly_common)
 if(TARGET sitfly_aero AND TARGET sitfly_body)
   list(APPEND _sim_sources identified_aero.cpp body_crossflow.cpp flight_request.cpp)

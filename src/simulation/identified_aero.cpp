@@ -11,6 +11,7 @@
 #include "common/tunnel_axes.hpp"
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::simulation {
 namespace {

@@ -8,21 +8,15 @@
 // range, lateral divergence). Writers for trajectory.csv and summary.json are in
 // output.hpp, separate from the physics.
 //
-// Integrators:
-//  - kRk4: classical fixed-step Runge-Kutta 4 (Hairer, Norsett & Wanner, "Solving ODEs I",
-//    sec. II.1), step Options::step_s.
-//  - kDormandPrince: adaptive Dormand-Prince 5(4) with FSAL (Dormand & Prince 1980;
-//    Hairer I, sec. II.4 and II.5: error norm with atol + rtol |x|, step factor
-//    0.9 err^(-1/5) limited to [0.2, 5]).
-// After every accepted step the quaternion is renormalised (projection onto |q| = 1;
-// the drift per step is O(h^5), the projection keeps it at round-off).
-//
-// Events (ground, opening altitude, the speed-report altitudes) are zero crossings of
-// altitude(t) - level. Inside the step where the sign changes, the crossing time is
-// found by a safeguarded secant (Illinois) iteration on tau -> altitude after ONE step
-// of the same method of length tau from the step start (so the event state is as
-// accurate as a step, not interpolated), to Options::event_time_tolerance_s. Output
-// samples inside a step are made the same way.
+// simulate() is the driver; its parts each have a header:
+//  - integrators.hpp: RK4 and Dormand-Prince 5(4), their Butcher tables and names;
+//  - stepper.hpp: one accepted step with its control (Dormand-Prince's adaptive step,
+//    the rules a step must satisfy) and the quaternion's renormalisation;
+//  - events.hpp: where inside a step the altitude falls through a level (ground,
+//    opening, speed reports), by a secant iteration on partial steps;
+//  - output_sampling.hpp: the trajectory's samples every output interval;
+//  - flight_summary.hpp: the Summary's accumulator (maxima, ranges, lateral divergence);
+//  - trim.hpp: the static trim and the initial state.
 //
 // simulate() is reentrant (no global state): Monte Carlo may call it from several
 // threads, each with its own Scenario (AeroModel and Atmosphere may be shared).
@@ -34,18 +28,14 @@
 
 #include "common/error.hpp"
 #include "simulation/dynamics.hpp"
+#include "simulation/integrators.hpp"
 
 namespace sitfly::simulation {
 
-enum class Integrator { kRk4, kDormandPrince };
-std::string_view name(Integrator integrator);  ///< "rk4", "dormand-prince"
-std::string_view name(Mode mode);              ///< "6dof", "longitudinal"
-/// "rk4", "dormand-prince" or its short name "dopri5"; nullopt for any other text.
-std::optional<Integrator> integrator_from_name(std::string_view name);
+std::string_view name(Mode mode);  ///< "6dof", "longitudinal"
 /// "6dof" or "longitudinal"; nullopt for any other text.
 std::optional<Mode> mode_from_name(std::string_view name);
 
-/// Initial state of the jumper.
 /// Initial state of the jumper. On the round Earth the position is the Environment's
 /// latitude and longitude at altitude_m above the ellipsoid, and every quantity is
 /// relative to the Earth and its local NED (the state itself is inertial, dynamics.hpp).
@@ -208,23 +198,8 @@ struct Result {
   State final_state;
 };
 
-/// Static trim about the centre of mass: the alpha (beta = 0, no rotation) where the
-/// aerodynamic pitching moment about the CoM vanishes with a restoring slope, searched
-/// in the model's alpha range (then in [-180, 180] deg). NaN when there is none.
-double static_trim_alpha_rad(const AeroModel& aero, const body::MassState& mass);
-
-/// The initial State of a scenario (the pitch resolved to trim when NaN; in longitudinal
-/// mode phi = 0 and the velocity is projected onto the vertical plane of psi).
-State initial_state(const Scenario& scenario, double* theta_used_rad = nullptr);
-
 /// Integrate. Throws sitfly::Error for an impossible scenario or options (the message
 /// names the setting); a failure during flight is Status::kFailed with a message.
 Result simulate(const Scenario& scenario, const Options& options);
-
-/// One integrator step of length h from (t, x), without renormalisation: RK4, or the
-/// 5th-order Dormand-Prince solution. `error` (if not null) receives the embedded
-/// error estimate (Dormand-Prince; zero for RK4).
-StateVector integrator_step(const Dynamics& dynamics, Integrator integrator, double t_s,
-                            const StateVector& x, double h_s, StateVector* error = nullptr);
 
 }  // namespace sitfly::simulation

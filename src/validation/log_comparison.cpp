@@ -15,6 +15,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "simulation/flight_request.hpp"
+#include "simulation/trim.hpp"
 #include "validation/quasi_steady.hpp"
 
 namespace sitfly::validation {

@@ -12,6 +12,7 @@
 #include "common/units.hpp"
 #include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::simulation {
 namespace {

@@ -9,6 +9,7 @@
 #include "aero_test_models.hpp"
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 #include "test_support.hpp"
 
 namespace sitfly::simulation {

@@ -7,6 +7,7 @@
 
 #include "common/units.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 #include "test_support.hpp"
 
 namespace sitfly::simulation {

@@ -13,6 +13,7 @@
 #include "atmosphere/wind.hpp"
 #include "jumplog/jumplog.hpp"
 #include "simulation/flight_request.hpp"
+#include "simulation/trim.hpp"
 #include "thrown_jumper.hpp"
 #include "validation/log_comparison.hpp"
 

@@ -14,6 +14,7 @@
 #include "atmosphere/wind.hpp"
 #include "simulation/flight_request.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::validation::test_support {
 
