@@ -11,6 +11,7 @@ set(_sim_sources
     compressibility.cpp
     dynamics.cpp
     earth.cpp
+    euler_angles.cpp
     events.cpp
     flight_summary.cpp
     integrators.cpp

@@ -75,6 +75,7 @@
 #include "common/units.hpp"
 #include "simulation/aero_loads.hpp"
 #include "simulation/earth.hpp"
+#include "simulation/euler_angles.hpp"
 
 namespace sitfly::simulation {
 
@@ -142,12 +143,6 @@ Velocities velocities(const State& state, const body::MassState& mass);
 /// Momenta from velocities: P and H_o by their definitions above.
 State state_from_velocities(const Eigen::Vector3d& p_WRo_W, const Eigen::Quaterniond& q_WB,
                             const Velocities& vel, const body::MassState& mass);
-
-/// ZYX Euler angles (phi, theta, psi) of q_WB, radians, by atan2 so that theta passes
-/// +-90 deg without blow-up (at exactly +-90 deg phi and psi share one angle: phi = 0).
-Eigen::Vector3d euler_zyx_rad(const Eigen::Quaterniond& q_WB);
-/// q_WB = Rz(psi) Ry(theta) Rx(phi).
-Eigen::Quaterniond quaternion_from_euler_zyx(double phi_rad, double theta_rad, double psi_rad);
 
 /// Mass geometry as a function of time: constant, or from a function (moving limbs;
 /// the CLI wires `sitfly body`'s mass_state(jumper, schedule, t)). The function must be

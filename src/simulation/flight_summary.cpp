@@ -8,6 +8,7 @@
 
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "simulation/euler_angles.hpp"
 
 namespace sitfly::simulation {
 
@@ -131,11 +132,7 @@ void SummaryAccumulator::monitor_sideslip(const Sample& s) {
   const double b = std::abs(rad_to_deg(s.air.beta_rad));
   d.max_abs_beta_deg = std::max(d.max_abs_beta_deg, b);
   // The wind at Ro in the local NED: ground-relative minus air-relative velocity.
-  const Eigen::Vector3d& e = s.euler_rad;
-  const Eigen::Matrix3d R_NB = (Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX()))
-                                   .toRotationMatrix();
+  const Eigen::Matrix3d R_NB = rotation_from_euler_zyx(s.euler_rad);
   const Eigen::Vector3d wind_N = s.v_WRo_N_mps - R_NB * s.air.v_air_B;
   if (!monitored_) {
     // A start without sideslip or lateral rotation (a release in calm air, in trim or

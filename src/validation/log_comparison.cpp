@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "simulation/euler_angles.hpp"
 #include "simulation/flight_request.hpp"
 #include "simulation/trim.hpp"
 #include "validation/quasi_steady.hpp"
@@ -326,12 +327,8 @@ std::vector<jumplog::SensorPoint> flysight_sensor(const simulation::Result& flig
   std::vector<jumplog::SensorPoint> sensor;
   sensor.reserve(flight.trajectory.size());
   for (const auto& x : flight.trajectory) {
-    // C_NB from the 3-2-1 Euler angles (psi, theta, phi) relative to NED.
-    const Eigen::Matrix3d C_NB = (Eigen::AngleAxisd(x.euler_rad.z(), Eigen::Vector3d::UnitZ()) *
-                                  Eigen::AngleAxisd(x.euler_rad.y(), Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(x.euler_rad.x(), Eigen::Vector3d::UnitX()))
-                                     .toRotationMatrix();
-    sensor.push_back({x.t_s, x.vel.w_WB_B, x.aero.F_B / mass_kg, C_NB.transpose() * field_N_gauss});
+    const Eigen::Matrix3d R_NB = simulation::rotation_from_euler_zyx(x.euler_rad);
+    sensor.push_back({x.t_s, x.vel.w_WB_B, x.aero.F_B / mass_kg, R_NB.transpose() * field_N_gauss});
   }
   return sensor;
 }
