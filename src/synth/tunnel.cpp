@@ -69,8 +69,8 @@ Vector6d aero_loads_body(const PerCoefficient<double>& uncorrected, double q_Pa,
                          double alpha_flow_rad, double beta_rad, const ModelSpec& model) {
   const double qS = q_Pa * model.reference_area_m2;
   const double qSh = qS * model.reference_length_m;
-  // The spec's D = -c1.F, Side = c2.F, Lift = -c3.F with c_i the columns of C_BT, so
-  // F_B = C_BT (-D, Side, -Lift).
+  // The spec's D = -c1.F, Side = c2.F, Lift = -c3.F with c_i the columns of R_BT, so
+  // F_B = R_BT (-D, Side, -Lift).
   const Eigen::Vector3d wind(-uncorrected[Coefficient::Cx] * qS, uncorrected[Coefficient::Cy] * qS,
                              -uncorrected[Coefficient::Cz] * qS);
   const Eigen::Vector3d force_B = body_from_tunnel(alpha_flow_rad, beta_rad) * wind;
@@ -90,7 +90,7 @@ Vector6d to_balance_axes(const Vector6d& loads_body, BalanceAxes axes, double al
     return loads_body;
   }
   // Spec step 5: a tunnel balance's loads are rotated into body axes with the attitude;
-  // here the other way round, C_TB = C_BT^T.
+  // here the other way round, R_TB = R_BT^T.
   const Eigen::Matrix3d tunnel_from_body =
       body_from_tunnel(alpha_set_rad, beta_set_rad).transpose();
   Vector6d out;
@@ -102,13 +102,13 @@ namespace {
 Vector6d absolute_gravity_loads(double mass_kg, const Eigen::Vector3d& cg_from_bmc_m,
                                 BalanceAxes axes, double alpha_rad, double beta_rad) {
   const Eigen::Vector3d weight_T(0.0, 0.0, mass_kg * kStandardGravity_mps2);
-  const Eigen::Matrix3d C_BT = body_from_tunnel(alpha_rad, beta_rad);
+  const Eigen::Matrix3d R_BT = body_from_tunnel(alpha_rad, beta_rad);
   Vector6d loads;
   if (axes == BalanceAxes::kBody) {
-    const Eigen::Vector3d weight_B = C_BT * weight_T;
+    const Eigen::Vector3d weight_B = R_BT * weight_T;
     loads << weight_B, cg_from_bmc_m.cross(weight_B);
   } else {
-    const Eigen::Vector3d cg_T = C_BT.transpose() * cg_from_bmc_m;
+    const Eigen::Vector3d cg_T = R_BT.transpose() * cg_from_bmc_m;
     loads << weight_T, cg_T.cross(weight_T);
   }
   return loads;

@@ -11,7 +11,7 @@
 // The virtual tunnel walks the chain backwards (corrected_alpha, uncorrect, then the
 // load functions below), so that a reduction that follows the spec recovers the truth
 // exactly in the absence of noise. Angles in radians, loads in N and N*m, ordered
-// X, Y, Z, L, M, N. C_BT (body_from_tunnel, common/tunnel_axes.hpp) is the wind-to-body
+// X, Y, Z, L, M, N. R_BT (body_from_tunnel, common/tunnel_axes.hpp) is the wind-to-body
 // matrix of flight mechanics: its first column is the spec's v_air_B / V =
 // (cos a cos b, sin b, sin a cos b).
 #pragma once
@@ -44,13 +44,13 @@ PerCoefficient<double> uncorrect(const PerCoefficient<double>& corrected,
 
 /// Aerodynamic loads about the balance moment centre in body axes from uncorrected
 /// coefficients: wind-axis D, Side, Lift at the flow angle (inverse of the spec's
-/// formulas, F_B = C_BT (-D, Side, -Lift)), moments about the MRC, then
+/// formulas, F_B = R_BT (-D, Side, -Lift)), moments about the MRC, then
 /// M_bmc = M_mrc + d x F (inverse of step 5).
 Vector6d aero_loads_body(const PerCoefficient<double>& uncorrected, double q_Pa,
                          double alpha_flow_rad, double beta_rad, const ModelSpec& model);
 
 /// Loads in body axes about the BMC expressed in the balance's own axes: identity for a
-/// body balance, rotation by the set attitude (C_TB = C_BT^T) for a tunnel balance.
+/// body balance, rotation by the set attitude (R_TB = R_BT^T) for a tunnel balance.
 Vector6d to_balance_axes(const Vector6d& loads_body, BalanceAxes axes, double alpha_set_rad,
                          double beta_set_rad);
 

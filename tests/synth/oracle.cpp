@@ -158,14 +158,14 @@ std::vector<OraclePoint> oracle_reduce(const Spec& spec, const std::filesystem::
         Eigen::Vector3d force = F.head<3>();
         Eigen::Vector3d moment = F.tail<3>();
         if (spec.balance.axes == BalanceAxes::kTunnel) {  // step 5, rotate to body axes
-          // Body components of tunnel vectors: v_B = C_BT v_T with C_BT's first column
+          // Body components of tunnel vectors: v_B = R_BT v_T with R_BT's first column
           // (cos a cos b, sin b, sin a cos b).
-          Eigen::Matrix3d C_BT;
-          C_BT << std::cos(as) * std::cos(b), -std::cos(as) * std::sin(b), -std::sin(as),
+          Eigen::Matrix3d R_BT;
+          R_BT << std::cos(as) * std::cos(b), -std::cos(as) * std::sin(b), -std::sin(as),
               std::sin(b), std::cos(b), 0.0, std::sin(as) * std::cos(b),
               -std::sin(as) * std::sin(b), std::cos(as);
-          force = C_BT * force;
-          moment = C_BT * moment;
+          force = R_BT * force;
+          moment = R_BT * moment;
         }
         moment -= m.mrc_from_bmc_m.cross(force);         // step 5
         const double a = as + deg_to_rad(f.upflow_deg);  // step 6

@@ -127,9 +127,9 @@ TEST(BalanceAxes, TunnelBalanceRotatesBackWithTheAttitude) {
   body << -20.0, 1.0, -5.0, 0.1, 2.0, -0.3;
   EXPECT_EQ(to_balance_axes(body, BalanceAxes::kBody, 0.4, 0.1), body);
   const Vector6d tunnel = to_balance_axes(body, BalanceAxes::kTunnel, 0.4, 0.1);
-  const Eigen::Matrix3d C_BT = body_from_tunnel(0.4, 0.1);
-  EXPECT_LT((C_BT * tunnel.head<3>() - body.head<3>()).norm(), 1e-13);
-  EXPECT_LT((C_BT * tunnel.tail<3>() - body.tail<3>()).norm(), 1e-13);
+  const Eigen::Matrix3d R_BT = body_from_tunnel(0.4, 0.1);
+  EXPECT_LT((R_BT * tunnel.head<3>() - body.head<3>()).norm(), 1e-13);
+  EXPECT_LT((R_BT * tunnel.tail<3>() - body.tail<3>()).norm(), 1e-13);
   // Pure alpha: the body x axis seen from the tunnel is (cos a, 0, -sin a)... i.e. the
   // tunnel x component of a pure body-X load is X cos a.
   Vector6d x_only = Vector6d::Zero();
@@ -151,7 +151,7 @@ TEST(GravityLoads, HandComputedForBodyAndTunnelBalances) {
   // M_y: (cg x F)_y = z Fx - x Fz: at 90 deg 0.02 (-W) - 0, at 0 deg -0.01 W.
   EXPECT_NEAR(g[4], -0.02 * W + 0.01 * W, 1e-12);
   // Tunnel balance: the force never changes; the c.g. swings: at 90 deg the c.g. in
-  // tunnel axes is C_TB cg = (0.01 c + 0.02 s, 0, -0.01 s + 0.02 c) = (0.02, 0, -0.01).
+  // tunnel axes is R_TB cg = (0.01 c + 0.02 s, 0, -0.01 s + 0.02 c) = (0.02, 0, -0.01).
   const Vector6d t = gravity_loads(m, cg, BalanceAxes::kTunnel, kPi / 2.0, 0.0);
   EXPECT_NEAR(t.head<3>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(t[4], -(0.02 - 0.01) * W, 1e-12);
