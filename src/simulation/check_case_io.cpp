@@ -2,6 +2,7 @@
 // "<file>: <key>: <rule>".
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -137,7 +138,7 @@ void read_body(const Reader& r, const Json& j, CheckCase& c) {
   {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c.inertia_about_com_kgm2,
                                                       Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d l = es.eigenvalues();  // ascending
+    const Eigen::Vector3d& l = es.eigenvalues();  // ascending
     if (!(l(0) > 0.0) || l(0) + l(1) < l(2) * (1.0 - 1e-12)) {
       r.fail("body.inertia_about_com_kgm2",
              "must be a physical inertia: positive definite, each principal moment at most "
@@ -232,23 +233,17 @@ CheckCase check_case_from_json(const Json& j, const std::string& source) {
   c.name = r.text(j, "", "name", false);
   c.reference = r.text(j, "", "source", false);
   const std::string earth = r.text(j, "", "earth", true);
-  if (earth == "wgs84-rotating") {
-    c.earth = EarthModel::kWgs84Rotating;
-  } else if (earth == "flat") {
-    c.earth = EarthModel::kFlat;
-  } else {
+  const std::optional<EarthModel> earth_model = earth_model_from_name(earth);
+  if (!earth_model) {
     r.fail("earth", fmt::format("must be wgs84-rotating or flat (got \"{}\")", earth));
   }
+  c.earth = *earth_model;
   const std::string gravity = r.text(j, "", "gravity", true);
-  if (gravity == "j2") {
-    c.gravity = GravityModel::kJ2;
-  } else if (gravity == "inverse-square") {
-    c.gravity = GravityModel::kInverseSquare;
-  } else if (gravity == "constant") {
-    c.gravity = GravityModel::kConstant;
-  } else {
+  const std::optional<GravityModel> gravity_model = gravity_model_from_name(gravity);
+  if (!gravity_model) {
     r.fail("gravity", fmt::format("must be j2, inverse-square or constant (got \"{}\")", gravity));
   }
+  c.gravity = *gravity_model;
   if (c.gravity == GravityModel::kJ2 && c.earth == EarthModel::kFlat) {
     r.fail("gravity", "j2 needs \"earth\": \"wgs84-rotating\"");
   }
