@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "simulation/earth.hpp"
 
@@ -214,6 +215,19 @@ Dynamics::MassTerms Dynamics::mass_terms(double t_s) const {
   return t;
 }
 
+OutsideAtmosphere::OutsideAtmosphere(double altitude_m, const std::string& atmosphere_message)
+    : Error(fmt::format("the state left the atmosphere's range (Ro at altitude {} m): {}",
+                        format_double(altitude_m, 8), atmosphere_message)),
+      altitude_m_(altitude_m) {}
+
+atmosphere::AirState Dynamics::air_at(double altitude_m) const {
+  try {
+    return environment_.atmosphere->at(altitude_m);
+  } catch (const Error& e) {
+    throw OutsideAtmosphere(altitude_m, e.what());
+  }
+}
+
 Sample Dynamics::sample(double t_s, const StateVector& x) const {
   Sample s;
   (void)derivative(t_s, x, &s);
@@ -249,7 +263,7 @@ struct Dynamics::Surroundings {
 Dynamics::Surroundings Dynamics::flat_surroundings(double t_s, const Kinematics& k) const {
   Surroundings e;
   e.altitude_m = -k.p_W.z();
-  e.atm = environment_.atmosphere->at(e.altitude_m);
+  e.atm = air_at(e.altitude_m);
   Eigen::Vector3d v_air = k.v;
   if (!environment_.wind.empty()) {
     v_air -= k.R.transpose() * environment_.wind.at(e.altitude_m);
@@ -271,7 +285,7 @@ Dynamics::Surroundings Dynamics::round_surroundings(double t_s, const Kinematics
   Surroundings e;
   e.round = wgs84::locate_inertial(t_s, k.p_W);
   e.altitude_m = e.round.geodetic.height_m;
-  e.atm = environment_.atmosphere->at(e.altitude_m);
+  e.atm = air_at(e.altitude_m);
   const Eigen::Vector3d omega_I(0.0, 0.0, wgs84::kOmega_radps);
   Eigen::Vector3d v_air_I = omega_I.cross(k.p_W);  // the air moves with the Earth
   if (!environment_.wind.empty()) {

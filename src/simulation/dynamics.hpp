@@ -64,6 +64,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -72,6 +73,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "atmosphere/wind.hpp"
 #include "body/mass_properties.hpp"
+#include "common/error.hpp"
 #include "common/units.hpp"
 #include "simulation/aero_loads.hpp"
 #include "simulation/earth.hpp"
@@ -223,6 +225,18 @@ struct Sample {
   Eigen::Vector3d H_O_W = Eigen::Vector3d::Zero();  ///< angular momentum about W's origin
 };
 
+/// The state left the atmosphere's range: the atmosphere refused the altitude of Ro
+/// (Atmosphere::at throws outside its model). A flight stops here (simulate.hpp: rule
+/// `left_atmosphere`) instead of flying on with air the model does not have.
+class OutsideAtmosphere : public Error {
+ public:
+  OutsideAtmosphere(double altitude_m, const std::string& atmosphere_message);
+  double altitude_m() const { return altitude_m_; }
+
+ private:
+  double altitude_m_;
+};
+
 class Dynamics {
  public:
   /// Throws sitfly::Error when the mass state at t = 0 is not physical, or the Earth,
@@ -252,6 +266,8 @@ class Dynamics {
   struct Kinematics;
   struct Surroundings;
   MassTerms mass_terms(double t_s) const;
+  /// The air at Ro's altitude; OutsideAtmosphere where the atmosphere has none.
+  atmosphere::AirState air_at(double altitude_m) const;
   // derivative's steps: the air and gravity the body meets (flat or round Earth), and
   // the sample's derived quantities.
   Surroundings flat_surroundings(double t_s, const Kinematics& k) const;

@@ -62,6 +62,23 @@ void check_options(const Options& o) {
   }
 }
 
+// A failed flight: the step that failed, its number, its start and the rule it broke
+// (the state stays at its start).
+void record_failure(const Error& e, const Stepper& stepper, Result& res) {
+  const auto* refused = dynamic_cast<const StepRefused*>(&e);
+  const bool left_atmosphere = dynamic_cast<const OutsideAtmosphere*>(&e) != nullptr;
+  res.status = Status::kFailed;
+  res.end_event = "failed";
+  res.message = fmt::format("flight failed: step {} from t = {} s at altitude {} m: {}",
+                            stepper.steps() + 1, format_double(stepper.t()),
+                            format_double(stepper.here().altitude_m, 8), e.what());
+  res.diagnostics.push_back({"", 0, fmt::format("t={}", format_double(stepper.t())),
+                             refused != nullptr ? refused->rule()
+                             : left_atmosphere  ? "left_atmosphere"
+                                                : "flight_failed",
+                             res.message});
+}
+
 }  // namespace
 
 Result simulate(const Scenario& scenario, const Options& options) {
@@ -160,16 +177,7 @@ Result simulate(const Scenario& scenario, const Options& options) {
       output.at_step_end(stepper.here());
     }
   } catch (const Error& e) {
-    // The step that failed: its number, its start, the rule (the state stays at its start).
-    const auto* refused = dynamic_cast<const StepRefused*>(&e);
-    res.status = Status::kFailed;
-    res.end_event = "failed";
-    res.message = fmt::format("flight failed: step {} from t = {} s at altitude {} m: {}",
-                              stepper.steps() + 1, format_double(stepper.t()),
-                              format_double(stepper.here().altitude_m, 8), e.what());
-    res.diagnostics.push_back({"", 0, fmt::format("t={}", format_double(stepper.t())),
-                               refused != nullptr ? refused->rule() : "flight_failed",
-                               res.message});
+    record_failure(e, stepper, res);
   }
 
   // --- summary ---

@@ -13,6 +13,12 @@ void normalise_quaternion(StateVector& x) {
   packed::q_WB_wxyz(x).normalize();
 }
 
+double step_turn_rad(const StateVector& x0, const StateVector& x1) {
+  const Eigen::Quaterniond dq =
+      packed::q_WB(x0).normalized().conjugate() * packed::q_WB(x1).normalized();
+  return 2.0 * std::atan2(dq.vec().norm(), std::abs(dq.w()));
+}
+
 Stepper::Stepper(const Dynamics& dynamics, const Options& options, double t0, const StateVector& x0)
     : d_(dynamics), o_(options), dp_(options.integrator == Integrator::kDormandPrince) {
   t_ = t0;
@@ -68,6 +74,19 @@ const Step& Stepper::propose(double t_limit) {
                     "rotation (RK4 amplifies it beyond 2 sqrt(2) rad per step); the jumper "
                     "spun up, stopped here",
                     format_double(w_radps * hs, 4), format_double(w_radps, 5), format_double(hs),
+                    format_double(o_.max_rotation_per_step_rad)));
+  }
+  // ... and so must the turn the step made, the angle between the attitudes at its ends
+  // (2 atan2(|vec(dq)|, |dq_w|) of dq = q0* q1): a rate that grows inside the step (an
+  // unstable model) turns the body further than the start's rate says.
+  const double turn_rad = step_turn_rad(x_, x_new);
+  if (turn_rad > o_.max_rotation_per_step_rad) {
+    throw StepRefused(
+        "rotation_unresolved",
+        fmt::format("the body turned {} rad in one step (|w| = {} rad/s at its start, h = {} s), "
+                    "above max_rotation_per_step_rad = {} rad: the rate grew inside the step "
+                    "faster than the integrator resolves (an unstable model), stopped here",
+                    format_double(turn_rad, 4), format_double(w_radps, 5), format_double(hs),
                     format_double(o_.max_rotation_per_step_rad)));
   }
   ++steps_;

@@ -32,6 +32,10 @@ class StepRefused : public Error {
 
 void normalise_quaternion(StateVector& x);
 
+/// The angle the body turned from state x0 to x1, rad in [0, pi]: that of the rotation
+/// q0* q1 (the quaternions normalised), 2 atan2(|vec|, |w|).
+double step_turn_rad(const StateVector& x0, const StateVector& x1);
+
 /// One accepted step (t0, x0) -> (t1, x1), x1 renormalised. The stepper keeps the
 /// current point with its derivative k1 and the Sample there (both free by-products
 /// of the last evaluation), so that a step costs 4 evaluations (RK4) or 6 (FSAL).

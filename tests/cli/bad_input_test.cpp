@@ -271,12 +271,16 @@ TEST_F(SimulateCli, TimeOutsideTheAlphaRangeIsReportedNotAnError) {
 TEST_F(SimulateCli, FailedFlightExits1AndStillWritesItsRecord) {
   TempDir dir("simulate-failed");
   const fs::path out = dir / "out";
-  // A 100 s RK4 step jumps below the atmosphere model in one step: the flight fails.
+  // A 100 s RK4 step jumps below the atmosphere model in one step: the flight fails,
+  // and says that the state left the atmosphere.
   const auto r = run_sitfly({"simulate", "-m", kModel, "--step", "100", "-o", out.string()});
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.out.rfind("failed: flight failed: ", 0), 0U) << r.out;
+  EXPECT_NE(r.out.find("the state left the atmosphere's range"), std::string::npos) << r.out;
   const Json summary = Json::parse(read_all(out / "summary.json"));
-  EXPECT_NE(summary.dump().find("flight_failed"), std::string::npos);
+  EXPECT_EQ(summary["status"], "failed");
+  ASSERT_FALSE(summary["diagnostics"].empty());
+  EXPECT_EQ(summary["diagnostics"][0]["rule"], "left_atmosphere");
   EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
 }
 

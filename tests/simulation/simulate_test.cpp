@@ -2,11 +2,13 @@
 #include "simulation/simulate.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "common/units.hpp"
 #include "simulation/output.hpp"
+#include "simulation/stepper.hpp"
 #include "test_support.hpp"
 
 namespace sitfly::simulation {
@@ -182,6 +184,109 @@ TEST(Simulate, StepThatCannotResolveTheRotationStopsTheFlight) {
   opt.max_rotation_per_step_rad = 1.5;
   sc.initial.w_WB_B_radps = {0.0, 0.0, 1200.0};
   EXPECT_EQ(simulate(sc, opt).status, Status::kMaxTime);
+}
+
+// A deliberately unstable model: quadratic drag (the body falls) and an anti-damping
+// pitching moment M_y = +K q, so that a small pitch rate grows as exp(K/Jy t), far
+// faster than a 1 ms RK4 step resolves (K/Jy ~ 3000 /s: RK4 multiplies the rate by ~16
+// per step).
+class AntiDampedAero final : public AeroModel {
+ public:
+  explicit AntiDampedAero(double K_Nmps) : drag_(0.3), K_Nmps_(K_Nmps) {}
+  AeroLoads loads(const AirData& air) const override {
+    AeroLoads l = drag_.loads(air);
+    l.M_Ro_B.y() += K_Nmps_ * air.w_WB_B.y();
+    return l;
+  }
+  Json describe() const override { return Json{{"kind", "anti-damped test model"}}; }
+
+ private:
+  QuadraticDragAero drag_;
+  double K_Nmps_;
+};
+
+TEST(Simulate, StepTurnIsTheAngleBetweenTheAttitudes) {
+  StateVector x0 = StateVector::Zero();
+  const Eigen::Quaterniond q0 = quaternion_from_euler_zyx(0.3, -1.1, 2.0);
+  packed::q_WB_wxyz(x0) << q0.w(), q0.x(), q0.y(), q0.z();
+  const Eigen::Quaterniond q1 =
+      q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -2).normalized()));
+  StateVector x1 = x0;
+  packed::q_WB_wxyz(x1) << q1.w(), q1.x(), q1.y(), q1.z();
+  EXPECT_NEAR(step_turn_rad(x0, x1), 0.7, 1e-12);
+  packed::q_WB_wxyz(x1) *= -1.0;  // the same attitude
+  EXPECT_NEAR(step_turn_rad(x0, x1), 0.7, 1e-12);
+  EXPECT_NEAR(step_turn_rad(x0, x0), 0.0, 1e-12);
+}
+
+TEST(Simulate, UnstableModelStopsAtTheStepThatTurnsTooFar) {
+  // The rate at each step's start stays below max_rotation_per_step_rad / h until the
+  // step in which it grows past it: the turn that step made, not the start's rate, is
+  // what stops the flight, and no recorded step turned the body more than the limit.
+  Scenario sc;
+  sc.dynamics = std::make_shared<const Dynamics>(
+      MassModel(jumper_like()), std::make_shared<AntiDampedAero>(3000.0 * 9.5), Environment{});
+  sc.initial.altitude_m = 2000.0;
+  sc.initial.theta_rad = -0.5 * kPi;
+  sc.initial.w_WB_B_radps = {0.0, 0.01, 0.0};
+  Options opt;
+  opt.output_interval_s = 0.0;  // every step
+  opt.max_time_s = 1.0;
+  const Result r = simulate(sc, opt);
+  EXPECT_EQ(r.status, Status::kFailed);
+  EXPECT_EQ(r.end_event, "failed");
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics.front().rule, "rotation_unresolved");
+  EXPECT_NE(r.message.find("the body turned "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("above max_rotation_per_step_rad = 1 rad"), std::string::npos);
+  // Stopped within the first few steps, at the start of the refused one, with the rate
+  // there still resolvable.
+  EXPECT_LT(r.final_time_s, 0.01);
+  EXPECT_LT(r.trajectory.back().vel.w_WB_B.norm() * opt.step_s, 1.0);
+  ASSERT_GE(r.trajectory.size(), 2U);
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    const double turn =
+        step_turn_rad(r.trajectory[i - 1].state.to_vector(), r.trajectory[i].state.to_vector());
+    EXPECT_LE(turn, opt.max_rotation_per_step_rad) << "step ending at " << r.trajectory[i].t_s;
+  }
+  EXPECT_TRUE(r.final_state.to_vector().allFinite());
+  EXPECT_NEAR(r.trajectory.back().altitude_m, 2000.0, 1.0);
+  // The same model with a damping sign flies to the ground.
+  Scenario stable = sc;
+  stable.dynamics = std::make_shared<const Dynamics>(
+      MassModel(jumper_like()), std::make_shared<AntiDampedAero>(-50.0), Environment{});
+  opt.max_time_s = 600.0;
+  opt.output_interval_s = 0.1;
+  EXPECT_EQ(simulate(stable, opt).end_event, "ground");
+}
+
+TEST(Simulate, StateLeavingTheAtmosphereStopsTheFlightWithItsRule) {
+  // Shot upward through the top of the US 1976 atmosphere (86 km): the flight stops in
+  // the step that would leave it, with the rule left_atmosphere in the summary.
+  Scenario up = drag_drop(kCom);
+  up.initial.altitude_m = 85000.0;
+  up.initial.v_WRo_W_mps = {0.0, 0.0, -2000.0};
+  const Options opt;
+  const Result f = simulate(up, opt);
+  EXPECT_EQ(f.status, Status::kFailed);
+  ASSERT_FALSE(f.diagnostics.empty());
+  EXPECT_EQ(f.diagnostics.front().rule, "left_atmosphere");
+  EXPECT_NE(f.message.find("the state left the atmosphere's range (Ro at altitude 8600"),
+            std::string::npos)
+      << f.message;
+  for (const Sample& s : f.trajectory) {
+    EXPECT_LE(s.altitude_m, 86000.0);
+  }
+  const Json j = summary_json(f, up, opt, Json::object(), Json{{"tool", "sitfly"}});
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["diagnostics"][0]["rule"], "left_atmosphere");
+  // Any other failure keeps the generic rule: a NaN in the state is not the atmosphere.
+  Scenario nan = drag_drop(kCom);
+  nan.initial.w_WB_B_radps = {0.0, std::numeric_limits<double>::quiet_NaN(), 0.0};
+  const Result g = simulate(nan, Options{});
+  EXPECT_EQ(g.status, Status::kFailed);
+  ASSERT_FALSE(g.diagnostics.empty());
+  EXPECT_EQ(g.diagnostics.front().rule, "flight_failed") << g.message;
 }
 
 TEST(Simulate, RefusesImpossibleSettings) {
