@@ -224,6 +224,9 @@ atmosphere::AirState Dynamics::air_at(double altitude_m) const {
   try {
     return environment_.atmosphere->at(altitude_m);
   } catch (const Error& e) {
+    if (!std::isfinite(altitude_m)) {
+      throw;  // a state gone non-finite, not one that left the air
+    }
     throw OutsideAtmosphere(altitude_m, e.what());
   }
 }
