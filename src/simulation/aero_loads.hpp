@@ -29,6 +29,7 @@
 // const and touches no shared mutable state), so Monte Carlo runs may share one.
 #pragma once
 
+#include <optional>
 #include <utility>
 
 #include <Eigen/Core>
@@ -73,6 +74,14 @@ class AeroModel {
   virtual std::pair<double, double> beta_range_rad() const;
   /// Description for summary.json: kind, reference values, derivatives used.
   virtual Json describe() const = 0;
+  /// The static trim about the centre of mass p_RoCm_B_m (simulate.hpp's
+  /// static_trim_alpha_rad) when the model already holds that search's result; nullopt:
+  /// search. Default: nullopt.
+  virtual std::optional<double> known_static_trim_alpha_rad(
+      const Eigen::Vector3d& p_RoCm_B_m) const {
+    (void)p_RoCm_B_m;
+    return std::nullopt;
+  }
 };
 
 /// Body-axis force of wind-axis drag, side force and lift (formulas above).

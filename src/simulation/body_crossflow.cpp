@@ -59,8 +59,6 @@ BodyCrossflow::BodyCrossflow(std::vector<CrossflowTube> tubes, const Options& op
     tube.c_dir_B = t.section_c_B;
     tube.axis_x_b_B = t.axis_B.cross(t.section_b_B);
     tube.axis_x_c_B = t.axis_B.cross(t.section_c_B);
-    tube.start_x_b_B = t.p_RoStart_B_m.cross(t.section_b_B);
-    tube.start_x_c_B = t.p_RoStart_B_m.cross(t.section_c_B);
     tube.b_m = t.b_m;
     tube.c_m = t.c_m;
     tube.first = strips_.size();
@@ -91,6 +89,48 @@ BodyCrossflow::BodyCrossflow(std::vector<CrossflowTube> tubes, const Options& op
       tube.max_offset2_m2 = std::max(tube.max_offset2_m2, x * x);
     }
     tube_strips_.push_back(tube);
+  }
+  build_blocks();
+}
+
+void BodyCrossflow::build_blocks() {
+  // increment()'s lanes (header): tube j in lane j % kLanes of block j / kLanes, its
+  // moments taken about its centroid p_c = p_start + s_bar e.
+  for (std::size_t j = 0; j < tube_strips_.size(); ++j) {
+    const auto lane = static_cast<Eigen::Index>(j % kLanes);
+    if (lane == 0) {
+      Block k;
+      for (auto* a : {&k.b, &k.c, &k.pb, &k.pc, &k.eb, &k.ec}) {
+        a->fill(Lanes::Zero());
+      }
+      k.b2 = k.c2 = k.max_offset2 = k.sum_g = Lanes::Zero();
+      k.pad = Lanes::Ones();
+      k.moment.fill(Lanes::Zero());
+      k.first = j;
+      blocks_.push_back(k);
+    }
+    Block& k = blocks_.back();
+    const Tube& t = tube_strips_[j];
+    const Eigen::Vector3d p_c = t.p_RoStart_B + t.centroid_m * t.axis_B;
+    const Eigen::Vector3d pb = p_c.cross(t.b_dir_B), pc = p_c.cross(t.c_dir_B);
+    for (int i = 0; i < 3; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      k.b[u](lane) = t.b_dir_B(i);
+      k.c[u](lane) = t.c_dir_B(i);
+      k.pb[u](lane) = pb(i);
+      k.pc[u](lane) = pc(i);
+      k.eb[u](lane) = t.axis_x_b_B(i);
+      k.ec[u](lane) = t.axis_x_c_B(i);
+    }
+    k.b2(lane) = t.b_m * t.b_m;
+    k.c2(lane) = t.c_m * t.c_m;
+    k.pad(lane) = 0.0;
+    k.max_offset2(lane) = t.max_offset2_m2;
+    k.sum_g(lane) = t.sum_g_m2;
+    for (std::size_t n = 0; n < k.moment.size(); ++n) {
+      k.moment[n](lane) = t.moment[n];
+    }
+    ++k.count;
   }
 }
 
@@ -148,27 +188,36 @@ BodyCrossflow::Loads BodyCrossflow::loads(const Eigen::Vector3d& v_air_Ro_B,
   return out;
 }
 
-bool BodyCrossflow::series_sums(const Tube& t, double vb0, double vc0, double dvb, double dvc,
-                                Sums* out) {
-  // The strip sums in closed form. About the strips' centroid, x = s - s_bar, the section
-  // velocity is U + x d (U = v(s_bar)) and the strip's factor is
+void BodyCrossflow::increment_block(const Block& k, const Eigen::Vector3d& v,
+                                    const Eigen::Vector3d& w, const Eigen::Vector3d& v_ref,
+                                    Eigen::Vector3d* F, Eigen::Vector3d* M) const {
+  // The strip sums in closed form, one tube per lane. About the strips' centroid,
+  // x = s - s_bar, the section velocity is U + x d (U = v(s_bar) = v + w x p_c, d = w x e)
+  // and the strip's factor is
   //   sqrt(b^2 vc^2 + c^2 vb^2) = sqrt(Q0) sqrt(1 + 2 a x + bb x^2),
   //   Q0 = b^2 Uc^2 + c^2 Ub^2,  a = (b^2 Uc dc + c^2 Ub db)/Q0,  bb = (b^2 dc^2 + c^2 db^2)/Q0.
   // With z = sqrt(bb) x and t = -a/sqrt(bb) this is (1 - 2 t z + z^2)^(1/2), the generating
   // function of the Gegenbauer polynomials C_n^(-1/2)(t) (Abramowitz & Stegun 22.9.3), so
   //   sqrt(1 + 2 a x + bb x^2) = sum_n c_n x^n,  c_0 = 1, c_1 = a,
   //   c_n = -(2n - 3)/n a c_(n-1) - (n - 3)/n bb c_(n-2)    (A&S 22.7.3, c_n = C_n bb^(n/2)),
-  // and the tube's four sums are those of the moments m_n = sum_k g_k x_k^n:
-  //   A = sqrt(Q0) (U T0 + d T1),  S = s_bar A + sqrt(Q0) (U T1 + d T2),
+  // and the tube's sums are those of the moments m_n = sum_k g_k x_k^n:
+  //   A = sqrt(Q0) (U T0 + d T1),  S' = sqrt(Q0) (U T1 + d T2)  (S' about the centroid),
   //   T_j = sum_n c_n m_(n+j).
   // Bound: |t| <= 1 (Cauchy-Schwarz for the form b^2 vc^2 + c^2 vb^2) and, on [-1, 1],
   // |C_n^(-1/2)| = |P_(n-2) - P_n|/(2n - 1) <= 1 (Legendre P), so after N terms each strip's
   // factor is off by at most rho^(N+1)/(1 - rho), rho = sqrt(bb) max|x|, relative to
   // sqrt(Q0) <= sqrt(Q(x))/(1 - rho): relative to the strip's load, rho^(N+1)/(1 - rho)^2.
-  // The series is summed until that is below kTolerance, for rho <= kMaxRho.
+  // Every lane takes the terms its largest rho needs to bring that below kTolerance; a lane
+  // whose rho exceeds kMaxRho, or that would need more than kSeriesMaxOrder terms, or has no
+  // cross-flow at its centroid, is summed strip by strip (tube_sums).
+  // The reference flow v_ref is uniform along each tube: its factor is one square root and
+  // its first moment about the centroid is zero (s_bar = sum g s / sum g).
   constexpr double kTolerance = 1e-15;
   constexpr double kMaxRho = 0.25;
   constexpr double kStop = kTolerance * (1.0 - kMaxRho) * (1.0 - kMaxRho);  // on rho^(N+1)
+  // The largest rho^2 for which kSeriesMaxOrder terms reach the bound (to rounding).
+  static const double kMaxRho2 = std::min(
+      kMaxRho * kMaxRho, std::pow(kStop, 2.0 / static_cast<double>(kSeriesMaxOrder + 1)));
   // The recurrence's factors -(2n - 3)/n and -(n - 3)/n (n = 1 gives c_1 = a).
   static constexpr auto kRecurrence = [] {
     std::array<std::pair<double, double>, kSeriesMaxOrder + 1> f{};
@@ -177,71 +226,72 @@ bool BodyCrossflow::series_sums(const Tube& t, double vb0, double vc0, double dv
     }
     return f;
   }();
-  const double x0 = t.centroid_m;
-  const double Ub = vb0 + x0 * dvb, Uc = vc0 + x0 * dvc;
-  const double b2 = t.b_m * t.b_m, c2 = t.c_m * t.c_m;
-  const double Q0 = b2 * Uc * Uc + c2 * Ub * Ub;
-  if (!(Q0 > 0.0)) {
-    return false;  // no cross-flow at the centroid: the strips
+  const auto dot = [](const std::array<Lanes, 3>& a, const Eigen::Vector3d& x) -> Lanes {
+    return a[0] * x.x() + a[1] * x.y() + a[2] * x.z();
+  };
+  // v + w x p_c and w x e on the section axes, by triple products.
+  const Lanes Ub = dot(k.b, v) + dot(k.pb, w), Uc = dot(k.c, v) + dot(k.pc, w);
+  const Lanes db = dot(k.eb, w), dc = dot(k.ec, w);
+  const Lanes Q0 = k.b2 * Uc.square() + k.c2 * Ub.square() + k.pad;
+  const Lanes inv = Q0.inverse();
+  const Lanes a = (k.b2 * Uc * dc + k.c2 * Ub * db) * inv;
+  const Lanes bb = (k.b2 * dc.square() + k.c2 * db.square()) * inv;
+  const Lanes rho2 = bb * k.max_offset2;
+  const auto series = (Q0 > 0.0) && (rho2 <= kMaxRho2);
+  // rho^(2(N+1)) against kStop^2 for the largest rho of the lanes summed so.
+  const double rho2_max = series.select(rho2, Lanes::Zero()).maxCoeff();
+  double bound2 = rho2_max;
+  std::size_t terms = 0;
+  while (bound2 > kStop * kStop && terms < kSeriesMaxOrder) {
+    ++terms;
+    bound2 *= rho2_max;
   }
-  const double inv = 1.0 / Q0;
-  const double a = (b2 * Uc * dvc + c2 * Ub * dvb) * inv;
-  const double bb = (b2 * dvc * dvc + c2 * dvb * dvb) * inv;
-  const double rho2 = bb * t.max_offset2_m2;
-  if (!(rho2 <= kMaxRho * kMaxRho)) {
-    return false;
-  }
-  // rho^(2(n+1)) against kStop^2: no square root for rho.
-  double bound2 = rho2;
-  double c_prev = 0.0, c = 1.0;
-  double T0 = t.moment[0], T1 = t.moment[1], T2 = t.moment[2];
-  std::size_t n = 0;
-  while (bound2 > kStop * kStop) {
-    if (++n > kSeriesMaxOrder) {
-      return false;
-    }
-    const double next = kRecurrence[n].first * a * c + kRecurrence[n].second * bb * c_prev;
+  Lanes c_prev = Lanes::Zero(), c = Lanes::Ones();
+  Lanes T0 = k.moment[0], T1 = k.moment[1], T2 = k.moment[2];
+  for (std::size_t n = 1; n <= terms; ++n) {
+    const Lanes next = kRecurrence[n].first * a * c + kRecurrence[n].second * bb * c_prev;
     c_prev = c;
     c = next;
-    T0 += c * t.moment[n];
-    T1 += c * t.moment[n + 1];
-    T2 += c * t.moment[n + 2];
-    bound2 *= rho2;
+    T0 += c * k.moment[n];
+    T1 += c * k.moment[n + 1];
+    T2 += c * k.moment[n + 2];
   }
-  const double r = std::sqrt(Q0);
-  out->A_b = r * (Ub * T0 + dvb * T1);
-  out->A_c = r * (Uc * T0 + dvc * T1);
-  out->S_b = x0 * out->A_b + r * (Ub * T1 + dvb * T2);
-  out->S_c = x0 * out->A_c + r * (Uc * T1 + dvc * T2);
-  return true;
+  const Lanes r = Q0.sqrt();
+  const Lanes vb_ref = dot(k.b, v_ref), vc_ref = dot(k.c, v_ref);
+  const Lanes g_ref = k.sum_g * (k.b2 * vc_ref.square() + k.c2 * vb_ref.square()).sqrt();
+  Lanes A_b = r * (Ub * T0 + db * T1) - g_ref * vb_ref;
+  Lanes A_c = r * (Uc * T0 + dc * T1) - g_ref * vc_ref;
+  Lanes S_b = r * (Ub * T1 + db * T2), S_c = r * (Uc * T1 + dc * T2);
+  for (std::size_t j = 0; j < k.count; ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    if (series(i)) {
+      continue;
+    }
+    const Tube& t = tube_strips_[k.first + j];
+    const Eigen::Vector3d dv = w.cross(t.axis_B);
+    const Sums m = tube_sums(t, v + w.cross(t.p_RoStart_B), &dv);
+    A_b(i) = m.A_b - g_ref(i) * vb_ref(i);
+    A_c(i) = m.A_c - g_ref(i) * vc_ref(i);
+    S_b(i) = m.S_b - t.centroid_m * m.A_b;
+    S_c(i) = m.S_c - t.centroid_m * m.A_c;
+  }
+  // F = sum (dA_b b + dA_c c), M_Ro = sum (dA_b p_c x b + dA_c p_c x c + dS'_b e x b + dS'_c e x c).
+  for (int i = 0; i < 3; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    (*F)(i) += (A_b * k.b[u] + A_c * k.c[u]).sum();
+    (*M)(i) += (A_b * k.pb[u] + A_c * k.pc[u] + S_b * k.eb[u] + S_c * k.ec[u]).sum();
+  }
 }
 
 BodyCrossflow::Loads BodyCrossflow::increment(const Eigen::Vector3d& v_air_Ro_B,
                                               const Eigen::Vector3d& w_WB_B,
                                               const Eigen::Vector3d& v_ref_B,
                                               double density_kgm3) const {
-  // The sums of loads() for the motion (in closed form where the series converges to its
-  // bound, series_sums; else strip by strip) minus those of the uniform reference flow,
-  // per tube; F and M are linear in them: F = -rho (dA_b b + dA_c c),
-  // M_Ro = -rho (dA_b p_start x b + dA_c p_start x c + dS_b e x b + dS_c e x c).
+  // The sums of loads() for the motion minus those of the uniform reference flow, per
+  // tube (increment_block); F and M are linear in them.
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
-  for (const Tube& t : tube_strips_) {
-    // v(s) = v + w x (p_start + s e): section components by triple products.
-    const double vb0 = v_air_Ro_B.dot(t.b_dir_B) + w_WB_B.dot(t.start_x_b_B);
-    const double vc0 = v_air_Ro_B.dot(t.c_dir_B) + w_WB_B.dot(t.start_x_c_B);
-    const double dvb = w_WB_B.dot(t.axis_x_b_B);
-    const double dvc = w_WB_B.dot(t.axis_x_c_B);
-    Sums m;
-    if (!series_sums(t, vb0, vc0, dvb, dvc, &m)) {
-      const Eigen::Vector3d v_start = v_air_Ro_B + w_WB_B.cross(t.p_RoStart_B);
-      const Eigen::Vector3d dv = w_WB_B.cross(t.axis_B);
-      m = tube_sums(t, v_start, &dv);
-    }
-    const Sums r = tube_sums(t, v_ref_B, nullptr);
-    const double dA_b = m.A_b - r.A_b, dA_c = m.A_c - r.A_c;
-    const double dS_b = m.S_b - r.S_b, dS_c = m.S_c - r.S_c;
-    F += dA_b * t.b_dir_B + dA_c * t.c_dir_B;
-    M += dA_b * t.start_x_b_B + dA_c * t.start_x_c_B + dS_b * t.axis_x_b_B + dS_c * t.axis_x_c_B;
+  for (const Block& k : blocks_) {
+    increment_block(k, v_air_Ro_B, w_WB_B, v_ref_B, &F, &M);
   }
   return Loads{-density_kgm3 * F, -density_kgm3 * M};
 }

@@ -128,7 +128,6 @@ class BodyCrossflow {
   struct Tube {
     Eigen::Vector3d p_RoStart_B, axis_B, b_dir_B, c_dir_B;
     Eigen::Vector3d axis_x_b_B, axis_x_c_B;    // e x b, e x c (for the moment about the start)
-    Eigen::Vector3d start_x_b_B, start_x_c_B;  // p_start x b, p_start x c (moment about Ro)
     double b_m = 0.0, c_m = 0.0;
     double sum_g_m2 = 0.0;   // sum of the strips' g
     double sum_gs_m3 = 0.0;  // sum of g s
@@ -144,13 +143,29 @@ class BodyCrossflow {
     double A_b = 0.0, A_c = 0.0, S_b = 0.0, S_c = 0.0;
   };
   Sums tube_sums(const Tube& t, const Eigen::Vector3d& v_start, const Eigen::Vector3d* dv) const;
-  /// The same sums in closed form from the moments (.cpp); false (and nothing set) when
-  /// the series would not reach its bound within kSeriesMaxOrder terms.
-  static bool series_sums(const Tube& t, double vb0, double vc0, double dvb, double dvc, Sums* out);
+  // increment()'s closed form for kLanes tubes at once, one tube per lane of fixed-size
+  // arrays (SIMD; the .cpp): the tubes' constants, laid out by quantity. Lanes past the
+  // last tube have zero directions, moments and weights and a unit `pad` in Q0, so they
+  // add exactly nothing.
+  static constexpr int kLanes = 16;
+  using Lanes = Eigen::Array<double, kLanes, 1>;
+  struct Block {
+    std::array<Lanes, 3> b, c;    // section axes
+    std::array<Lanes, 3> pb, pc;  // p_centroid x b, p_centroid x c (moments about Ro)
+    std::array<Lanes, 3> eb, ec;  // e x b, e x c
+    Lanes b2, c2, pad, max_offset2, sum_g;
+    std::array<Lanes, kSeriesMaxOrder + 3> moment;  // sum g (s - s_bar)^n
+    std::size_t first = 0, count = 0;               // its tubes in tube_strips_
+  };
+  void increment_block(const Block& k, const Eigen::Vector3d& v_air_Ro_B,
+                       const Eigen::Vector3d& w_WB_B, const Eigen::Vector3d& v_ref_B,
+                       Eigen::Vector3d* F, Eigen::Vector3d* M) const;
+  void build_blocks();
   std::vector<CrossflowTube> tubes_;
   Options options_;
   std::vector<Tube> tube_strips_;
   std::vector<Strip> strips_;
+  std::vector<Block> blocks_;
 };
 
 }  // namespace sitfly::simulation

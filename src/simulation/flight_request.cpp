@@ -29,6 +29,12 @@ class ScaledAero final : public AeroModel {
   Json describe() const override {
     return {{"kind", "scaled"}, {"factor", factor_}, {"model", inner_->describe()}};
   }
+  /// The inner model's: f > 0 scales the moment about the CoM without changing its sign
+  /// (the same root, to the rounding of the product).
+  std::optional<double> known_static_trim_alpha_rad(
+      const Eigen::Vector3d& p_RoCm_B_m) const override {
+    return factor_ > 0.0 ? inner_->known_static_trim_alpha_rad(p_RoCm_B_m) : std::nullopt;
+  }
 
  private:
   std::shared_ptr<const AeroModel> inner_;

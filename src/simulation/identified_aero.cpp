@@ -87,32 +87,21 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     }
   }
   if (options_.table_step_deg > 0.0) {
-    tabulated_ = true;
-    for (const aero::Coefficient c : aero::kAllCoefficients) {
-      const auto it = model_.coefficients.find(c);
-      if (it == model_.coefficients.end()) {
-        continue;
-      }
-      Table& t = tables_[c];
-      const double lo = it->second.alpha_min_rad, hi = it->second.alpha_max_rad;
-      t.lo = lo;
-      t.cells =
-          std::max(1, static_cast<int>(std::ceil((hi - lo) / deg_to_rad(options_.table_step_deg))));
-      t.step = (hi - lo) / t.cells;
-      const double h = 1e-5;
-      for (int k = 0; k <= t.cells; ++k) {
-        const double a = k == t.cells ? hi : lo + k * t.step;
-        t.value.push_back(model_.value(c, a));
-        // Slope by central difference inside the range, one-sided at its ends (value()
-        // clamps outside).
-        const double a1 = std::max(lo, a - h), a2 = std::min(hi, a + h);
-        t.slope.push_back((model_.value(c, a2) - model_.value(c, a1)) / (a2 - a1));
-      }
-    }
+    build_tables();
+  }
+  if (options_.body && options_.p_RoCm_B_m) {
+    p_RoAir_B_ = *options_.p_RoCm_B_m;  // header: the body's flow angle is its CoM's
+  }
+  if (options_.body) {
+    tabulate_potential();
   }
   // Trim about the CoM (item (b) of the derivatives): the static loads at beta = 0 and
   // no rotation are the identified ones alone (the body increment and every derivative
-  // term vanish there), so loads() may be used before the derivatives are set.
+  // term vanish there), so loads() may be used before the derivatives are set; the
+  // residual's ends and the pitch bump, which the loads outside the range use, are.
+  // Without an explicit derivative these are the loads flown at beta = 0 and no
+  // rotation at every alpha, so the search is the one a flight's initial trim would
+  // repeat: it is kept (known_static_trim_alpha_rad).
   if (options_.p_RoCm_B_m) {
     body::MassState at_cm;
     at_cm.properties.com_m = *options_.p_RoCm_B_m;
@@ -120,12 +109,7 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
     if (!std::isnan(trim)) {
       derivative_alpha_rad_ = trim;
     }
-  }
-  if (options_.body && options_.p_RoCm_B_m) {
-    p_RoAir_B_ = *options_.p_RoCm_B_m;  // header: the body's flow angle is its CoM's
-  }
-  if (options_.body) {
-    tabulate_potential();
+    cm_trim_alpha_rad_ = trim;
   }
   const Derivatives base = options_.body ? linearise_body(p_RoAir_B_, p_RoMrc_B_m_)
                                          : legacy_default(derivative_alpha_rad_);
@@ -156,6 +140,42 @@ IdentifiedAero::IdentifiedAero(aero::Model model, const Options& options)
                        delta(given.Clr, b.Clr),         delta(given.Cmq, b.Cmq),
                        delta(given.Cnp, b.Cnp),         delta(given.Cnr, b.Cnr)};
   }
+  if (has_override_) {
+    cm_trim_alpha_rad_.reset();  // the flown loads at beta = 0 take the general path
+  }
+}
+
+void IdentifiedAero::build_tables() {
+  tabulated_ = true;
+  for (const aero::Coefficient c : aero::kAllCoefficients) {
+    const auto it = model_.coefficients.find(c);
+    if (it == model_.coefficients.end()) {
+      continue;
+    }
+    Table& t = tables_[c];
+    const double lo = it->second.alpha_min_rad, hi = it->second.alpha_max_rad;
+    t.lo = lo;
+    t.cells =
+        std::max(1, static_cast<int>(std::ceil((hi - lo) / deg_to_rad(options_.table_step_deg))));
+    t.step = (hi - lo) / t.cells;
+    const double h = 1e-5;
+    for (int k = 0; k <= t.cells; ++k) {
+      const double a = k == t.cells ? hi : lo + k * t.step;
+      t.value.push_back(model_.value(c, a));
+      // Slope by central difference inside the range, one-sided at its ends (value()
+      // clamps outside).
+      const double a1 = std::max(lo, a - h), a2 = std::min(hi, a + h);
+      t.slope.push_back((model_.value(c, a2) - model_.value(c, a1)) / (a2 - a1));
+    }
+  }
+}
+
+std::optional<double> IdentifiedAero::known_static_trim_alpha_rad(
+    const Eigen::Vector3d& p_RoCm_B_m) const {
+  if (cm_trim_alpha_rad_ && options_.p_RoCm_B_m && *options_.p_RoCm_B_m == p_RoCm_B_m) {
+    return cm_trim_alpha_rad_;
+  }
+  return std::nullopt;
 }
 
 Derivatives IdentifiedAero::linearise_body(const Eigen::Vector3d& p_air,

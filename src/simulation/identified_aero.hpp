@@ -186,6 +186,12 @@ class IdentifiedAero final : public AeroModel {
     return {-kMeasuredBetaTolerance_rad, kMeasuredBetaTolerance_rad};
   }
   Json describe() const override;
+  /// The static trim about p_RoCm_B_m searched at construction (simulate.hpp's
+  /// static_trim_alpha_rad of these loads, NaN when none) when p_RoCm_B_m is
+  /// Options::p_RoCm_B_m and no explicit derivative is given (the loads searched are
+  /// then the flown ones); else nullopt.
+  std::optional<double> known_static_trim_alpha_rad(
+      const Eigen::Vector3d& p_RoCm_B_m) const override;
 
   const aero::Model& model() const { return model_; }
   const Derivatives& derivatives() const { return derivatives_; }
@@ -233,6 +239,8 @@ class IdentifiedAero final : public AeroModel {
   };
   PerCoefficient<Table> tables_;
   bool tabulated_ = false;
+  void build_tables();  // every identified coefficient, every Options::table_step_deg
+  std::optional<double> cm_trim_alpha_rad_;  // known_static_trim_alpha_rad()
   bool use_cy_ = true, use_cl_ = true, use_cn_ = true;  // lateral coefficients at beta = 0
   Json lateral_decisions_ = Json::object();
 

@@ -711,6 +711,9 @@ StateVector integrator_step(const Dynamics& dynamics, Integrator integrator, dou
 
 double static_trim_alpha_rad(const AeroModel& aero, const body::MassState& mass) {
   const Eigen::Vector3d c = mass.properties.com_m;
+  if (const std::optional<double> known = aero.known_static_trim_alpha_rad(c)) {
+    return *known;  // this search, made when the model was built
+  }
   // Pitching moment about the CoM at beta = 0, no rotation; its sign does not depend on
   // V or rho (loads scale with q), so any representative air will do.
   auto moment = [&](double alpha) {

@@ -87,7 +87,15 @@ InputSet drawable_inputs(const InputSet& inputs, const atmosphere::WindProfile& 
 std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
                                        const MonteCarloOptions& options,
                                        const MonteCarloNumerics& numerics) {
-  const simulation::FlightRequest nominal = nominal_request(model, setup);
+  simulation::FlightRequest nominal = nominal_request(model, setup);
+  // Every draw copies the models; a flight reads neither their fit statistics nor their
+  // provenance (JSON), so the draws carry none.
+  for (aero::Model& m : nominal.aero.models) {
+    m.provenance = Json();
+    for (auto& [c, cm] : m.coefficients) {
+      cm.fit = Json();
+    }
+  }
   const std::vector<double> altitudes_m = options.altitudes_m;
   const DrawSimulator simulator = [&numerics, &altitudes_m](const simulation::FlightRequest& d) {
     return fly_draw(d, numerics, altitudes_m);

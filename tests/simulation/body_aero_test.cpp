@@ -4,6 +4,7 @@
 // override the body's at trim, and what the body gives is damping.
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -278,6 +279,46 @@ TEST(BodyAero, ExplicitDerivativeOverridesTheBodysAtTrim) {
   // The others stay the body's.
   const IdentifiedAero plain(test_model(), fx.options(true, true));
   EXPECT_DOUBLE_EQ(aero.derivatives().Clp, plain.derivatives().Clp);
+}
+
+
+// The loads of another model, without its known trim: static_trim_alpha_rad searches.
+class Searched final : public AeroModel {
+ public:
+  explicit Searched(const AeroModel& inner) : inner_(inner) {}
+  AeroLoads loads(const AirData& air) const override { return inner_.loads(air); }
+  std::pair<double, double> alpha_range_rad() const override { return inner_.alpha_range_rad(); }
+  Json describe() const override { return inner_.describe(); }
+
+ private:
+  const AeroModel& inner_;
+};
+
+TEST(BodyAero, TrimSearchedAtConstructionIsTheFlightsOwnSearch) {
+  // The static trim about the CoM that the derivatives are taken at is the one a flight
+  // from rest starts at: kept, it is exactly the search of the flown loads; about
+  // another point, or with an explicit derivative (the loads at beta = 0 then take the
+  // general path), it is searched again.
+  const Fixture fx;
+  body::MassState at_cm;
+  at_cm.properties.com_m = fx.mass.com_m;
+  for (const bool with_body : {true, false}) {
+    const IdentifiedAero aero(test_model(), fx.options(with_body, true));
+    const std::optional<double> known = aero.known_static_trim_alpha_rad(fx.mass.com_m);
+    ASSERT_TRUE(known.has_value());
+    EXPECT_EQ(*known, static_trim_alpha_rad(Searched(aero), at_cm));
+    EXPECT_EQ(static_trim_alpha_rad(aero, at_cm), *known);
+    EXPECT_EQ(*known, aero.derivative_alpha_rad());
+    body::MassState elsewhere = at_cm;
+    elsewhere.properties.com_m.x() += 0.05;
+    EXPECT_FALSE(aero.known_static_trim_alpha_rad(elsewhere.properties.com_m).has_value());
+    EXPECT_NE(static_trim_alpha_rad(aero, elsewhere), *known);
+  }
+  IdentifiedAero::Options o = fx.options(true, true);
+  o.derivatives.Cmq = -0.9;
+  EXPECT_FALSE(IdentifiedAero(test_model(), o).known_static_trim_alpha_rad(fx.mass.com_m));
+  EXPECT_FALSE(IdentifiedAero(test_model(), fx.options(true, false))
+                   .known_static_trim_alpha_rad(fx.mass.com_m));
 }
 
 }  // namespace
