@@ -207,17 +207,18 @@ void BodyCrossflow::increment_block(const Block& k, const Eigen::Vector3d& v,
   // |C_n^(-1/2)| = |P_(n-2) - P_n|/(2n - 1) <= 1 (Legendre P), so after N terms each strip's
   // factor is off by at most rho^(N+1)/(1 - rho), rho = sqrt(bb) max|x|, relative to
   // sqrt(Q0) <= sqrt(Q(x))/(1 - rho): relative to the strip's load, rho^(N+1)/(1 - rho)^2.
-  // Every lane takes the terms its largest rho needs to bring that below kTolerance; a lane
-  // whose rho exceeds kMaxRho, or that would need more than kSeriesMaxOrder terms, or has no
-  // cross-flow at its centroid, is summed strip by strip (tube_sums).
+  // Each group of four lanes takes the terms its largest rho needs to bring that below
+  // kTolerance; a lane whose rho exceeds kMaxRho, or that would need more than
+  // kSeriesMaxOrder terms, or has no cross-flow at its centroid, is summed strip by strip
+  // (tube_sums).
   // The reference flow v_ref is uniform along each tube: its factor is one square root and
   // its first moment about the centroid is zero (s_bar = sum g s / sum g).
   constexpr double kTolerance = 1e-15;
   constexpr double kMaxRho = 0.25;
   constexpr double kStop = kTolerance * (1.0 - kMaxRho) * (1.0 - kMaxRho);  // on rho^(N+1)
   // The largest rho^2 for which kSeriesMaxOrder terms reach the bound (to rounding).
-  static const double kMaxRho2 = std::min(
-      kMaxRho * kMaxRho, std::pow(kStop, 2.0 / static_cast<double>(kSeriesMaxOrder + 1)));
+  static const double kMaxRho2 =
+      std::min(kMaxRho * kMaxRho, std::pow(kStop, 2.0 / static_cast<double>(kSeriesMaxOrder + 1)));
   // The recurrence's factors -(2n - 3)/n and -(n - 3)/n (n = 1 gives c_1 = a).
   static constexpr auto kRecurrence = [] {
     std::array<std::pair<double, double>, kSeriesMaxOrder + 1> f{};
@@ -226,42 +227,56 @@ void BodyCrossflow::increment_block(const Block& k, const Eigen::Vector3d& v,
     }
     return f;
   }();
-  const auto dot = [](const std::array<Lanes, 3>& a, const Eigen::Vector3d& x) -> Lanes {
-    return a[0] * x.x() + a[1] * x.y() + a[2] * x.z();
-  };
-  // v + w x p_c and w x e on the section axes, by triple products.
-  const Lanes Ub = dot(k.b, v) + dot(k.pb, w), Uc = dot(k.c, v) + dot(k.pc, w);
-  const Lanes db = dot(k.eb, w), dc = dot(k.ec, w);
-  const Lanes Q0 = k.b2 * Uc.square() + k.c2 * Ub.square() + k.pad;
-  const Lanes inv = Q0.inverse();
-  const Lanes a = (k.b2 * Uc * dc + k.c2 * Ub * db) * inv;
-  const Lanes bb = (k.b2 * dc.square() + k.c2 * db.square()) * inv;
-  const Lanes rho2 = bb * k.max_offset2;
-  const auto series = (Q0 > 0.0) && (rho2 <= kMaxRho2);
-  // rho^(2(N+1)) against kStop^2 for the largest rho of the lanes summed so.
-  const double rho2_max = series.select(rho2, Lanes::Zero()).maxCoeff();
-  double bound2 = rho2_max;
-  std::size_t terms = 0;
-  while (bound2 > kStop * kStop && terms < kSeriesMaxOrder) {
-    ++terms;
-    bound2 *= rho2_max;
+  // Four lanes at a time, each group's series in registers with the terms its largest rho
+  // needs (the bound holds lane by lane, so the grouping changes only the rounding).
+  using Group = Eigen::Array<double, 4, 1>;
+  Lanes A_b, A_c, S_b, S_c, g_ref, vb_ref, vc_ref;
+  Eigen::Array<bool, kLanes, 1> series;
+  for (Eigen::Index g = 0; g < kLanes; g += 4) {
+    const auto at = [g](const Lanes& x) -> Group { return x.segment<4>(g); };
+    const auto dot = [&at](const std::array<Lanes, 3>& a, const Eigen::Vector3d& x) -> Group {
+      return at(a[0]) * x.x() + at(a[1]) * x.y() + at(a[2]) * x.z();
+    };
+    // v + w x p_c and w x e on the section axes, by triple products.
+    const Group Ub = dot(k.b, v) + dot(k.pb, w), Uc = dot(k.c, v) + dot(k.pc, w);
+    const Group db = dot(k.eb, w), dc = dot(k.ec, w);
+    const Group b2 = at(k.b2), c2 = at(k.c2);
+    const Group Q0 = b2 * Uc.square() + c2 * Ub.square() + at(k.pad);
+    const Group inv = Q0.inverse();
+    const Group a = (b2 * Uc * dc + c2 * Ub * db) * inv;
+    const Group bb = (b2 * dc.square() + c2 * db.square()) * inv;
+    const Group rho2 = bb * at(k.max_offset2);
+    const auto ok = (Q0 > 0.0) && (rho2 <= kMaxRho2);
+    series.segment<4>(g) = ok;
+    // rho^(2(N+1)) against kStop^2 for the largest rho of the lanes summed so.
+    const double rho2_max = ok.select(rho2, Group::Zero()).maxCoeff();
+    double bound2 = rho2_max;
+    std::size_t terms = 0;
+    while (bound2 > kStop * kStop && terms < kSeriesMaxOrder) {
+      ++terms;
+      bound2 *= rho2_max;
+    }
+    Group c_prev = Group::Zero(), c = Group::Ones();
+    Group T0 = at(k.moment[0]), T1 = at(k.moment[1]), T2 = at(k.moment[2]);
+    for (std::size_t n = 1; n <= terms; ++n) {
+      const Group next = kRecurrence[n].first * a * c + kRecurrence[n].second * bb * c_prev;
+      c_prev = c;
+      c = next;
+      T0 += c * at(k.moment[n]);
+      T1 += c * at(k.moment[n + 1]);
+      T2 += c * at(k.moment[n + 2]);
+    }
+    const Group r = Q0.sqrt();
+    const Group vbr = dot(k.b, v_ref), vcr = dot(k.c, v_ref);
+    const Group gr = at(k.sum_g) * (b2 * vcr.square() + c2 * vbr.square()).sqrt();
+    A_b.segment<4>(g) = r * (Ub * T0 + db * T1) - gr * vbr;
+    A_c.segment<4>(g) = r * (Uc * T0 + dc * T1) - gr * vcr;
+    S_b.segment<4>(g) = r * (Ub * T1 + db * T2);
+    S_c.segment<4>(g) = r * (Uc * T1 + dc * T2);
+    g_ref.segment<4>(g) = gr;
+    vb_ref.segment<4>(g) = vbr;
+    vc_ref.segment<4>(g) = vcr;
   }
-  Lanes c_prev = Lanes::Zero(), c = Lanes::Ones();
-  Lanes T0 = k.moment[0], T1 = k.moment[1], T2 = k.moment[2];
-  for (std::size_t n = 1; n <= terms; ++n) {
-    const Lanes next = kRecurrence[n].first * a * c + kRecurrence[n].second * bb * c_prev;
-    c_prev = c;
-    c = next;
-    T0 += c * k.moment[n];
-    T1 += c * k.moment[n + 1];
-    T2 += c * k.moment[n + 2];
-  }
-  const Lanes r = Q0.sqrt();
-  const Lanes vb_ref = dot(k.b, v_ref), vc_ref = dot(k.c, v_ref);
-  const Lanes g_ref = k.sum_g * (k.b2 * vc_ref.square() + k.c2 * vb_ref.square()).sqrt();
-  Lanes A_b = r * (Ub * T0 + db * T1) - g_ref * vb_ref;
-  Lanes A_c = r * (Uc * T0 + dc * T1) - g_ref * vc_ref;
-  Lanes S_b = r * (Ub * T1 + db * T2), S_c = r * (Uc * T1 + dc * T2);
   for (std::size_t j = 0; j < k.count; ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     if (series(i)) {
@@ -275,7 +290,8 @@ void BodyCrossflow::increment_block(const Block& k, const Eigen::Vector3d& v,
     S_b(i) = m.S_b - t.centroid_m * m.A_b;
     S_c(i) = m.S_c - t.centroid_m * m.A_c;
   }
-  // F = sum (dA_b b + dA_c c), M_Ro = sum (dA_b p_c x b + dA_c p_c x c + dS'_b e x b + dS'_c e x c).
+  // F = sum (dA_b b + dA_c c), M_Ro = sum (dA_b p_c x b + dA_c p_c x c + dS'_b e x b + dS'_c e x
+  // c).
   for (int i = 0; i < 3; ++i) {
     const auto u = static_cast<std::size_t>(i);
     (*F)(i) += (A_b * k.b[u] + A_c * k.c[u]).sum();

@@ -127,7 +127,7 @@ class BodyCrossflow {
   };
   struct Tube {
     Eigen::Vector3d p_RoStart_B, axis_B, b_dir_B, c_dir_B;
-    Eigen::Vector3d axis_x_b_B, axis_x_c_B;    // e x b, e x c (for the moment about the start)
+    Eigen::Vector3d axis_x_b_B, axis_x_c_B;  // e x b, e x c (for the moment about the start)
     double b_m = 0.0, c_m = 0.0;
     double sum_g_m2 = 0.0;   // sum of the strips' g
     double sum_gs_m3 = 0.0;  // sum of g s

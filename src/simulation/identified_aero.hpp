@@ -240,7 +240,7 @@ class IdentifiedAero final : public AeroModel {
   PerCoefficient<Table> tables_;
   bool tabulated_ = false;
   void build_tables();  // every identified coefficient, every Options::table_step_deg
-  std::optional<double> cm_trim_alpha_rad_;  // known_static_trim_alpha_rad()
+  std::optional<double> cm_trim_alpha_rad_;             // known_static_trim_alpha_rad()
   bool use_cy_ = true, use_cl_ = true, use_cn_ = true;  // lateral coefficients at beta = 0
   Json lateral_decisions_ = Json::object();
 

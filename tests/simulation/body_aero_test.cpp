@@ -281,7 +281,6 @@ TEST(BodyAero, ExplicitDerivativeOverridesTheBodysAtTrim) {
   EXPECT_DOUBLE_EQ(aero.derivatives().Clp, plain.derivatives().Clp);
 }
 
-
 // The loads of another model, without its known trim: static_trim_alpha_rad searches.
 class Searched final : public AeroModel {
  public:
