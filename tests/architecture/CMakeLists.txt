@@ -14,3 +14,8 @@ add_test(NAME Scripts.MutateTellsTimeoutsAndCrashesFromKills
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mutate_test.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Scripts.MutateTellsTimeoutsAndCrashesFromKills PROPERTIES LABELS architecture)
+# scripts/compare-draws: two Monte Carlo runs held draw by draw to a relative tolerance.
+add_test(NAME Scripts.CompareDrawsHoldsEveryDrawToTheTolerance
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compare_draws_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.CompareDrawsHoldsEveryDrawToTheTolerance PROPERTIES LABELS architecture)
