@@ -9,10 +9,10 @@
 
 #include "common/atomic_write.hpp"
 #include "common/number_format.hpp"
+#include "common/random.hpp"
 #include "common/units.hpp"
 #include "common/version.hpp"
 #include "synth/calibration.hpp"
-#include "synth/random.hpp"
 #include "synth/tunnel.hpp"
 #include "synth/writer.hpp"
 

@@ -10,9 +10,11 @@
 
 #include <Eigen/Geometry>
 
+#include "common/random.hpp"
 #include "common/units.hpp"
-#include "jumplog/jumplog.hpp"
-#include "synth/random.hpp"
+#include "jumplog/attitude.hpp"
+#include "jumplog/reader.hpp"
+#include "jumplog/round_trip.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -58,13 +60,13 @@ Eigen::Matrix3d rocking_attitude(double t_s, double yaw_rate_radps, double roll_
 /// The sensors of that unit in the steady fall: the specific force is up (-g e_D), the
 /// field (cos I, 0, sin I) 0.5 gauss; `hard_iron` added to the field in the unit's axes,
 /// the field distorted by `soft_iron` and given white noise of `noise_gauss` per axis
-/// (seeded: synth::Rng, the same draws on every platform).
+/// (seeded: Rng, the same draws on every platform).
 std::vector<SensorPoint> sensors(double yaw_rate_radps, const Eigen::Vector3d& hard_iron,
                                  double roll_rad = 0.0,
                                  const Eigen::Matrix3d& soft_iron = Eigen::Matrix3d::Identity(),
                                  double noise_gauss = 0.0, std::uint64_t seed = 1) {
   std::vector<SensorPoint> s;
-  synth::Rng rng(seed);
+  Rng rng(seed);
   const Eigen::Vector3d B_W = 0.5 * Eigen::Vector3d(std::cos(kDip_rad), 0.0, std::sin(kDip_rad));
   for (int i = 0; i <= 600; ++i) {
     const double t = 0.1 * i;

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "synth/random.hpp"
+#include "common/random.hpp"
 
-namespace sitfly::synth {
+namespace sitfly {
 namespace {
 
 TEST(Rng, SameSeedSameSequenceDifferentStreamsDiffer) {
@@ -73,4 +73,4 @@ TEST(Ar1, StationaryStdAndLagOneCorrelation) {
 }
 
 }  // namespace
-}  // namespace sitfly::synth
+}  // namespace sitfly

@@ -1,4 +1,5 @@
-// Portable, seeded random numbers for the virtual tunnel.
+// Portable, seeded random numbers: the virtual tunnel's noise (synth) and the jump-log round
+// trip's GNSS and sensor noise (jumplog) draw from these.
 //
 // std:: distributions differ between standard libraries, so sitfly draws its own
 // Gaussians from std::mt19937_64 (whose output sequence is fixed by the standard):
@@ -17,7 +18,7 @@
 #include <cstdint>
 #include <random>
 
-namespace sitfly::synth {
+namespace sitfly {
 
 std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
 
@@ -49,4 +50,4 @@ class Ar1 {
   double x_ = 0.0;
 };
 
-}  // namespace sitfly::synth
+}  // namespace sitfly

@@ -1,10 +1,10 @@
-#include "synth/random.hpp"
+#include "common/random.hpp"
 
 #include <cmath>
 
 #include "common/units.hpp"
 
-namespace sitfly::synth {
+namespace sitfly {
 
 std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
   // SplitMix64 finaliser applied to seed + golden-ratio multiple of the stream.
@@ -46,4 +46,4 @@ double Ar1::next(Rng& rng) {
   return x_;
 }
 
-}  // namespace sitfly::synth
+}  // namespace sitfly
