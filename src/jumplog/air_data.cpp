@@ -1,13 +1,14 @@
 // Air data per sample: density, airspeed, dynamic pressure, sea-level-equivalent
-// vertical speed and the drag and lift areas per kg (formulas in jumplog.hpp).
+// vertical speed and the drag and lift areas per kg (formulas in air_data.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "atmosphere/atmosphere.hpp"
 #include "common/units.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/air_data.hpp"
 #include "jumplog/median.hpp"
+#include "jumplog/smoother.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -87,7 +88,7 @@ std::vector<double> densities(const Track& track, DensitySource source, double* 
   for (std::size_t i = 0; i < track.samples.size(); ++i) {
     const auto std_air = standard_air(air, track.samples[i].hmsl_m);
     if (std_air) {
-      // Perfect gas at the day's pressure, rho = r p_1976 / (R T_1976) (jumplog.hpp).
+      // Perfect gas at the day's pressure, rho = r p_1976 / (R T_1976) (air_data.hpp).
       rho[i] = r * std_air->density_kgm3;
     }
   }
@@ -115,7 +116,7 @@ std::vector<AirSample> air_data(const Track& track, const std::vector<double>& r
         !std::isfinite(o.rho_kgm3)) {
       continue;
     }
-    // a_aero = a - g e_D; drag along -v_a, lift the rest (jumplog.hpp).
+    // a_aero = a - g e_D; drag along -v_a, lift the rest (air_data.hpp).
     const Eigen::Vector3d a_aero =
         a[i] - Eigen::Vector3d(0.0, 0.0, atmosphere::gravity_mps2(s.hmsl_m));
     const Eigen::Vector3d e_v = o.airspeed_W_mps / V;

@@ -1,9 +1,15 @@
 // The whole analysis of a log: density, events, the output-error fit over the freefall,
-// and the air data with the identified wind (jumplog.hpp).
+// and the air data with the identified wind (analysis.hpp).
 #include <fmt/format.h>
 
 #include "common/number_format.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/air_data.hpp"
+#include "jumplog/analysis.hpp"
+#include "jumplog/attitude.hpp"
+#include "jumplog/events.hpp"
+#include "jumplog/fit.hpp"
+#include "jumplog/phases.hpp"
+#include "jumplog/wind_circling.hpp"
 
 namespace sitfly::jumplog {
 

@@ -1,5 +1,5 @@
 // The unit's attitude from FlySight 2's IMU and magnetometer, and the lift reference
-// direction the flight fit takes from it (jumplog.hpp, "Lift from the attitude").
+// direction the flight fit takes from it (fit.hpp, "Lift from the attitude").
 //
 // TRIAD (Black 1964; Shuster & Oh, J. Guidance Control 4(1), 1981; Markley & Crassidis,
 // "Fundamentals of Spacecraft Attitude Determination and Control", 2014, sec. 5.2.1):
@@ -27,8 +27,9 @@
 #include "atmosphere/atmosphere.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/attitude.hpp"
 #include "jumplog/median.hpp"
+#include "jumplog/smoother.hpp"
 
 namespace sitfly::jumplog {
 namespace {

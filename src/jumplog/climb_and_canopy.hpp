@@ -9,7 +9,8 @@
 
 #include <vector>
 
-#include "jumplog/jumplog.hpp"
+#include "jumplog/round_trip.hpp"
+#include "jumplog/wind.hpp"
 
 namespace sitfly::jumplog {
 

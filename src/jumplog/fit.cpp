@@ -1,5 +1,5 @@
 // Output-error identification of the point-mass model from GNSS velocities
-// (jumplog.hpp). Klein & Morelli, "Aircraft System Identification" (AIAA 2006), ch. 6:
+// (fit.hpp, air_data.hpp). Klein & Morelli, "Aircraft System Identification" (AIAA 2006), ch. 6:
 // the model is integrated from estimated initial conditions with the measured inputs
 // (here altitude and density along the track) and the weighted squared differences of
 // its outputs (the velocities) from the measured ones are minimised over the parameters;
@@ -8,7 +8,7 @@
 // Parameters p: CdS/m, ClS/m (m^2/kg), v0 (NED, m/s, the velocity at the first sample of
 // the window), and the horizontal wind at K knots equally spaced over the window's
 // altitude range (at most wind_knot_spacing_m apart), linear between them; with the lift
-// from the attitude, the heading offset (jumplog.hpp). Integration: RK4 from sample to
+// from the attitude, the heading offset (fit.hpp). Integration: RK4 from sample to
 // sample (steps of at most 0.1 s), altitude, density and the lift reference linear in
 // time between samples.
 //
@@ -30,7 +30,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "jumplog/colored_residuals.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/fit.hpp"
 #include "jumplog/point_mass.hpp"
 
 namespace sitfly::jumplog {
@@ -356,7 +356,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   }
   r.lift_identified = r.lift_held_reason.empty();
   Layout used = layout;
-  // The lift from the attitude (jumplog.hpp): the same problem with e_L toward the unit's
+  // The lift from the attitude (fit.hpp): the same problem with e_L toward the unit's
   // reference direction, turned by a fitted heading offset. The offset is started at
   // four quarter turns (the lift, with its sign free, makes a half turn equivalent) from
   // the vertical-plane fit's lift; the converged, full-rank solve of least cost is kept,

@@ -11,7 +11,6 @@
 
 #include "common/number_format.hpp"
 #include "common/units.hpp"
-#include "jumplog/jumplog.hpp"
 #include "jumplog/median.hpp"
 
 namespace sitfly::jumplog {

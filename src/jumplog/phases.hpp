@@ -23,12 +23,11 @@
 #include <vector>
 
 #include "common/json.hpp"
+#include "jumplog/air_data.hpp"
+#include "jumplog/events.hpp"
+#include "jumplog/reader.hpp"
 
 namespace sitfly::jumplog {
-
-struct Track;      // jumplog.hpp
-struct Events;     // jumplog.hpp
-struct AirSample;  // jumplog.hpp
 
 struct PhaseOptions {
   double block_s = 1.0;            ///< means over blocks of this length

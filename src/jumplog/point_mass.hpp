@@ -1,4 +1,4 @@
-// The point-mass acceleration of jumplog.hpp, shared by the output-error fit (with
+// The point-mass acceleration of air_data.hpp, shared by the output-error fit (with
 // Ceres jets) and the point-mass flight of the round trip (with doubles). Private to
 // the jumplog stage.
 #pragma once
@@ -14,7 +14,7 @@ namespace sitfly::jumplog::detail {
 inline constexpr double kLiftEps_mps = 0.1;
 
 /// dv/dt (NED) of a point mass: gravity g e_D, drag -1/2 rho V k_D v_a, lift
-/// 1/2 rho V^2 k_L e_L with e_L = (v_D e_h - |v_h| e_D) / V (jumplog.hpp), k = area/mass.
+/// 1/2 rho V^2 k_L e_L with e_L = (v_D e_h - |v_h| e_D) / V (air_data.hpp), k = area/mass.
 template <typename T>
 Eigen::Matrix<T, 3, 1> point_mass_acceleration(const T& k_drag, const T& k_lift,
                                                const Eigen::Matrix<T, 3, 1>& v, const T& wind_n,
@@ -35,7 +35,7 @@ Eigen::Matrix<T, 3, 1> point_mass_acceleration(const T& k_drag, const T& k_lift,
 
 /// The same with the lift toward a reference direction r (NED, any length): e_L is the
 /// unit component of r perpendicular to v_a, e_L = (r - (r.u) u) / |r - (r.u) u|, u =
-/// v_a / V (jumplog.hpp, "Lift from the attitude"); r is the unit's body-fixed
+/// v_a / V (fit.hpp, "Lift from the attitude"); r is the unit's body-fixed
 /// reference direction turned into NED by the attitude and by the heading offset.
 template <typename T>
 Eigen::Matrix<T, 3, 1> point_mass_acceleration_toward(const T& k_drag, const T& k_lift,

@@ -1,4 +1,4 @@
-// FlySight 1 and FlySight 2 logs (jumplog.hpp; the rules are in docs/jumplog.md).
+// FlySight 1 and FlySight 2 logs (reader.hpp; the rules are in docs/jumplog.md).
 //
 // FlySight 1: a header line naming the columns, a units line, then one row per GNSS
 // solution with an ISO 8601 UTC time. FlySight 2 TRACK.CSV: "$FLYS,1", "$VAR" lines,
@@ -24,8 +24,8 @@
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "common/units.hpp"
-#include "jumplog/jumplog.hpp"
 #include "jumplog/median.hpp"
+#include "jumplog/reader.hpp"
 #include "jumplog/utc_time.hpp"
 
 namespace sitfly::jumplog {

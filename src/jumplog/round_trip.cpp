@@ -1,16 +1,17 @@
 // The round trip's writing half: a point-mass flight, a seeded GNSS noise model and the
-// FlySight 2 TRACK.CSV text (jumplog.hpp).
+// FlySight 2 TRACK.CSV text (round_trip.hpp).
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "atmosphere/atmosphere.hpp"
+#include "common/error.hpp"
+#include "common/random.hpp"
 #include "common/units.hpp"
 #include "jumplog/climb_and_canopy.hpp"
-#include "jumplog/jumplog.hpp"
 #include "jumplog/point_mass.hpp"
+#include "jumplog/round_trip.hpp"
 #include "jumplog/utc_time.hpp"
-#include "synth/random.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -230,7 +231,7 @@ std::vector<TrackPoint> with_climb_and_canopy(const std::vector<TrackPoint>& fre
 
 std::vector<TrackPoint> add_gnss_noise(std::vector<TrackPoint> track, const NoiseModel& noise,
                                        std::uint64_t seed) {
-  synth::Rng rng(seed);
+  Rng rng(seed);
   const auto n = [&rng] { return rng.normal(); };
   Eigen::Vector3d e_v = Eigen::Vector3d::Zero();
   double t_prev = track.empty() ? 0.0 : track.front().t_s;
@@ -283,7 +284,7 @@ std::string flysight2_track_csv(const std::vector<TrackPoint>& track,
 
 std::vector<SensorPoint> add_sensor_noise(std::vector<SensorPoint> sensor, const SensorNoise& noise,
                                           std::uint64_t seed) {
-  synth::Rng rng(seed);
+  Rng rng(seed);
   for (SensorPoint& p : sensor) {
     for (int c = 0; c < 3; ++c) {
       p.w_D_radps[c] += noise.gyro_radps * rng.normal();

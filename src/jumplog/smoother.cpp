@@ -1,12 +1,12 @@
 // The acceleration smoother: local quadratic least squares over a time window
-// (jumplog.hpp; Savitzky & Golay, Anal. Chem. 36:1627, 1964; Press et al., Numerical
+// (smoother.hpp; Savitzky & Golay, Anal. Chem. 36:1627, 1964; Press et al., Numerical
 // Recipes 3rd ed., sec. 14.9, for the unevenly spaced form used here).
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Dense>
 
-#include "jumplog/jumplog.hpp"
+#include "jumplog/smoother.hpp"
 
 namespace sitfly::jumplog {
 

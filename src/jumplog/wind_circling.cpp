@@ -11,7 +11,6 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "jumplog/colored_residuals.hpp"
-#include "jumplog/jumplog.hpp"
 
 namespace sitfly::jumplog {
 namespace {

@@ -26,18 +26,11 @@
 #include <Eigen/Core>
 
 #include "common/json.hpp"
+#include "jumplog/events.hpp"
+#include "jumplog/reader.hpp"
+#include "jumplog/wind.hpp"
 
 namespace sitfly::jumplog {
-
-struct Track;      // jumplog.hpp
-struct Events;     // jumplog.hpp
-struct WindKnots;  // jumplog.hpp
-
-/// A horizontal wind with its covariance (north, east).
-struct WindEstimate {
-  Eigen::Vector2d wind_NE_mps = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d cov_NE_mps2 = Eigen::Matrix2d::Zero();
-};
 
 struct CirclingOptions {
   double band_m = 500.0;       ///< altitude bands of this height, from the flight's lowest sample

@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "common/json.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/analysis.hpp"
+#include "jumplog/wind.hpp"
 
 namespace sitfly::jumplog {
 

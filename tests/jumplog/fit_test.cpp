@@ -11,7 +11,12 @@
 #include <fmt/format.h>
 
 #include "atmosphere/atmosphere.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/air_data.hpp"
+#include "jumplog/analysis.hpp"
+#include "jumplog/output.hpp"
+#include "jumplog/reader.hpp"
+#include "jumplog/round_trip.hpp"
+#include "jumplog/wind.hpp"
 #include "jumplog_data.hpp"
 
 namespace sitfly::jumplog {

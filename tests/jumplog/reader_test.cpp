@@ -5,7 +5,7 @@
 #include <string>
 
 #include "atmosphere/atmosphere.hpp"
-#include "jumplog/jumplog.hpp"
+#include "jumplog/reader.hpp"
 #include "jumplog_data.hpp"
 
 namespace sitfly::jumplog {

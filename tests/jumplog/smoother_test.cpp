@@ -4,7 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "jumplog/jumplog.hpp"
+#include "jumplog/reader.hpp"
+#include "jumplog/smoother.hpp"
 
 namespace sitfly::jumplog {
 namespace {
