@@ -184,21 +184,22 @@ HardIronFit fit_hard_iron(const std::vector<MagSample>& mag, double t_start_s, d
   return out;
 }
 
-LiftReference lift_reference(const Track& track, double t_start_s, double t_end_s,
-                             const AttitudeOptions& options) {
-  LiftReference out;
-  out.r_W.assign(track.samples.size(), Eigen::Vector3d::Zero());
-  if (track.imu.empty() || track.mag.empty()) {
-    out.statement = "no $IMU and $MAG rows: no attitude";
-    return out;
-  }
+namespace {
+
+/// One usable track sample of the window with the sensors' means about it: the GNSS
+/// specific force in NED and the IMU's and magnetometer's in the unit's axes.
+struct SensorPair {
+  std::size_t index;
+  Eigen::Vector3d f_W, f_D, B_D;
+};
+
+/// The usable samples of [t_start_s, t_end_s] with a smoothed acceleration and $IMU and
+/// $MAG rows within the smoothing window about them.
+std::vector<SensorPair> sensor_pairs(const Track& track, double t_start_s, double t_end_s,
+                                     const AttitudeOptions& options) {
   const std::vector<Eigen::Vector3d> a_W =
       smoothed_acceleration(track.samples, options.smoothing_half_window_s);
-  struct Pair {
-    std::size_t index;
-    Eigen::Vector3d f_W, f_D, B_D;
-  };
-  std::vector<Pair> pairs;
+  std::vector<SensorPair> pairs;
   for (std::size_t i = 0; i < track.samples.size(); ++i) {
     const GnssSample& s = track.samples[i];
     if (!s.usable() || s.t_s < t_start_s || s.t_s > t_end_s || !a_W[i].allFinite()) {
@@ -217,6 +218,36 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
         a_W[i] - atmosphere::gravity_mps2(s.hmsl_m) * Eigen::Vector3d::UnitZ();
     pairs.push_back({i, f_W, *f_D, *B_D});
   }
+  return pairs;
+}
+
+/// The dip's sines: where f_W is up (within the tolerances, a steady fall or the unit at
+/// rest), f_D . B_D / (|f_D| |B_D|) = f_W . B_W / (|f_W| |B_W|) = -sin I.
+std::vector<double> dip_sines(const std::vector<SensorPair>& pairs,
+                              const AttitudeOptions& options) {
+  std::vector<double> sin_dip;
+  for (const SensorPair& p : pairs) {
+    const double g = p.f_W.norm();
+    const double tilt = std::acos(std::clamp(-p.f_W.z() / g, -1.0, 1.0));
+    if (tilt <= options.vertical_tolerance_rad &&
+        std::abs(g / kStandardGravity_mps2 - 1.0) <= options.gravity_tolerance) {
+      sin_dip.push_back(-p.f_D.normalized().dot(p.B_D.normalized()));
+    }
+  }
+  return sin_dip;
+}
+
+}  // namespace
+
+LiftReference lift_reference(const Track& track, double t_start_s, double t_end_s,
+                             const AttitudeOptions& options) {
+  LiftReference out;
+  out.r_W.assign(track.samples.size(), Eigen::Vector3d::Zero());
+  if (track.imu.empty() || track.mag.empty()) {
+    out.statement = "no $IMU and $MAG rows: no attitude";
+    return out;
+  }
+  std::vector<SensorPair> pairs = sensor_pairs(track, t_start_s, t_end_s, options);
   if (pairs.size() < 10) {
     out.statement = fmt::format(
         "IMU and magnetometer cover {} of the window's samples (fewer than 10): no attitude",
@@ -229,7 +260,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   const auto spread = [&](const Eigen::Vector3d& offset, double* median) {
     std::vector<double> magnitudes;
     magnitudes.reserve(pairs.size());
-    for (const Pair& p : pairs) {
+    for (const SensorPair& p : pairs) {
       magnitudes.push_back((p.B_D - offset).norm());
     }
     return detail::relative_spread(magnitudes, median);
@@ -263,7 +294,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
           format_double(out.field_spread, 3));
       return out;
     }
-    for (Pair& p : pairs) {
+    for (SensorPair& p : pairs) {
       p.B_D -= h.offset_D_gauss;
     }
     calibration = fmt::format(" after the {} (|B| spread as written {})", h.statement,
@@ -271,15 +302,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   }
   // The dip: where f_W is up (within the tolerances, a steady fall or the unit at rest),
   // f_D . B_D / (|f_D| |B_D|) = f_W . B_W / (|f_W| |B_W|) = -sin I.
-  std::vector<double> sin_dip;
-  for (const Pair& p : pairs) {
-    const double g = p.f_W.norm();
-    const double tilt = std::acos(std::clamp(-p.f_W.z() / g, -1.0, 1.0));
-    if (tilt <= options.vertical_tolerance_rad &&
-        std::abs(g / kStandardGravity_mps2 - 1.0) <= options.gravity_tolerance) {
-      sin_dip.push_back(-p.f_D.normalized().dot(p.B_D.normalized()));
-    }
-  }
+  std::vector<double> sin_dip = dip_sines(pairs, options);
   if (sin_dip.size() < 10) {
     out.statement = fmt::format(
         "{} sample(s) with the specific force within {} deg of vertical (fewer than 10): the "
@@ -292,7 +315,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   // The reference: the unit's axis least aligned with the mean specific force, made
   // perpendicular to it (in a steady fall a horizontal direction fixed in the unit).
   Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
-  for (const Pair& p : pairs) {
+  for (const SensorPair& p : pairs) {
     f_mean += p.f_D.normalized();
   }
   f_mean.normalize();
@@ -302,7 +325,7 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   }
   const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
   out.r_D = (e - e.dot(f_mean) * f_mean).normalized();
-  for (const Pair& p : pairs) {
+  for (const SensorPair& p : pairs) {
     // C_WD = T_W T_D^T (TRIAD).
     const Eigen::Matrix3d C_WD = triad(p.f_W, B_W) * triad(p.f_D, p.B_D).transpose();
     out.r_W[p.index] = C_WD * out.r_D;

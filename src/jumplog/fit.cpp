@@ -29,6 +29,7 @@
 #include "atmosphere/atmosphere.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "jumplog/altitude_grid.hpp"
 #include "jumplog/colored_residuals.hpp"
 #include "jumplog/fit.hpp"
 #include "jumplog/point_mass.hpp"
@@ -257,16 +258,14 @@ double azimuth_rad(const Eigen::Vector3d& x) {
   return std::atan2(x.y(), x.x());
 }
 
-}  // namespace
-
-FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
-                     double t_end_s, const FitOptions& options,
-                     const std::vector<Eigen::Vector3d>& lift_reference_W) {
-  FitResult r;
-  r.t_start_s = t_start_s;
-  r.t_end_s = t_end_s;
+/// The usable samples of [t_start_s, t_end_s] with a density, their weights and, when
+/// given, their lift reference directions; `without_reference` counts the samples that
+/// have none.
+Window fit_window(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
+                  double t_end_s, const FitOptions& options,
+                  const std::vector<Eigen::Vector3d>& lift_reference_W,
+                  std::size_t& without_reference) {
   Window w;
-  std::size_t without_reference = 0;
   for (std::size_t i = 0; i < track.samples.size(); ++i) {
     const GnssSample& s = track.samples[i];
     if (!s.usable() || s.t_s < t_start_s || s.t_s > t_end_s || !std::isfinite(rho_kgm3[i])) {
@@ -286,15 +285,124 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
       w.r.push_back(ref);
     }
   }
+  return w;
+}
+
+/// The parameters' start (layout order).
+std::vector<double> starting_point(const Window& w, const Layout& layout) {
+  const std::size_t n = w.t.size();
+  std::vector<double> start(layout.size(), 0.0);
+  // Start: terminal-speed drag (g = 1/2 rho v_D^2 CdS/m at the fastest sample), no lift,
+  // no wind, v0 measured.
+  std::size_t fast = 0;
+  for (std::size_t j = 1; j < n; ++j) {
+    fast = w.v[j].z() > w.v[fast].z() ? j : fast;
+  }
+  const double vd = std::max(w.v[fast].z(), 10.0);
+  for (std::size_t k = 0; k < layout.drag_knots; ++k) {
+    start[layout.drag() + k] = 2.0 * w.g[fast] / (w.rho[fast] * vd * vd);
+  }
+  for (int c = 0; c < 3; ++c) {
+    start[Layout::kV0 + static_cast<std::size_t>(c)] = w.v[0][c];
+  }
+  return start;
+}
+
+/// The lift from the attitude (fit.hpp): the same problem with e_L toward the unit's
+/// reference direction, turned by a fitted heading offset. The offset is started at
+/// four quarter turns (the lift, with its sign free, makes a half turn equivalent) from
+/// the vertical-plane fit's lift; the converged, full-rank solve of least cost is kept,
+/// and when none is, the vertical-plane fit stands, with the reason.
+/// `best` and `used` become the attitude fit's when it is kept; `r` receives the lift's
+/// direction, its statement and the iterations.
+void fit_lift_from_attitude(const Window& w, const Layout& layout,
+                            const std::vector<int>& wind_held, const FitOptions& options,
+                            std::size_t without_reference, FitResult& r, Attempt& best,
+                            Layout& used) {
+  const std::size_t n = w.t.size();
+  if (without_reference > 0) {
+    r.lift_direction_statement = fmt::format(
+        "no attitude at {} of the window's {} samples: lift in the vertical plane of the "
+        "airspeed",
+        without_reference, n);
+  } else if (!r.lift_identified) {
+    r.lift_direction_statement = "the lift is not identified in the vertical plane (" +
+                                 r.lift_held_reason +
+                                 "): its direction is not fitted from the attitude";
+  } else {
+    Layout hl = layout;
+    hl.heading = true;
+    const OutputError heading_model{&w, hl};
+    // The offset that points the reference along the fitted glide at mid-window.
+    const std::size_t mid = n / 2;
+    Eigen::Vector3d v_a = w.v[mid];
+    const Eigen::Vector2d wind_mid = [&] {
+      WindKnots k;
+      k.altitude_m = w.knots;
+      for (std::size_t i = 0; i < layout.knots; ++i) {
+        k.wind_NE_mps.emplace_back(best.p[Layout::kWind + 2 * i],
+                                   best.p[Layout::kWind + 2 * i + 1]);
+      }
+      return k.at(w.h[mid]);
+    }();
+    v_a.x() -= wind_mid.x();
+    v_a.y() -= wind_mid.y();
+    const double delta0 = azimuth_rad(v_a) - azimuth_rad(w.r[mid]);
+    Attempt chosen;
+    std::string failures;
+    int iterations = 0;
+    for (int quarter = 0; quarter < 4; ++quarter) {
+      std::vector<double> s = best.p;
+      s.push_back(delta0 + quarter * kPi / 2.0);
+      s[Layout::kLift] = std::abs(best.p[Layout::kLift]);
+      const Attempt a =
+          solve(heading_model, n, s, wind_held, options, "the lift from the attitude");
+      iterations += a.iterations;
+      if (a.ok && (!chosen.ok || a.cost < chosen.cost)) {
+        chosen = a;
+      } else if (!a.ok && failures.empty()) {
+        failures = a.failure;
+      }
+    }
+    r.iterations += iterations;
+    if (chosen.ok) {
+      best = chosen;
+      used = hl;
+      if (best.p[Layout::kLift] < 0.0) {  // (-ClS, delta + pi) is the same lift
+        best.p[Layout::kLift] = -best.p[Layout::kLift];
+        best.p[hl.offset()] += kPi;
+        best.cov.row(Layout::kLift) *= -1.0;
+        best.cov.col(Layout::kLift) *= -1.0;
+      }
+      best.p[hl.offset()] = std::remainder(best.p[hl.offset()], 2.0 * kPi);
+      r.lift_direction = "attitude";
+      r.lift_direction_statement =
+          "lift toward the unit's reference direction turned by its attitude, heading offset "
+          "fitted";
+    } else {
+      r.lift_direction_statement =
+          "the fit with the lift from the attitude failed from every start (" + failures +
+          "): lift in the vertical plane of the airspeed";
+    }
+  }
+}
+
+}  // namespace
+
+FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
+                     double t_end_s, const FitOptions& options,
+                     const std::vector<Eigen::Vector3d>& lift_reference_W) {
+  FitResult r;
+  r.t_start_s = t_start_s;
+  r.t_end_s = t_end_s;
+  std::size_t without_reference = 0;
+  Window w =
+      fit_window(track, rho_kgm3, t_start_s, t_end_s, options, lift_reference_W, without_reference);
   const std::size_t n = w.t.size();
   r.samples = static_cast<int>(n);
   const double h_lo = n > 0 ? *std::min_element(w.h.begin(), w.h.end()) : 0.0;
   const double h_hi = n > 0 ? *std::max_element(w.h.begin(), w.h.end()) : 0.0;
-  const int intervals =
-      std::max(1, static_cast<int>(std::ceil((h_hi - h_lo) / options.wind_knot_spacing_m)));
-  for (int k = 0; k <= intervals; ++k) {
-    w.knots.push_back(h_lo + (h_hi - h_lo) * k / intervals);
-  }
+  w.knots = detail::even_knots(h_lo, h_hi, options.wind_knot_spacing_m);
   Layout layout;
   layout.knots = w.knots.size();
   layout.drag_knots = options.drag_per_band ? layout.knots : 1;
@@ -304,20 +412,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
                             format_double(t_start_s, 4), format_double(t_end_s, 4), np);
     return r;
   }
-  // Start: terminal-speed drag (g = 1/2 rho v_D^2 CdS/m at the fastest sample), no lift,
-  // no wind, v0 measured.
-  std::size_t fast = 0;
-  for (std::size_t j = 1; j < n; ++j) {
-    fast = w.v[j].z() > w.v[fast].z() ? j : fast;
-  }
-  std::vector<double> start(layout.size(), 0.0);
-  const double vd = std::max(w.v[fast].z(), 10.0);
-  for (std::size_t k = 0; k < layout.drag_knots; ++k) {
-    start[layout.drag() + k] = 2.0 * w.g[fast] / (w.rho[fast] * vd * vd);
-  }
-  for (int c = 0; c < 3; ++c) {
-    start[Layout::kV0 + static_cast<std::size_t>(c)] = w.v[0][c];
-  }
+  std::vector<double> start = starting_point(w, layout);
   // Knots where the wind is known from the climb or the canopy: held at it, its covariance
   // propagated below (the freefall then identifies the jumper, not the wind).
   std::vector<int> wind_held;
@@ -356,77 +451,8 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   }
   r.lift_identified = r.lift_held_reason.empty();
   Layout used = layout;
-  // The lift from the attitude (fit.hpp): the same problem with e_L toward the unit's
-  // reference direction, turned by a fitted heading offset. The offset is started at
-  // four quarter turns (the lift, with its sign free, makes a half turn equivalent) from
-  // the vertical-plane fit's lift; the converged, full-rank solve of least cost is kept,
-  // and when none is, the vertical-plane fit stands, with the reason.
   if (!lift_reference_W.empty()) {
-    if (without_reference > 0) {
-      r.lift_direction_statement = fmt::format(
-          "no attitude at {} of the window's {} samples: lift in the vertical plane of the "
-          "airspeed",
-          without_reference, n);
-    } else if (!r.lift_identified) {
-      r.lift_direction_statement = "the lift is not identified in the vertical plane (" +
-                                   r.lift_held_reason +
-                                   "): its direction is not fitted from the attitude";
-    } else {
-      Layout hl = layout;
-      hl.heading = true;
-      const OutputError heading_model{&w, hl};
-      // The offset that points the reference along the fitted glide at mid-window.
-      const std::size_t mid = n / 2;
-      Eigen::Vector3d v_a = w.v[mid];
-      const Eigen::Vector2d wind_mid = [&] {
-        WindKnots k;
-        k.altitude_m = w.knots;
-        for (std::size_t i = 0; i < layout.knots; ++i) {
-          k.wind_NE_mps.emplace_back(best.p[Layout::kWind + 2 * i],
-                                     best.p[Layout::kWind + 2 * i + 1]);
-        }
-        return k.at(w.h[mid]);
-      }();
-      v_a.x() -= wind_mid.x();
-      v_a.y() -= wind_mid.y();
-      const double delta0 = azimuth_rad(v_a) - azimuth_rad(w.r[mid]);
-      Attempt chosen;
-      std::string failures;
-      int iterations = 0;
-      for (int quarter = 0; quarter < 4; ++quarter) {
-        std::vector<double> s = best.p;
-        s.push_back(delta0 + quarter * kPi / 2.0);
-        s[Layout::kLift] = std::abs(best.p[Layout::kLift]);
-        const Attempt a =
-            solve(heading_model, n, s, wind_held, options, "the lift from the attitude");
-        iterations += a.iterations;
-        if (a.ok && (!chosen.ok || a.cost < chosen.cost)) {
-          chosen = a;
-        } else if (!a.ok && failures.empty()) {
-          failures = a.failure;
-        }
-      }
-      r.iterations += iterations;
-      if (chosen.ok) {
-        best = chosen;
-        used = hl;
-        if (best.p[Layout::kLift] < 0.0) {  // (-ClS, delta + pi) is the same lift
-          best.p[Layout::kLift] = -best.p[Layout::kLift];
-          best.p[hl.offset()] += kPi;
-          best.cov.row(Layout::kLift) *= -1.0;
-          best.cov.col(Layout::kLift) *= -1.0;
-        }
-        best.p[hl.offset()] = std::remainder(best.p[hl.offset()], 2.0 * kPi);
-        r.lift_direction = "attitude";
-        r.lift_direction_statement =
-            "lift toward the unit's reference direction turned by its attitude, heading offset "
-            "fitted";
-      } else {
-        r.lift_direction_statement =
-            "the fit with the lift from the attitude failed from every start (" + failures +
-            "): lift in the vertical plane of the airspeed";
-      }
-    }
+    fit_lift_from_attitude(w, layout, wind_held, options, without_reference, r, best, used);
   }
   const std::vector<double>& p = best.p;
   const OutputError final_model{&w, used};

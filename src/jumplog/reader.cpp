@@ -433,15 +433,42 @@ class Reader {
   std::string first_time_;
 };
 
+/// One $TIME row of SENSOR.CSV: the unit's uptime and the GPS time (week * 604800 + tow).
+struct TimeSync {
+  double uptime_s, gps_s;
+};
+
+/// gps = mean_gps + slope (uptime - mean_uptime), the least-squares line over the $TIME rows.
+struct TimeLine {
+  double mean_uptime_s, mean_gps_s, slope;
+};
+
+/// The line above; nullopt when the rows share one uptime.
+std::optional<TimeLine> fit_time_line(const std::vector<TimeSync>& sync) {
+  double mu = 0, mg = 0;
+  for (const auto& s : sync) {
+    mu += s.uptime_s;
+    mg += s.gps_s;
+  }
+  mu /= static_cast<double>(sync.size());
+  mg /= static_cast<double>(sync.size());
+  double suu = 0, sug = 0;
+  for (const auto& s : sync) {
+    suu += (s.uptime_s - mu) * (s.uptime_s - mu);
+    sug += (s.uptime_s - mu) * (s.gps_s - mg);
+  }
+  if (!(suu > 0)) {
+    return std::nullopt;
+  }
+  return TimeLine{mu, mg, sug / suu};
+}
+
 /// $BARO, $IMU and $MAG rows of SENSOR.CSV on the track's time axis, through its $TIME
 /// rows.
 void read_sensor(std::string_view text, const std::string& source, long long track_utc0_us,
                  const ReadOptions& options, Track& track) {
   std::map<std::string, std::vector<std::string>, std::less<>> columns;
-  struct Sync {
-    double uptime_s, gps_s;
-  };
-  std::vector<Sync> sync;
+  std::vector<TimeSync> sync;
   /// One row of a record: its line, uptime and the named fields' values.
   struct Raw {
     long line;
@@ -536,26 +563,14 @@ void read_sensor(std::string_view text, const std::string& source, long long tra
          "GNSS time axis; density from US 1976, no attitude"});
     return;
   }
-  // gps = a + b uptime by least squares over the $TIME rows.
-  double mu = 0, mg = 0;
-  for (const auto& s : sync) {
-    mu += s.uptime_s;
-    mg += s.gps_s;
-  }
-  mu /= static_cast<double>(sync.size());
-  mg /= static_cast<double>(sync.size());
-  double suu = 0, sug = 0;
-  for (const auto& s : sync) {
-    suu += (s.uptime_s - mu) * (s.uptime_s - mu);
-    sug += (s.uptime_s - mu) * (s.gps_s - mg);
-  }
-  if (!(suu > 0)) {
+  const std::optional<TimeLine> time_line = fit_time_line(sync);
+  if (!time_line) {
     track.diagnostics.push_back({source, 0, "", "no_time_sync",
                                  "the $TIME rows share one uptime: density from US 1976, no "
                                  "attitude"});
     return;
   }
-  const double b = sug / suu;
+  const double mu = time_line->mean_uptime_s, mg = time_line->mean_gps_s, b = time_line->slope;
   // GPS epoch 1980-01-06T00:00:00 = 315964800 s Unix; UTC = GPS - leap seconds.
   constexpr double kGpsEpochUnix_s = 315964800.0;
   const double utc0_s = static_cast<double>(track_utc0_us) * 1e-6;

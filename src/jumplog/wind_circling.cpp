@@ -10,6 +10,7 @@
 
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "jumplog/altitude_grid.hpp"
 #include "jumplog/colored_residuals.hpp"
 
 namespace sitfly::jumplog {
@@ -203,7 +204,7 @@ CirclingProfile circling_wind(const Track& track, const std::vector<double>& rho
     h_lo = std::min(h_lo, s[i].hmsl_m);
     h_hi = std::max(h_hi, s[i].hmsl_m);
   }
-  const int bands = std::max(1, static_cast<int>(std::ceil((h_hi - h_lo) / o.band_m)));
+  const int bands = detail::interval_count(h_lo, h_hi, o.band_m);
   int determined = 0;
   for (int k = 0; k < bands; ++k) {
     const double lo = h_lo + k * o.band_m;
@@ -274,9 +275,7 @@ std::optional<WindEstimate> combined_wind(const std::vector<CirclingProfile>& pr
 
 WindKnots circling_knots(const std::vector<CirclingProfile>& profiles, double h_lo, double h_hi) {
   WindKnots k;
-  const int steps = std::max(1, static_cast<int>(std::ceil((h_hi - h_lo) / 100.0)));
-  for (int i = 0; i <= steps; ++i) {
-    const double h = h_lo + (h_hi - h_lo) * i / steps;
+  for (const double h : detail::even_knots(h_lo, h_hi, 100.0)) {
     if (const auto w = combined_wind(profiles, h)) {
       k.altitude_m.push_back(h);
       k.wind_NE_mps.push_back(w->wind_NE_mps);

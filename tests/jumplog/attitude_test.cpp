@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "atmosphere/atmosphere.hpp"
 #include "common/random.hpp"
 #include "common/units.hpp"
 #include "jumplog/attitude.hpp"
