@@ -1,6 +1,7 @@
 // Typed reads of the report's JSON inputs: inputs.hpp.
 #include "report/inputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -210,7 +211,69 @@ std::optional<JumpSummary::Event> event(const JsonField& e) {
   return JumpSummary::Event{e.at("t_s").number_or_nan(), e.at("altitude_m").number_or_nan()};
 }
 
+/// jump.json's circling_wind: every profile and its bands.
+std::vector<JumpSummary::Circling> circling_from_json(const JsonField& list) {
+  std::vector<JumpSummary::Circling> out;
+  for (const auto& c : list.elements()) {
+    JumpSummary::Circling p{
+        c.at("flight").string(), c.at("available").boolean(), c.at("statement").string(), {}};
+    for (const auto& b : c.at("bands").elements()) {
+      const bool determined = b.at("determined").boolean();
+      const auto value = [&](const char* key) {
+        return determined ? b.at(key).number() : std::nan("");
+      };
+      p.bands.push_back({b.at("altitude_lo_m").number(), b.at("altitude_hi_m").number(),
+                         b.at("altitude_m").number(), determined, value("north_mps"),
+                         value("east_mps"), value("u_north_mps"), value("u_east_mps")});
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+/// A wind of winds.json's rows (null: not determined).
+std::optional<WindsComparison::Wind> comparison_wind(const JsonField& w) {
+  if (w.is_null()) {
+    return std::nullopt;
+  }
+  const auto source = w.find("source");
+  return WindsComparison::Wind{w.at("north_mps").number(), w.at("east_mps").number(),
+                               w.at("u_north_mps").number(), w.at("u_east_mps").number(),
+                               source ? source->string() : std::string()};
+}
+
 }  // namespace
+
+WindsComparison winds_from_json(const JsonField& j) {
+  WindsComparison c;
+  for (const auto& x : j.at("jumps").elements()) {
+    c.jumps.push_back(x.at("log").string());
+    c.exit_time_utc.push_back(x.at("exit_time_utc").text());
+  }
+  for (const auto& p : j.at("pairs").elements()) {
+    c.pairs.push_back({p.at("hours_apart").number_or_nan(),
+                       p.at("rms_difference_mps").number_or_nan(), p.at("rms_z").number_or_nan(),
+                       static_cast<int>(p.at("altitudes_compared").integer())});
+  }
+  const std::size_t n = c.jumps.size();
+  for (const auto& r : j.at("rows").elements()) {
+    WindsComparison::Row row{r.at("altitude_m").number(), {}, {}};
+    for (const auto& w : r.at("winds").elements()) {
+      row.winds.push_back(comparison_wind(w));
+    }
+    for (const auto& d : r.at("differences").elements()) {
+      row.differences.push_back(comparison_wind(d));
+    }
+    if (row.winds.size() != n || row.differences.size() + 1 != std::max<std::size_t>(n, 1)) {
+      throw Error(fmt::format(
+          "{}: the row at {} m holds {} winds and {} differences for {} jumps "
+          "(one wind per jump, one difference per pair)",
+          j.file(), format_double(row.altitude_m), row.winds.size(), row.differences.size(), n));
+    }
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
 
 JumpSummary jump_from_json(const JsonField& j) {
   JumpSummary s;
@@ -235,10 +298,19 @@ JumpSummary jump_from_json(const JsonField& j) {
     f.chi2_per_dof = id.at("chi2_per_dof").number_or_nan();
     f.residual_check = id.at("residual_check").text();
     for (const auto& k : id.at("wind").elements()) {
-      f.wind.push_back(
-          {k.at("altitude_m").number(), k.at("north_mps").number(), k.at("east_mps").number()});
+      f.wind.push_back({k.at("altitude_m").number(), k.at("north_mps").number(),
+                        k.at("east_mps").number(), k.at("u_north_mps").number_or_nan(),
+                        k.at("u_east_mps").number_or_nan(), k.at("source").string()});
     }
     s.identified = std::move(f);
+  }
+  s.circling = circling_from_json(j.at("circling_wind"));
+  if (const JsonField p = j.at("phases"); !p.is_null()) {
+    s.phases_statement = p.at("statement").string();
+    for (const auto& x : p.at("phases").elements()) {
+      s.phases.push_back(
+          {x.at("kind").string(), x.at("t_start_s").number(), x.at("t_end_s").number()});
+    }
   }
   if (const auto c = j.find("comparison"); c && !c->is_null()) {
     const JsonField sv = c->at("steady_sea_level_vertical_speed");

@@ -143,6 +143,26 @@ struct JumpSummary {
   };
   struct WindKnot {
     double altitude_m, north_mps, east_mps;
+    double u_north_mps, u_east_mps;  ///< 1-sigma (jump.json)
+    std::string source;              ///< "circling", "freefall", "freefall_glide_ambiguous"
+  };
+  /// One altitude band of the climb's or the canopy's circling wind (jump.json's
+  /// circling_wind[].bands[]); the wind and its 1-sigma NaN where not determined.
+  struct CirclingBand {
+    double altitude_lo_m, altitude_hi_m, altitude_m;
+    bool determined;
+    double north_mps, east_mps, u_north_mps, u_east_mps;
+  };
+  struct Circling {
+    std::string flight;  ///< "climb" or "canopy"
+    bool available;
+    std::string statement;
+    std::vector<CirclingBand> bands;  ///< from the lowest up
+  };
+  /// One flight phase of the freefall (jump.json's phases.phases[]).
+  struct Phase {
+    std::string kind;  ///< exit, exit_transient, steady, transition, track_off
+    double t_start_s, t_end_s;
   };
   /// The output-error fit (null without a jump or when it failed).
   struct Identified {
@@ -169,8 +189,34 @@ struct JumpSummary {
   std::optional<Event> exit, deployment, landing;
   std::optional<Identified> identified;
   std::optional<Comparison> comparison;
+  std::vector<Circling> circling;  ///< the climb's and the canopy's winds
+  std::vector<Phase> phases;       ///< in time order (none without a jump)
+  std::string phases_statement;
 };
 JumpSummary jump_from_json(const JsonField& j);
+
+/// winds.json (sitfly-winds/1, docs/jumplog.md): the winds of several jumps side by side.
+struct WindsComparison {
+  /// A jump's wind at a row's altitude with its 1-sigma, or a pair's difference.
+  struct Wind {
+    double north_mps, east_mps, u_north_mps, u_east_mps;
+    std::string source;  ///< a jump's: "climb_canopy" or "freefall"; a difference's: ""
+  };
+  struct Row {
+    double altitude_m;
+    std::vector<std::optional<Wind>> winds;        ///< per jump; nullopt: not determined
+    std::vector<std::optional<Wind>> differences;  ///< per pair (k, k+1)
+  };
+  struct Pair {
+    double hours_apart, rms_difference_mps, rms_z;  ///< NaN where not defined
+    int altitudes_compared;
+  };
+  std::vector<std::string> jumps;  ///< the logs, in time order
+  std::vector<std::string> exit_time_utc;
+  std::vector<Pair> pairs;
+  std::vector<Row> rows;  ///< from the lowest altitude up
+};
+WindsComparison winds_from_json(const JsonField& j);
 
 /// sweep.json (sitfly-sweep/1, docs/validation.md): what the sweep figure draws.
 struct Sweep {

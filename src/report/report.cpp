@@ -2,6 +2,7 @@
 #include "report/report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -395,35 +396,52 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
   }
 }
 
-/// The page of one jump log (`sitfly log` outputs, docs/jumplog.md): vertical speed vs
-/// altitude (the log, the tunnel model flown from its exit, the quasi-steady speed), drag
-/// area vs time, the ground track with the identified wind, and the tables of jump.json.
-void log_section(Page& page, const LogReport& log, int k) {
-  const JumpSummary& j = log.jump;
-  const std::string id = fmt::format("log-{}", k);
-  page.html += fmt::format("<h2 id=\"{}\">Jump log {}</h2>\n", id, esc(log.dir));
-  page.html += "<p>" + esc(j.log_file) + ": " + esc(j.statement) + "</p>\n";
-  if (!j.jump) {
-    page.html += "<p>No jump in this log: no figures.</p>\n";
-    return;
-  }
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::vector<std::string>> events;
-  for (const auto& [e, ev] : {std::pair{"exit", &j.exit}, std::pair{"deployment", &j.deployment},
-                              std::pair{"landing", &j.landing}}) {
-    events.push_back({e, num(*ev ? (*ev)->t_s : kNaN, 5), num(*ev ? (*ev)->altitude_m : kNaN)});
-  }
-  page.html += table({"event", "t (s)", "altitude hMSL (m)"}, events);
-  const double t_exit = j.exit ? j.exit->t_s : kNaN;
-  const double t_deploy = j.deployment ? j.deployment->t_s : kNaN;
-  const double t_land = j.landing ? j.landing->t_s : kNaN;
-  const std::optional<JumpSummary::Identified>& fit = j.identified;
-  const std::optional<JumpSummary::Comparison>& cmp = j.comparison;
-  const std::string id_v = "fig-" + id + "-vertical-speed";
-  const std::string id_d = "fig-" + id + "-drag-area";
-  const std::string id_g = "fig-" + id + "-ground-track";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-  // Vertical speed vs altitude.
+/// What the figures of one jump log share: its ids and its event times.
+struct LogContext {
+  const LogReport& log;
+  const JumpSummary& j;
+  std::string id;  ///< "log-<k>"
+  double t_exit, t_deploy, t_land;
+  const std::optional<JumpSummary::Identified>& fit;
+  const std::optional<JumpSummary::Comparison>& cmp;
+  std::string unit;  ///< of the drag area
+
+  LogContext(const LogReport& l, int k)
+      : log(l),
+        j(l.jump),
+        id(fmt::format("log-{}", k)),
+        t_exit(j.exit ? j.exit->t_s : kNaN),
+        t_deploy(j.deployment ? j.deployment->t_s : kNaN),
+        t_land(j.landing ? j.landing->t_s : kNaN),
+        fit(j.identified),
+        cmp(j.comparison),
+        unit(l.per_kg ? "m^2/kg" : "m^2") {}
+  /// The usable samples of the freefall (exit to deployment).
+  bool in_freefall(std::size_t i) const {
+    return log.usable[i] && log.t_s[i] >= t_exit && log.t_s[i] <= t_deploy;
+  }
+  /// Two of jump.csv's columns over the usable samples of the freefall.
+  std::pair<std::vector<double>, std::vector<double>> freefall(const std::vector<double>& a,
+                                                               const std::vector<double>& b) const {
+    std::pair<std::vector<double>, std::vector<double>> out;
+    for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+      if (in_freefall(i)) {
+        out.first.push_back(a[i]);
+        out.second.push_back(b[i]);
+      }
+    }
+    return out;
+  }
+};
+
+/// Vertical speed vs altitude: the log, and with --model the tunnel model flown from the
+/// exit, its quasi-steady speed and the 6-DOF at the matching mass (comparison.csv).
+void log_vertical_speed_figure(Page& page, const LogContext& x) {
+  const LogReport& log = x.log;
+  const auto& cmp = x.cmp;
+  const std::string id_v = "fig-" + x.id + "-vertical-speed";
   Plot v({.title = "Vertical speed vs altitude",
           .x_label = "vertical speed v_D (m/s)",
           .y_label = "altitude hMSL (m)",
@@ -445,13 +463,7 @@ void log_section(Page& page, const LogReport& log, int k) {
              col[0], color(3));
     }
   } else {
-    std::vector<double> h, vd;
-    for (std::size_t i = 0; i < log.t_s.size(); ++i) {
-      if (log.usable[i] && log.t_s[i] >= t_exit && log.t_s[i] <= t_deploy) {
-        h.push_back(log.altitude_m[i]);
-        vd.push_back(log.v_down_mps[i]);
-      }
-    }
+    const auto [h, vd] = x.freefall(log.altitude_m, log.v_down_mps);
     v.line("log", vd, h, color(0));
   }
   page.figure(id_v, v,
@@ -461,9 +473,37 @@ void log_section(Page& page, const LogReport& log, int k) {
                     "tunnel-identified jumper flown by the 6-DOF from the log's exit through the "
                     "identified wind, its quasi-steady speed, and the 6-DOF at the exit mass "
                     "that matches the steady speeds (comparison.csv).");
+}
 
-  // Drag area vs time over the freefall.
-  const std::string unit = log.per_kg ? "m^2/kg" : "m^2";
+/// The flight phases of the freefall (jump.json's phases) as named spans on a figure of
+/// time.
+void phase_spans(Plot& plot, const JumpSummary& j) {
+  static const std::array<const char*, 5> kKinds = {"exit", "exit_transient", "steady",
+                                                    "transition", "track_off"};
+  for (const auto& phase : j.phases) {
+    const auto at = std::find(kKinds.begin(), kKinds.end(), phase.kind);
+    plot.span(phase.kind, phase.t_start_s, phase.t_end_s,
+              color(static_cast<int>(at - kKinds.begin()) + 1));
+  }
+}
+
+/// The drag-area caption's words on the phases.
+std::string phases_caption(const JumpSummary& j) {
+  if (j.phases.empty()) {
+    return ", no flight phases (" + j.phases_statement + ")";
+  }
+  return ", and the flight phases found shaded and named (" + j.phases_statement + ")";
+}
+
+/// Drag area vs time over the freefall, with the flight phases shaded and named.
+void log_drag_area_figure(Page& page, const LogContext& x) {
+  const LogReport& log = x.log;
+  const auto& fit = x.fit;
+  const auto& cmp = x.cmp;
+  const std::string& unit = x.unit;
+  const double t_exit = x.t_exit;
+  const double t_deploy = x.t_deploy;
+  const std::string id_d = "fig-" + x.id + "-drag-area";
   const double cd_fit = fit ? fit->drag_area : kNaN;
   const double u_fit = fit ? fit->u_drag_area : kNaN;
   Plot::Options dopt{
@@ -477,13 +517,8 @@ void log_section(Page& page, const LogReport& log, int k) {
     dopt.y_max = 3.0 * cd_fit;
   }
   Plot d(dopt);
-  std::vector<double> t, cd;
-  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
-    if (log.usable[i] && log.t_s[i] >= t_exit && log.t_s[i] <= t_deploy) {
-      t.push_back(log.t_s[i]);
-      cd.push_back(log.drag_area_m2[i]);
-    }
-  }
+  phase_spans(d, x.j);
+  const auto [t, cd] = x.freefall(log.t_s, log.drag_area_m2);
   d.line("per sample (smoothed accelerations)", t, cd, color(0));
   if (std::isfinite(cd_fit)) {
     const std::vector<double> span = {fit->t_start_s, fit->t_end_s};
@@ -498,9 +533,18 @@ void log_section(Page& page, const LogReport& log, int k) {
       id_d, d,
       "Drag area vs time in freefall: per sample from the smoothed GNSS accelerations, "
       "the output-error fit's mean over its window with its 1-sigma band" +
+          phases_caption(x.j) +
           std::string(cmp && !log.per_kg ? ", and the tunnel model's drag area at trim." : "."));
+}
 
-  // Ground track from the exit with the identified wind at its knots.
+/// The ground track from the exit with the identified wind at its knots.
+void log_ground_track_figure(Page& page, const LogContext& x) {
+  const LogReport& log = x.log;
+  const auto& fit = x.fit;
+  const double t_exit = x.t_exit;
+  const double t_deploy = x.t_deploy;
+  const double t_land = x.t_land;
+  const std::string id_g = "fig-" + x.id + "-ground-track";
   Plot g({.title = "Ground track and wind",
           .x_label = "east (m)",
           .y_label = "north (m)",
@@ -523,9 +567,8 @@ void log_section(Page& page, const LogReport& log, int k) {
     const double h = knot.altitude_m;
     std::size_t best = log.t_s.size();
     for (std::size_t i = 0; i < log.t_s.size(); ++i) {
-      if (log.usable[i] && log.t_s[i] >= t_exit && log.t_s[i] <= t_deploy &&
-          (best == log.t_s.size() ||
-           std::abs(log.altitude_m[i] - h) < std::abs(log.altitude_m[best] - h))) {
+      if (x.in_freefall(i) && (best == log.t_s.size() || std::abs(log.altitude_m[i] - h) <
+                                                             std::abs(log.altitude_m[best] - h))) {
         best = i;
       }
     }
@@ -544,7 +587,84 @@ void log_section(Page& page, const LogReport& log, int k) {
               "Ground track from the exit (north and east of the log's first usable sample), "
               "the identified wind at each knot drawn from the track point at its altitude as "
               "the drift of 10 s.");
+}
 
+/// A wind component against altitude as points with 1-sigma bars: the determined bands
+/// of a circling profile. `north` picks the component.
+void circling_points(Plot& plot, const JumpSummary::Circling& c, bool north, int colour) {
+  std::vector<double> h, w, u;
+  for (const auto& b : c.bands) {
+    if (b.determined) {
+      h.push_back(b.altitude_m);
+      w.push_back(north ? b.north_mps : b.east_mps);
+      u.push_back(north ? b.u_north_mps : b.u_east_mps);
+    }
+  }
+  if (!h.empty()) {
+    plot.points(c.flight + (north ? " north" : " east") + " (1-sigma)", h, w, u, color(colour));
+  }
+}
+
+/// The wind against altitude: the climb's and the canopy's circling winds per band (points,
+/// 1-sigma bars; the bands they did not determine shaded as spans), the freefall fit's
+/// knots (lines, 1-sigma bands), north and east; and the table of every band.
+void log_wind_figure(Page& page, const LogContext& x) {
+  const std::string id_w = "fig-" + x.id + "-wind";
+  Plot w({.title = "Wind vs altitude",
+          .x_label = "altitude hMSL (m)",
+          .y_label = "wind toward north / east (m/s)",
+          .id = id_w});
+  std::vector<std::vector<std::string>> rows;
+  int k = 0;
+  for (const auto& c : x.j.circling) {
+    for (const auto& b : c.bands) {
+      if (!b.determined) {
+        w.span(c.flight + ": not determined", b.altitude_lo_m, b.altitude_hi_m, color(7));
+      }
+      rows.push_back({c.flight, num(b.altitude_lo_m) + "-" + num(b.altitude_hi_m),
+                      b.determined ? "yes" : "no", num(b.north_mps), num(b.u_north_mps, 2),
+                      num(b.east_mps), num(b.u_east_mps, 2)});
+    }
+    circling_points(w, c, true, 2 * k);
+    circling_points(w, c, false, 2 * k + 1);
+    ++k;
+  }
+  if (x.fit && !x.fit->wind.empty()) {
+    for (const bool north : {true, false}) {
+      std::vector<double> h, v, lo, hi;
+      for (const auto& knot : x.fit->wind) {
+        const double value = north ? knot.north_mps : knot.east_mps;
+        const double u = north ? knot.u_north_mps : knot.u_east_mps;
+        h.push_back(knot.altitude_m);
+        v.push_back(value);
+        lo.push_back(value - u);
+        hi.push_back(value + u);
+      }
+      const int colour = north ? 4 : 5;
+      w.band("", h, lo, hi, color(colour));
+      w.line(std::string("freefall fit ") + (north ? "north" : "east") + " (1-sigma band)", h, v,
+             color(colour), !north);
+    }
+  }
+  page.figure(id_w, w,
+              "Wind against altitude, north and east components: the climb's and the canopy's "
+              "circling winds per altitude band with their 1-sigma bars (the bands they did not "
+              "determine shaded and named), and the freefall fit's wind at its knots with its "
+              "1-sigma band (a knot held at the circling wind carries that wind's u).");
+  if (!rows.empty()) {
+    page.html += table({"circling wind", "band (m)", "determined", "north (m/s)", "u (m/s)",
+                        "east (m/s)", "u (m/s)"},
+                       rows);
+  }
+}
+
+/// The tables of the fit and of the tunnel comparison.
+void log_tables(Page& page, const LogContext& x) {
+  const auto& fit = x.fit;
+  const auto& cmp = x.cmp;
+  const std::string& unit = x.unit;
+  const double cd_fit = fit ? fit->drag_area : kNaN;
+  const double u_fit = fit ? fit->u_drag_area : kNaN;
   if (fit) {
     page.html +=
         table({"identified", "value", "u"},
@@ -567,6 +687,96 @@ void log_section(Page& page, const LogReport& log, int k) {
                          num(cmp->rms_vertical_speed_difference_mps), ""}});
     page.html += "<p>" + esc(cmp->statement) + "</p>\n";
   }
+}
+
+/// The page of one jump log (`sitfly log` outputs, docs/jumplog.md): vertical speed vs
+/// altitude (the log, the tunnel model flown from its exit, the quasi-steady speed), drag
+/// area vs time with the flight phases, the ground track with the identified wind, the
+/// wind against altitude, and the tables of jump.json.
+void log_section(Page& page, const LogReport& log, int k) {
+  const LogContext x(log, k);
+  const JumpSummary& j = log.jump;
+  page.html += fmt::format("<h2 id=\"{}\">Jump log {}</h2>\n", x.id, esc(log.dir));
+  page.html += "<p>" + esc(j.log_file) + ": " + esc(j.statement) + "</p>\n";
+  if (!j.jump) {
+    page.html += "<p>No jump in this log: no figures.</p>\n";
+    return;
+  }
+  std::vector<std::vector<std::string>> events;
+  for (const auto& [e, ev] : {std::pair{"exit", &j.exit}, std::pair{"deployment", &j.deployment},
+                              std::pair{"landing", &j.landing}}) {
+    events.push_back({e, num(*ev ? (*ev)->t_s : kNaN, 5), num(*ev ? (*ev)->altitude_m : kNaN)});
+  }
+  page.html += table({"event", "t (s)", "altitude hMSL (m)"}, events);
+  log_vertical_speed_figure(page, x);
+  log_drag_area_figure(page, x);
+  log_ground_track_figure(page, x);
+  log_wind_figure(page, x);
+  log_tables(page, x);
+}
+
+/// The page of one `sitfly log` run over several jumps (winds.json): their winds against
+/// altitude on one figure with 1-sigma bands, each pair's difference with its 1-sigma band
+/// u_d = sqrt(u_1^2 + u_2^2) (winds.json; GUM eq. 10), and the pairs' table.
+void winds_section(Page& page, const WindsReport& r, int k) {
+  const WindsComparison& c = r.winds;
+  const std::string id = fmt::format("winds-{}", k);
+  page.html +=
+      fmt::format("<h2 id=\"{}\">Winds of {} jumps {}</h2>\n", id, c.jumps.size(), esc(r.dir));
+  // One series per jump (or pair) and component; NaN where not determined breaks the line.
+  const auto draw = [&](Plot& plot, bool differences, std::size_t n, const std::string& label) {
+    for (std::size_t m = 0; m < n; ++m) {
+      for (const bool north : {true, false}) {
+        std::vector<double> h, v, lo, hi;
+        for (const auto& row : c.rows) {
+          const auto& w = differences ? row.differences[m] : row.winds[m];
+          const double value = !w ? kNaN : north ? w->north_mps : w->east_mps;
+          const double u = !w ? kNaN : north ? w->u_north_mps : w->u_east_mps;
+          h.push_back(row.altitude_m);
+          v.push_back(value);
+          lo.push_back(value - u);
+          hi.push_back(value + u);
+        }
+        const int colour = static_cast<int>(m % 4) * 2 + (north ? 0 : 1);
+        plot.band("", h, lo, hi, color(colour));
+        plot.line(fmt::format(fmt::runtime(label), m + 1, m + 2) + (north ? " north" : " east"), h,
+                  v, color(colour), !north);
+      }
+    }
+  };
+  const std::string id_w = "fig-" + id + "-winds";
+  Plot w({.title = fmt::format("Winds of {} jumps vs altitude", c.jumps.size()),
+          .x_label = "altitude hMSL (m)",
+          .y_label = "wind toward north / east (m/s)",
+          .id = id_w});
+  draw(w, false, c.jumps.size(), "jump {}");
+  page.figure(id_w, w,
+              "The jumps' winds against altitude (winds.json: the circling winds where they "
+              "determine it, else the freefall fit's knots), north and east, each with its "
+              "1-sigma band; gaps where neither determines the wind.");
+  const std::string id_d = "fig-" + id + "-differences";
+  Plot d({.title = "Wind differences of consecutive jumps",
+          .x_label = "altitude hMSL (m)",
+          .y_label = "difference of the wind (m/s)",
+          .id = id_d});
+  draw(d, true, c.pairs.size(), "jump {1} - jump {0}");
+  page.figure(id_d, d,
+              "Each pair of consecutive jumps (in time order): the difference of their winds "
+              "against altitude, north and east, with its 1-sigma band.");
+  std::vector<std::vector<std::string>> jumps;
+  for (std::size_t m = 0; m < c.jumps.size(); ++m) {
+    jumps.push_back({fmt::format("{}", m + 1), c.jumps[m], c.exit_time_utc[m]});
+  }
+  page.html += table({"jump", "log", "exit (UTC)"}, jumps);
+  std::vector<std::vector<std::string>> pairs;
+  for (std::size_t m = 0; m < c.pairs.size(); ++m) {
+    const auto& p = c.pairs[m];
+    pairs.push_back({fmt::format("{} - {}", m + 2, m + 1), num(p.hours_apart),
+                     fmt::format("{}", p.altitudes_compared), num(p.rms_difference_mps),
+                     num(p.rms_z)});
+  }
+  page.html += table(
+      {"pair", "hours apart", "altitudes compared", "rms |difference| (m/s)", "rms z"}, pairs);
 }
 
 constexpr const char* kStyle =
@@ -597,6 +807,9 @@ RenderedReport render_report(const ReportData& data) {
   }
   for (std::size_t k = 0; k < data.logs.size(); ++k) {
     page.html += fmt::format("<a href=\"#log-{}\">Jump log {}</a>", k + 1, k + 1);
+  }
+  for (std::size_t k = 0; k < data.winds.size(); ++k) {
+    page.html += fmt::format("<a href=\"#winds-{}\">Winds {}</a>", k + 1, k + 1);
   }
   page.html += "<a href=\"#provenance\">Provenance</a></nav>\n";
   if (!data.missing.empty()) {
@@ -636,6 +849,9 @@ RenderedReport render_report(const ReportData& data) {
   }
   for (std::size_t k = 0; k < data.logs.size(); ++k) {
     log_section(page, data.logs[k], static_cast<int>(k) + 1);
+  }
+  for (std::size_t k = 0; k < data.winds.size(); ++k) {
+    winds_section(page, data.winds[k], static_cast<int>(k) + 1);
   }
   page.html += "<h2 id=\"provenance\">Provenance</h2>\n<pre>" + esc(data.provenance.dump(2)) +
                "</pre>\n</body>\n</html>\n";

@@ -15,7 +15,12 @@
 //     share of the variance (first-order and total Sobol indices);
 //   - per jump log (`sitfly log` outputs, docs/jumplog.md): vertical speed vs altitude
 //     (the log, the tunnel model flown from its exit, the quasi-steady speed), drag area
-//     vs time, the ground track with the identified wind, and the tables of jump.json.
+//     vs time with the freefall's flight phases as named spans, the ground track with the
+//     identified wind, the wind against altitude (the climb's and the canopy's circling
+//     winds per band, the freefall's knots, each with its 1-sigma band), and the tables of
+//     jump.json;
+//   - per run of `sitfly log` over several jumps (winds.json): their winds against altitude
+//     on one figure with their 1-sigma bands, and each pair's difference with its band.
 //
 // The stage reads only files the other stages write (report_io.cpp) into ReportData,
 // and renders that (report.cpp); the same data give the same bytes. Every figure is an
@@ -80,11 +85,20 @@ struct LogReport {
   std::vector<std::vector<double>> comparison;
 };
 
+/// The outputs of one `sitfly log LOG1 LOG2 ... -o DIR` run of several jumps: winds.json,
+/// the page that puts their winds side by side (each jump's own page is a LogReport of
+/// DIR/jump-<k>).
+struct WindsReport {
+  std::string dir;  ///< the directory as given
+  WindsComparison winds;
+};
+
 struct ReportData {
   std::string campaign;
   std::string description;
   std::vector<ConfigurationReport> configurations;
   std::vector<LogReport> logs;       ///< `sitfly report --log DIR`, in the order given
+  std::vector<WindsReport> winds;    ///< each --log DIR of several jumps, in the order given
   Json provenance = Json::object();  ///< inputs and their SHA-256, tool version
   /// What the page would show but whose input was not found, one line each (e.g.
   /// "reduced tunnel points: no coefficients.csv ..."): listed on the page and by
@@ -115,7 +129,8 @@ struct ReportInputs {
   /// validate's outputs, each either one `sitfly validate -o DIR` folder (validation.json
   /// names its configuration) or a folder of <configuration>/ subfolders (the pipeline's).
   std::vector<std::filesystem::path> validation_dirs;
-  /// `sitfly log` output directories (jump.json, jump.csv, comparison.csv when present).
+  /// `sitfly log` output directories (jump.json, jump.csv, comparison.csv when present), or
+  /// of a run over several logs (winds.json and jump-1/ ... jump-N/, one per jump of it).
   std::vector<std::filesystem::path> log_dirs;
   /// Input paths in the provenance are written relative to this directory (so the
   /// report's bytes do not depend on where the tree lives); empty: as given.

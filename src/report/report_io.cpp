@@ -241,6 +241,17 @@ LogReport read_log(const fs::path& dir, Json& inputs, const fs::path& base) {
   return r;
 }
 
+/// winds.json of a `sitfly log` run over several jumps (docs/jumplog.md, "Several jumps").
+WindsReport read_winds(const fs::path& dir, Json& inputs, const fs::path& base) {
+  const fs::path json = dir / "winds.json";
+  const Json j = read_json_file(json.string());
+  if (!j.is_object() || !j.contains("format") || j.at("format") != "sitfly-winds/1") {
+    throw Error(fmt::format("{}: not a sitfly-winds/1 file (key 'format')", json.string()));
+  }
+  note_input(inputs, json, base);
+  return {dir.string(), winds_from_json(JsonField(j, json.string()))};
+}
+
 std::vector<ReducedPoint> read_points(const CsvTable& t, const std::string& configuration) {
   const std::size_t cc = t.require_column("configuration");
   const std::size_t ca = t.require_column("alpha_deg");
@@ -405,7 +416,14 @@ ReportData load_report_data(const ReportInputs& in) {
   }
   data.configurations = std::move(configurations);
   for (const auto& dir : in.log_dirs) {
-    data.logs.push_back(read_log(dir, inputs, in.provenance_base));
+    if (!fs::exists(dir / "jump.json") && fs::exists(dir / "winds.json")) {
+      data.winds.push_back(read_winds(dir, inputs, in.provenance_base));
+      for (std::size_t k = 1; k <= data.winds.back().winds.jumps.size(); ++k) {
+        data.logs.push_back(read_log(dir / fmt::format("jump-{}", k), inputs, in.provenance_base));
+      }
+    } else {
+      data.logs.push_back(read_log(dir, inputs, in.provenance_base));
+    }
   }
   data.provenance = {
       {"tool", std::string(kToolName)}, {"version", std::string(kToolVersion)}, {"inputs", inputs}};

@@ -109,12 +109,28 @@ void Plot::vline(const std::string& name, double x, const std::string& stroke, b
   series_.push_back({Kind::kVLine, name, stroke, dashed, {x}, {}, {}, {}});
 }
 
-std::string Plot::svg() const {
-  const double width = options_.width_px;
-  const double height = options_.height_px;
-  const double area_w = width - kLeft - kRight;
-  const double area_h = height - kTop - kBottom;
+void Plot::span(const std::string& name, double x_start, double x_end, const std::string& fill) {
+  series_.push_back({Kind::kSpan, name, fill, false, {x_start, x_end}, {}, {}, {}});
+}
 
+/// The data area of a figure: its pixel box, its data ranges and its ticks.
+struct Plot::Frame {
+  double width = 0.0, height = 0.0, area_w = 0.0, area_h = 0.0;
+  double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+  std::vector<double> xt, yt;
+  std::string clip;
+  double X(double v) const { return kLeft + (v - x0) / (x1 - x0) * area_w; }
+  double Y(double v) const { return kTop + (y1 - v) / (y1 - y0) * area_h; }
+};
+
+Plot::Frame Plot::frame() const {
+  Frame f;
+  f.width = options_.width_px;
+  f.height = options_.height_px;
+  f.area_w = f.width - kLeft - kRight;
+  f.area_h = f.height - kTop - kBottom;
+  const double area_w = f.area_w;
+  const double area_h = f.area_h;
   Range rx;
   Range ry;
   for (const auto& s : series_) {
@@ -143,10 +159,14 @@ std::string Plot::svg() const {
       nice_ticks(options_.x_min.value_or(rx.lo), options_.x_max.value_or(rx.hi));
   std::vector<double> yt =
       nice_ticks(options_.y_min.value_or(ry.lo), options_.y_max.value_or(ry.hi));
-  double x0 = options_.x_min.value_or(xt.front());
-  double x1 = options_.x_max.value_or(xt.back());
-  double y0 = options_.y_min.value_or(yt.front());
-  double y1 = options_.y_max.value_or(yt.back());
+  double& x0 = f.x0;
+  double& x1 = f.x1;
+  double& y0 = f.y0;
+  double& y1 = f.y1;
+  x0 = options_.x_min.value_or(xt.front());
+  x1 = options_.x_max.value_or(xt.back());
+  y0 = options_.y_min.value_or(yt.front());
+  y1 = options_.y_max.value_or(yt.back());
   if (options_.equal_aspect) {
     // One scale for both axes (px per data unit): widen the tighter axis about its centre.
     const double scale = std::min(area_w / (x1 - x0), area_h / (y1 - y0));
@@ -159,10 +179,23 @@ std::string Plot::svg() const {
     xt = nice_ticks(x0, x1);
     yt = nice_ticks(y0, y1);
   }
-  const auto X = [&](double v) { return kLeft + (v - x0) / (x1 - x0) * area_w; };
-  const auto Y = [&](double v) { return kTop + (y1 - v) / (y1 - y0) * area_h; };
-  const std::string clip = (options_.id.empty() ? std::string("plot") : options_.id) + "-clip";
+  f.xt = std::move(xt);
+  f.yt = std::move(yt);
+  f.clip = (options_.id.empty() ? std::string("plot") : options_.id) + "-clip";
+  return f;
+}
 
+std::string Plot::axes_svg(const Frame& f) const {
+  const double width = f.width;
+  const double height = f.height;
+  const double area_w = f.area_w;
+  const double area_h = f.area_h;
+  const double x0 = f.x0, x1 = f.x1, y0 = f.y0, y1 = f.y1;
+  const std::vector<double>& xt = f.xt;
+  const std::vector<double>& yt = f.yt;
+  const std::string& clip = f.clip;
+  const auto X = [&f](double v) { return f.X(v); };
+  const auto Y = [&f](double v) { return f.Y(v); };
   std::string o;
   o += fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\"{} width=\"{}\" height=\"{}\" "
@@ -215,107 +248,149 @@ std::string Plot::svg() const {
       "transform=\"rotate(-90 16 {0})\">{1}</text>\n",
       px(kTop + 0.5 * area_h), xml_escape(options_.y_label));
 
-  // Series, clipped to the data area.
-  o += fmt::format("<g clip-path=\"url(#{})\">\n", clip);
-  for (const auto& s : series_) {
-    const std::string name = xml_escape(s.name);
-    switch (s.kind) {
-      case Kind::kBand: {
-        std::string pts;
-        for (std::size_t i = 0; i < s.x.size(); ++i) {
-          pts += px(X(s.x[i])) + "," + px(Y(s.y_high[i])) + " ";
-        }
-        for (std::size_t i = s.x.size(); i-- > 0;) {
-          pts += px(X(s.x[i])) + "," + px(Y(s.y_low[i])) + " ";
-        }
+  return o;
+}
+
+/// A band: one polygon per run of finite points (a band is not defined where a value is
+/// NaN).
+std::string Plot::band_svg(const Series& s, const Frame& f) const {
+  const auto X = [&f](double v) { return f.X(v); };
+  const auto Y = [&f](double v) { return f.Y(v); };
+  const std::string name = xml_escape(s.name);
+  std::string o;
+  const auto finite = [&s](std::size_t i) {
+    return std::isfinite(s.x[i]) && std::isfinite(s.y_low[i]) && std::isfinite(s.y_high[i]);
+  };
+  std::size_t i = 0;
+  do {
+    while (i < s.x.size() && !finite(i)) {
+      ++i;
+    }
+    std::size_t end = i;
+    while (end < s.x.size() && finite(end)) {
+      ++end;
+    }
+    if (end > i || s.x.empty()) {
+      std::string pts;
+      for (std::size_t k = i; k < end; ++k) {
+        pts += px(X(s.x[k])) + "," + px(Y(s.y_high[k])) + " ";
+      }
+      for (std::size_t k = end; k-- > i;) {
+        pts += px(X(s.x[k])) + "," + px(Y(s.y_low[k])) + " ";
+      }
+      if (!pts.empty()) {
+        pts.pop_back();
+      }
+      o += fmt::format(
+          "<polygon class=\"band\" data-name=\"{}\" fill=\"{}\" fill-opacity=\"0.2\" "
+          "stroke=\"none\" points=\"{}\"/>\n",
+          name, s.color, pts);
+    }
+    i = end;
+  } while (i < s.x.size());
+  return o;
+}
+
+std::string Plot::series_svg(const Series& s, const Frame& f) const {
+  const double area_h = f.area_h;
+  const auto X = [&f](double v) { return f.X(v); };
+  const auto Y = [&f](double v) { return f.Y(v); };
+  const std::string name = xml_escape(s.name);
+  std::string o;
+  switch (s.kind) {
+    case Kind::kBand:
+      o += band_svg(s, f);
+      break;
+    case Kind::kLine: {
+      const std::size_t stride = s.x.size() / kMaxLinePoints + 1;
+      std::string pts;
+      const auto flush = [&] {
         if (!pts.empty()) {
           pts.pop_back();
-        }
-        o += fmt::format(
-            "<polygon class=\"band\" data-name=\"{}\" fill=\"{}\" fill-opacity=\"0.2\" "
-            "stroke=\"none\" points=\"{}\"/>\n",
-            name, s.color, pts);
-        break;
-      }
-      case Kind::kLine: {
-        const std::size_t stride = s.x.size() / kMaxLinePoints + 1;
-        std::string pts;
-        const auto flush = [&] {
-          if (!pts.empty()) {
-            pts.pop_back();
-            o += fmt::format(
-                "<polyline class=\"line\" data-name=\"{}\" fill=\"none\" "
-                "stroke=\"{}\" stroke-width=\"2\"{} points=\"{}\"/>\n",
-                name, s.color, s.dashed ? " stroke-dasharray=\"6 4\"" : "", pts);
-            pts.clear();
-          }
-        };
-        for (std::size_t i = 0; i < s.x.size(); ++i) {
-          if (i % stride != 0 && i + 1 != s.x.size()) {
-            continue;
-          }
-          if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-            flush();
-            continue;
-          }
-          pts += px(X(s.x[i])) + "," + px(Y(s.y[i])) + " ";
-        }
-        flush();
-        break;
-      }
-      case Kind::kPoints: {
-        o += fmt::format("<g class=\"points\" data-name=\"{}\" fill=\"{}\" stroke=\"{}\">\n", name,
-                         s.color, s.color);
-        for (std::size_t i = 0; i < s.x.size(); ++i) {
-          if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-            continue;
-          }
-          if (i < s.y_low.size()) {
-            o += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\"/>\n", px(X(s.x[i])),
-                             px(Y(s.y_low[i])), px(Y(s.y_high[i])));
-          }
-          o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3\" data-x=\"{}\" data-y=\"{}\"/>\n",
-                           px(X(s.x[i])), px(Y(s.y[i])), format_double(s.x[i]),
-                           format_double(s.y[i]));
-        }
-        o += "</g>\n";
-        break;
-      }
-      case Kind::kBars: {
-        o += fmt::format(
-            "<g class=\"bars\" data-name=\"{}\" fill=\"{}\" fill-opacity=\"0.7\" "
-            "stroke=\"#ffffff\">\n",
-            name, s.color);
-        for (std::size_t i = 0; i + 1 < s.x.size() && i < s.y.size(); ++i) {
-          const double top = Y(std::max(s.y[i], 0.0));
           o += fmt::format(
-              "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" data-x=\"{}\" "
-              "data-count=\"{}\"/>\n",
-              px(X(s.x[i])), px(top), px(X(s.x[i + 1]) - X(s.x[i])), px(Y(0.0) - top),
-              format_double(s.x[i]), format_double(s.y[i]));
+              "<polyline class=\"line\" data-name=\"{}\" fill=\"none\" "
+              "stroke=\"{}\" stroke-width=\"2\"{} points=\"{}\"/>\n",
+              name, s.color, s.dashed ? " stroke-dasharray=\"6 4\"" : "", pts);
+          pts.clear();
         }
-        o += "</g>\n";
-        break;
+      };
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (i % stride != 0 && i + 1 != s.x.size()) {
+          continue;
+        }
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+          flush();
+          continue;
+        }
+        pts += px(X(s.x[i])) + "," + px(Y(s.y[i])) + " ";
       }
-      case Kind::kVLine:
-        o += fmt::format(
-            "<line class=\"vline\" data-name=\"{0}\" data-x=\"{1}\" x1=\"{2}\" y1=\"{3}\" "
-            "x2=\"{2}\" y2=\"{4}\" stroke=\"{5}\" stroke-width=\"1.5\"{6}/>\n",
-            name, format_double(s.x[0]), px(X(s.x[0])), px(kTop), px(kTop + area_h), s.color,
-            s.dashed ? " stroke-dasharray=\"4 3\"" : "");
-        break;
+      flush();
+      break;
     }
+    case Kind::kPoints: {
+      o += fmt::format("<g class=\"points\" data-name=\"{}\" fill=\"{}\" stroke=\"{}\">\n", name,
+                       s.color, s.color);
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+          continue;
+        }
+        if (i < s.y_low.size()) {
+          o += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\"/>\n", px(X(s.x[i])),
+                           px(Y(s.y_low[i])), px(Y(s.y_high[i])));
+        }
+        o +=
+            fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3\" data-x=\"{}\" data-y=\"{}\"/>\n",
+                        px(X(s.x[i])), px(Y(s.y[i])), format_double(s.x[i]), format_double(s.y[i]));
+      }
+      o += "</g>\n";
+      break;
+    }
+    case Kind::kBars: {
+      o += fmt::format(
+          "<g class=\"bars\" data-name=\"{}\" fill=\"{}\" fill-opacity=\"0.7\" "
+          "stroke=\"#ffffff\">\n",
+          name, s.color);
+      for (std::size_t i = 0; i + 1 < s.x.size() && i < s.y.size(); ++i) {
+        const double top = Y(std::max(s.y[i], 0.0));
+        o += fmt::format(
+            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" data-x=\"{}\" "
+            "data-count=\"{}\"/>\n",
+            px(X(s.x[i])), px(top), px(X(s.x[i + 1]) - X(s.x[i])), px(Y(0.0) - top),
+            format_double(s.x[i]), format_double(s.y[i]));
+      }
+      o += "</g>\n";
+      break;
+    }
+    case Kind::kSpan: {
+      const double left = f.X(s.x[0]);
+      o += fmt::format(
+          "<g class=\"span\" data-name=\"{0}\" data-x0=\"{1}\" data-x1=\"{2}\">\n"
+          "<rect x=\"{3}\" y=\"{4}\" width=\"{5}\" height=\"{6}\" fill=\"{7}\" "
+          "fill-opacity=\"0.12\" stroke=\"none\"/>\n"
+          "<text x=\"{8}\" y=\"{9}\" font-size=\"10\" fill=\"#333333\" "
+          "transform=\"rotate(90 {8} {9})\">{0}</text>\n</g>\n",
+          name, format_double(s.x[0]), format_double(s.x[1]), px(left), px(kTop),
+          px(f.X(s.x[1]) - left), px(area_h), s.color, px(left + 3.0), px(kTop + 4.0));
+      break;
+    }
+    case Kind::kVLine:
+      o += fmt::format(
+          "<line class=\"vline\" data-name=\"{0}\" data-x=\"{1}\" x1=\"{2}\" y1=\"{3}\" "
+          "x2=\"{2}\" y2=\"{4}\" stroke=\"{5}\" stroke-width=\"1.5\"{6}/>\n",
+          name, format_double(s.x[0]), px(X(s.x[0])), px(kTop), px(kTop + area_h), s.color,
+          s.dashed ? " stroke-dasharray=\"4 3\"" : "");
+      break;
   }
-  o += "</g>\n";
-  o += fmt::format(
-      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
-      "stroke=\"#333333\"/>\n",
-      px(kLeft), px(kTop), px(area_w), px(area_h));
+  return o;
+}
 
+std::string Plot::legend_svg(const Frame& f) const {
+  const double area_w = f.area_w;
+  std::string o;
   // Legend, top right inside the data area.
   std::vector<const Series*> named;
   for (const auto& s : series_) {
-    if (!s.name.empty()) {
+    if (!s.name.empty() && s.kind != Kind::kSpan) {
       named.push_back(&s);
     }
   }
@@ -355,6 +430,23 @@ std::string Plot::svg() const {
     }
     o += "</g>\n";
   }
+  return o;
+}
+
+std::string Plot::svg() const {
+  const Frame f = frame();
+  std::string o = axes_svg(f);
+  // Series, clipped to the data area.
+  o += fmt::format("<g clip-path=\"url(#{})\">\n", f.clip);
+  for (const auto& s : series_) {
+    o += series_svg(s, f);
+  }
+  o += "</g>\n";
+  o += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"#333333\"/>\n",
+      px(kLeft), px(kTop), px(f.area_w), px(f.area_h));
+  o += legend_svg(f);
   o += "</svg>\n";
   return o;
 }

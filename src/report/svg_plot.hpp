@@ -3,7 +3,8 @@
 // A Plot is a 2-D chart: a rectangular data area with ticked and labelled axes, and
 // series drawn in the order they were added: lines (polylines), points with optional
 // vertical error bars, shaded bands (a lower and an upper curve), histograms (bars over
-// bin edges) and vertical marker lines. A legend lists every named series.
+// bin edges), vertical marker lines and named vertical spans. A legend lists every named
+// series but the spans, which carry their names inside them.
 //
 // Axis ranges: when not fixed in the Options they cover every value of every series,
 // widened to the "nice" ticks of nice_ticks() (1, 2, 2.5 or 5 times a power of ten).
@@ -65,7 +66,7 @@ class Plot {
   /// Markers at (x[i], y[i]) with error bars y +- y_err[i] when y_err is not empty.
   void points(const std::string& name, const std::vector<double>& x, const std::vector<double>& y,
               const std::vector<double>& y_err, const std::string& fill);
-  /// A shaded region between y_low(x) and y_high(x).
+  /// A shaded region between y_low(x) and y_high(x); a non-finite value breaks it.
   void band(const std::string& name, const std::vector<double>& x, const std::vector<double>& y_low,
             const std::vector<double>& y_high, const std::string& fill);
   /// Bars: counts[i] over [edges[i], edges[i+1]] (edges.size() == counts.size() + 1).
@@ -73,12 +74,15 @@ class Plot {
                  const std::vector<double>& counts, const std::string& fill);
   /// A vertical line at x (e.g. a mean or a percentile).
   void vline(const std::string& name, double x, const std::string& stroke, bool dashed = true);
+  /// A shaded span over [x_start, x_end] of the data area's full height with its name
+  /// written inside it, down from its top (e.g. a flight phase); not in the legend.
+  void span(const std::string& name, double x_start, double x_end, const std::string& fill);
 
   /// The SVG document (an <svg> element with xmlns, no XML prolog).
   std::string svg() const;
 
  private:
-  enum class Kind { kLine, kPoints, kBand, kBars, kVLine };
+  enum class Kind { kLine, kPoints, kBand, kBars, kVLine, kSpan };
   struct Series {
     Kind kind = Kind::kLine;
     std::string name;
@@ -86,6 +90,13 @@ class Plot {
     bool dashed = false;
     std::vector<double> x, y, y_low, y_high;
   };
+  struct Frame;
+  Frame frame() const;
+  std::string axes_svg(const Frame& frame) const;
+  std::string series_svg(const Series& series, const Frame& frame) const;
+  std::string band_svg(const Series& series, const Frame& frame) const;
+  std::string legend_svg(const Frame& frame) const;
+
   Options options_;
   std::vector<Series> series_;
 };

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "common/number_format.hpp"
 #include "common/sha256.hpp"
 #include "jumplog_data.hpp"
 
@@ -583,10 +584,21 @@ TEST_F(LogCli, ReportAddsAPagePerLogWithItsFigures) {
   EXPECT_EQ(v1[1], "tunnel model A, 6-DOF from the exit at 85 kg");
   EXPECT_EQ(v1[2], "quasi-steady v_t cos gamma");
   EXPECT_EQ(v1[3].rfind("6-DOF at the matching mass ", 0), 0U) << v1[3];
-  EXPECT_EQ(
-      series_names(svg("fig-log-1-drag-area")),
-      (std::vector<std::string>{"per sample (smoothed accelerations)",
-                                "identified (fit window, 1-sigma band)", "tunnel Cx S at trim"}));
+  // The drag area's figure: the flight phases of jump.json (named spans, drawn first),
+  // then its series.
+  std::vector<std::string> drag_names;
+  const auto j1 = read_json(fs::path(l1) / "jump.json");
+  for (const auto& phase : j1["phases"]["phases"]) {
+    const std::string kind = phase["kind"].get<std::string>();
+    if (std::find(drag_names.begin(), drag_names.end(), kind) == drag_names.end()) {
+      drag_names.push_back(kind);
+    }
+  }
+  EXPECT_FALSE(drag_names.empty());
+  drag_names.insert(drag_names.end(),
+                    {"per sample (smoothed accelerations)", "identified (fit window, 1-sigma band)",
+                     "tunnel Cx S at trim"});
+  EXPECT_EQ(series_names(svg("fig-log-1-drag-area")), drag_names);
   EXPECT_NE(svg("fig-log-1-drag-area").find(">drag area CdS (m^2)<"), std::string::npos);
   EXPECT_EQ(series_names(svg("fig-log-1-ground-track")),
             (std::vector<std::string>{"freefall", "under canopy",
@@ -603,6 +615,84 @@ TEST_F(LogCli, ReportAddsAPagePerLogWithItsFigures) {
       run_sitfly({"report", ident, "--log", l1, "--log", l2, "-o", (dir / "again").string()});
   ASSERT_EQ(again.status, 0);
   EXPECT_EQ(cli_test::read_all(dir / "again" / "report.html"), html);
+}
+
+TEST_F(LogCli, ReportOfSeveralJumpsPutsTheirWindsOnOneFigure) {
+  // `sitfly log LOG1 LOG2 -o DIR` then `sitfly report --log DIR`: a page per jump (DIR/jump-k)
+  // with its wind and phase figures, and the winds of both on one figure with the
+  // difference, their series those of winds.json. Bad winds.json and a missing jump-k are
+  // fatal in one line.
+  TempDir dir("log-report-winds");
+  const fs::path day = dir / "day";
+  ASSERT_EQ(run_sitfly({"log", fs1("test-data-00.CSV"), (fs2_dir() / "TRACK.CSV").string(), "-o",
+                        day.string()})
+                .status,
+            0);
+  const std::string ident = (cli_test::source_dir() / "identification" / "sitfly-2010").string();
+  const fs::path out = dir / "report";
+  const auto r = run_sitfly({"report", ident, "--log", day.string(), "-o", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = cli_test::read_all(out / "report.html");
+  EXPECT_NE(html.find("<h2 id=\"log-2\">Jump log " + (day / "jump-2").string() + "</h2>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<h2 id=\"winds-1\">Winds of 2 jumps "), std::string::npos);
+  const auto svg = [&](const std::string& id) {
+    return cli_test::read_all(out / "figures" / (id + ".svg"));
+  };
+  const auto count = [](const std::string& text, const std::string& needle) {
+    std::size_t n = 0;
+    for (auto i = text.find(needle); i != std::string::npos; i = text.find(needle, i + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  for (int k = 1; k <= 2; ++k) {
+    SCOPED_TRACE(k);
+    const auto j = read_json(day / fmt::format("jump-{}", k) / "jump.json");
+    // The wind figure: a span per circling band not determined, a point per determined one.
+    std::size_t undetermined = 0, determined = 0;
+    for (const auto& c : j["circling_wind"]) {
+      for (const auto& b : c["bands"]) {
+        (b["determined"].get<bool>() ? determined : undetermined) += 1;
+      }
+    }
+    const std::string w = svg(fmt::format("fig-log-{}-wind", k));
+    EXPECT_EQ(count(w, "class=\"span\""), undetermined);
+    EXPECT_EQ(count(w, "r=\"3\" data-x="), 2 * determined);  // north and east
+    EXPECT_NE(w.find("data-name=\"freefall fit north (1-sigma band)\""), std::string::npos);
+    // The phases on the drag-area figure.
+    EXPECT_EQ(count(svg(fmt::format("fig-log-{}-drag-area", k)), "class=\"span\""),
+              j["phases"]["phases"].size());
+  }
+  const auto winds = read_json(day / "winds.json");
+  const std::string w = svg("fig-winds-1-winds");
+  for (const char* name : {"jump 1 north", "jump 1 east", "jump 2 north", "jump 2 east"}) {
+    EXPECT_NE(w.find("data-name=\"" + std::string(name) + "\""), std::string::npos) << name;
+  }
+  EXPECT_EQ(w.find("nan"), std::string::npos);
+  EXPECT_NE(svg("fig-winds-1-differences").find("data-name=\"jump 2 - jump 1 north\""),
+            std::string::npos);
+  ASSERT_GT(winds["rows"].size(), 0U);
+  // Bad inputs: each fatal in one line, nothing written.
+  const fs::path out2 = dir / "report2";
+  const std::string original = cli_test::read_all(day / "winds.json");
+  auto bad = winds;
+  bad["rows"][0]["winds"].erase(1);
+  cli_test::write_all(day / "winds.json", bad.dump());
+  SITFLY_EXPECT_FATAL(run_sitfly({"report", ident, "--log", day.string(), "-o", out2.string()}),
+                      "report",
+                      fmt::format("winds.json: the row at {} m holds 1 winds and ",
+                                  format_double(winds["rows"][0]["altitude_m"].get<double>())));
+  bad = winds;
+  bad["format"] = "sitfly-jump/1";
+  cli_test::write_all(day / "winds.json", bad.dump());
+  SITFLY_EXPECT_FATAL(run_sitfly({"report", ident, "--log", day.string(), "-o", out2.string()}),
+                      "report", "winds.json: not a sitfly-winds/1 file (key 'format')");
+  cli_test::write_all(day / "winds.json", original);
+  fs::remove_all(day / "jump-2");
+  SITFLY_EXPECT_FATAL(run_sitfly({"report", ident, "--log", day.string(), "-o", out2.string()}),
+                      "report", "jump-2: not a `sitfly log` output directory: no jump.json");
+  EXPECT_FALSE(fs::exists(out2));
 }
 
 TEST_F(LogCli, ReportWithABadLogDirectoryIsFatalInOneLine) {

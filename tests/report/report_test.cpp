@@ -177,7 +177,47 @@ const Json kJumpJson = Json::parse(R"({"format": "sitfly-jump/1", "log": {"file"
     "landing": null,
     "identified": {"t_start_s": 20, "t_end_s": 50, "drag_area_m2": 0.3, "u_drag_area_m2": 0.01,
       "sea_level_terminal_speed_mps": 60, "chi2_per_dof": 1.1, "residual_check": "white",
-      "wind": [{"altitude_m": 3000, "north_mps": 1, "east_mps": 2}]}})");
+      "wind": [{"altitude_m": 3000, "north_mps": 1, "east_mps": 2, "u_north_mps": 0.5,
+                "u_east_mps": 0.6, "source": "circling"},
+               {"altitude_m": 3500, "north_mps": 4, "east_mps": -3, "u_north_mps": 8,
+                "u_east_mps": 9, "source": "freefall_glide_ambiguous"}]},
+    "circling_wind": [
+      {"flight": "climb", "available": true, "statement": "climb", "bands": [
+        {"altitude_lo_m": 500, "altitude_hi_m": 1000, "altitude_m": 760, "determined": true,
+         "north_mps": 3, "east_mps": -1, "u_north_mps": 0.4, "u_east_mps": 0.5},
+        {"altitude_lo_m": 1000, "altitude_hi_m": 1500, "altitude_m": 1240, "determined": false,
+         "north_mps": null, "east_mps": null, "u_north_mps": null, "u_east_mps": null},
+        {"altitude_lo_m": 1500, "altitude_hi_m": 2000, "altitude_m": 1760, "determined": true,
+         "north_mps": 4, "east_mps": -2, "u_north_mps": 0.3, "u_east_mps": 0.25}]},
+      {"flight": "canopy", "available": true, "statement": "canopy", "bands": [
+        {"altitude_lo_m": 200, "altitude_hi_m": 700, "altitude_m": 450, "determined": true,
+         "north_mps": 2, "east_mps": -1.5, "u_north_mps": 0.2, "u_east_mps": 0.2}]}],
+    "phases": {"found": true, "statement": "3 phases", "phases": [
+      {"kind": "exit", "t_start_s": 10, "t_end_s": 12},
+      {"kind": "steady", "t_start_s": 12, "t_end_s": 50},
+      {"kind": "track_off", "t_start_s": 50, "t_end_s": 59}]}})");
+
+/// winds.json of two jumps over three altitudes, the second's wind not determined at the
+/// middle one.
+const Json kWindsJson = Json::parse(R"({"format": "sitfly-winds/1",
+    "jumps": [{"log": "a/TRACK.CSV", "exit_time_utc": "2024-09-17T18:56:32Z"},
+              {"log": "b/TRACK.CSV", "exit_time_utc": "2024-09-17T20:01:10Z"}],
+    "pairs": [{"first": 1, "second": 2, "hours_apart": 1.08, "altitudes_compared": 2,
+               "rms_difference_mps": 1.5, "rms_z": 0.9}],
+    "rows": [
+      {"altitude_m": 1000, "winds": [
+         {"north_mps": 1, "east_mps": 2, "u_north_mps": 0.5, "u_east_mps": 0.5, "source": "climb_canopy"},
+         {"north_mps": 2, "east_mps": 3, "u_north_mps": 0.5, "u_east_mps": 0.5, "source": "climb_canopy"}],
+       "differences": [{"north_mps": 1, "east_mps": 1, "u_north_mps": 0.7, "u_east_mps": 0.7}]},
+      {"altitude_m": 1250, "winds": [
+         {"north_mps": 1.5, "east_mps": 2, "u_north_mps": 0.5, "u_east_mps": 0.5, "source": "freefall"},
+         null],
+       "differences": [null]},
+      {"altitude_m": 1500, "winds": [
+         {"north_mps": 2, "east_mps": 2.5, "u_north_mps": 0.5, "u_east_mps": 0.5, "source": "freefall"},
+         {"north_mps": 3, "east_mps": 4, "u_north_mps": 1, "u_east_mps": 1, "source": "freefall"}],
+       "differences": [{"north_mps": 1, "east_mps": 1.5, "u_north_mps": 1.1, "u_east_mps": 1.1}]}],
+    "provenance": {}})");
 
 /// A tunnel point: alpha, (Cx, Cz, Cm) and their u.
 ReducedPoint tunnel_point(double alpha_deg, double Cx, double Cz, double Cm, double u_Cx,
@@ -431,6 +471,164 @@ TEST(TypedReads, AValueOfTheWrongTypeIsRefusedNamingTheKey) {
 TEST(Report, TheMonteCarloSeedIsPrintedExactly) {
   const std::string html = render_report(sample_data()).html;
   EXPECT_NE(html.find("Monte Carlo (4 draws of fit, seed 20100101)"), std::string::npos);
+}
+
+/// The figure `id` of a rendered page ("" and a failure when there is none).
+std::string figure_of(const RenderedReport& r, const std::string& id) {
+  for (const auto& [fid, svg] : r.figures) {
+    if (fid == id) {
+      return svg;
+    }
+  }
+  ADD_FAILURE() << "no figure " << id;
+  return "";
+}
+
+/// The text of the <g ...> group whose opening tag holds `opening` up to its </g>.
+std::string group(const std::string& svg, const std::string& opening) {
+  const std::size_t a = svg.find(opening);
+  if (a == std::string::npos) {
+    return "";
+  }
+  return svg.substr(a, svg.find("</g>", a) - a);
+}
+
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t i = text.find(needle); i != std::string::npos; i = text.find(needle, i + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+/// The page of one log with kJumpJson and a three-row jump.csv.
+RenderedReport log_page(const Json& jump) {
+  ReportData d;
+  LogReport log;
+  log.dir = "log";
+  log.jump = jump_from_json(JsonField(jump, "jump.json"));
+  log.t_s = {10, 30, 60};
+  log.altitude_m = {4000, 3000, 1000};
+  log.v_down_mps = {10, 55, 56};
+  log.drag_area_m2 = {0.3, 0.3, 0.3};
+  log.north_m = {0, 100, 200};
+  log.east_m = {0, 50, 90};
+  log.usable = {true, true, true};
+  d.logs.push_back(log);
+  return render_report(d);
+}
+
+TEST(ReportLog, TheWindFigureHoldsTheCirclingBandsAndTheFreefallKnotsWithTheirSigmas) {
+  const RenderedReport r = log_page(kJumpJson);
+  EXPECT_EQ(check_well_formed(r.html), "");
+  const std::string w = figure_of(r, "fig-log-1-wind");
+  EXPECT_NE(w.find("<title>Wind vs altitude</title>"), std::string::npos);
+  // The climb's two determined bands at their mean altitudes, each with its 1-sigma bar.
+  const std::string climb_n = group(w, "data-name=\"climb north (1-sigma)\"");
+  EXPECT_EQ(attribute_values(climb_n, "data-x"), (std::vector<double>{760, 1760}));
+  EXPECT_EQ(attribute_values(climb_n, "data-y"), (std::vector<double>{3, 4}));
+  EXPECT_EQ(occurrences(climb_n, "<line "), 2U);
+  EXPECT_EQ(attribute_values(group(w, "data-name=\"climb east (1-sigma)\""), "data-y"),
+            (std::vector<double>{-1, -2}));
+  EXPECT_EQ(attribute_values(group(w, "data-name=\"canopy north (1-sigma)\""), "data-y"),
+            (std::vector<double>{2}));
+  EXPECT_EQ(attribute_values(group(w, "data-name=\"canopy east (1-sigma)\""), "data-y"),
+            (std::vector<double>{-1.5}));
+  // The band the climb did not determine: a named span over it, and nothing else.
+  EXPECT_EQ(occurrences(w, "class=\"span\""), 1U);
+  EXPECT_NE(w.find("data-name=\"climb: not determined\" data-x0=\"1000\" data-x1=\"1500\""),
+            std::string::npos);
+  // The freefall fit's two knots, north and east, each a line with its 1-sigma band.
+  EXPECT_NE(w.find("data-name=\"freefall fit north (1-sigma band)\""), std::string::npos);
+  EXPECT_NE(w.find("data-name=\"freefall fit east (1-sigma band)\""), std::string::npos);
+  EXPECT_EQ(occurrences(w, "class=\"band\""), 2U);
+  // The table lists every band, the undetermined one too.
+  EXPECT_NE(r.html.find("<td>climb</td><td>1000-1500</td><td>no</td>"), std::string::npos);
+  EXPECT_EQ(occurrences(r.html, "<td>climb</td>"), 3U);
+  EXPECT_EQ(occurrences(r.html, "<td>canopy</td>"), 1U);
+}
+
+TEST(ReportLog, TheDragAreaFigureShadesAndNamesEveryPhase) {
+  const RenderedReport r = log_page(kJumpJson);
+  const std::string d = figure_of(r, "fig-log-1-drag-area");
+  EXPECT_EQ(occurrences(d, "class=\"span\""), 3U);
+  EXPECT_NE(d.find("data-name=\"exit\" data-x0=\"10\" data-x1=\"12\""), std::string::npos);
+  EXPECT_NE(d.find("data-name=\"steady\" data-x0=\"12\" data-x1=\"50\""), std::string::npos);
+  EXPECT_NE(d.find("data-name=\"track_off\" data-x0=\"50\" data-x1=\"59\""), std::string::npos);
+  EXPECT_NE(d.find(">track_off</text>"), std::string::npos);  // named inside the span
+  // Spans are not legend entries: the legend holds the two series only.
+  EXPECT_EQ(occurrences(group(d, "class=\"legend\""), "<text "), 2U);
+  // No phases: no spans, and the caption says why.
+  Json none = kJumpJson;
+  none["phases"] =
+      Json{{"found", false}, {"statement", "no steady phase"}, {"phases", Json::array()}};
+  const RenderedReport q = log_page(none);
+  EXPECT_EQ(occurrences(figure_of(q, "fig-log-1-drag-area"), "class=\"span\""), 0U);
+  EXPECT_NE(q.html.find("no flight phases (no steady phase)"), std::string::npos);
+}
+
+TEST(ReportWinds, SeveralJumpsWindsAndTheirDifferenceAreOnOneFigureWithBands) {
+  ReportData d;
+  d.winds.push_back({"day", winds_from_json(JsonField(kWindsJson, "winds.json"))});
+  const RenderedReport r = render_report(d);
+  EXPECT_EQ(check_well_formed(r.html), "");
+  const std::vector<std::string> ids = d.figure_ids();  // the coefficients' four, then these
+  ASSERT_EQ(ids.size(), 6U);
+  EXPECT_EQ(std::vector<std::string>(ids.begin() + 4, ids.end()),
+            (std::vector<std::string>{"fig-winds-1-winds", "fig-winds-1-differences"}));
+  const std::string w = figure_of(r, "fig-winds-1-winds");
+  EXPECT_NE(w.find("<title>Winds of 2 jumps vs altitude</title>"), std::string::npos);
+  for (const char* name : {"jump 1 north", "jump 1 east", "jump 2 north", "jump 2 east"}) {
+    EXPECT_NE(w.find("class=\"line\" data-name=\"" + std::string(name) + "\""), std::string::npos)
+        << name;
+  }
+  // Jump 1's bands whole (one polygon per component), jump 2's broken where its wind is not
+  // determined (two each): 2 + 4.
+  EXPECT_EQ(occurrences(w, "class=\"band\""), 6U);
+  EXPECT_EQ(w.find("nan"), std::string::npos);
+  const std::string diff = figure_of(r, "fig-winds-1-differences");
+  EXPECT_NE(diff.find("data-name=\"jump 2 - jump 1 north\""), std::string::npos);
+  EXPECT_NE(diff.find("data-name=\"jump 2 - jump 1 east\""), std::string::npos);
+  EXPECT_EQ(occurrences(diff, "class=\"band\""), 4U);
+  EXPECT_EQ(occurrences(diff, "class=\"line\""), 4U);  // a line each side of the gap
+  EXPECT_NE(r.html.find("<td>2 - 1</td><td>1.08</td><td>2</td><td>1.5</td><td>0.9</td>"),
+            std::string::npos);
+}
+
+TEST(ReportWinds, ARowThatDoesNotHoldOneWindPerJumpIsRefusedNamingTheFile) {
+  Json bad = kWindsJson;
+  bad["rows"][1]["winds"].erase(1);
+  try {
+    (void)winds_from_json(JsonField(bad, "day/winds.json"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "day/winds.json: the row at 1250 m holds 1 winds and 1 differences for 2 jumps"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TypedReads, ALogFolderOfSeveralJumpsGivesEachJumpItsPageAndTheWinds) {
+  const InputTree tree;
+  ReportInputs in = tree.write();
+  const auto day = tree.root / "day";
+  for (const char* k : {"jump-1", "jump-2"}) {
+    std::filesystem::create_directories(day / k);
+    std::filesystem::copy_file(tree.root / "log" / "jump.json", day / k / "jump.json");
+    std::filesystem::copy_file(tree.root / "log" / "jump.csv", day / k / "jump.csv");
+  }
+  std::ofstream(day / "winds.json") << kWindsJson.dump();
+  in.log_dirs = {day};
+  const ReportData d = load_report_data(in);
+  ASSERT_EQ(d.logs.size(), 2U);
+  EXPECT_EQ(d.logs[1].dir, (day / "jump-2").string());
+  ASSERT_EQ(d.winds.size(), 1U);
+  EXPECT_EQ(d.winds[0].winds.rows.size(), 3U);
+  EXPECT_FALSE(d.winds[0].winds.rows[1].winds[1]);
+  EXPECT_EQ(d.winds[0].winds.rows[2].differences[0]->u_north_mps, 1.1);
+  EXPECT_EQ(d.logs[0].jump.circling.size(), 2U);
+  EXPECT_EQ(d.logs[0].jump.phases.size(), 3U);
 }
 
 }  // namespace
