@@ -21,6 +21,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "common/number_format.hpp"
+
 namespace sitfly::cli {
 
 /// What a numeric option accepts. Reals: a finite decimal number (common/number_format's
@@ -57,6 +59,17 @@ Domain integer_at_least(long long n);
 /// type's, a real interval turned into the integers inside it.
 Domain integer_domain(const Domain& d, long long tmin, unsigned long long tmax);
 
+/// A numeric option's default as --help prints it: the shortest round-trip text of a
+/// real (format_double), the decimal digits of an integer.
+template <class T>
+std::string default_text(const T& v) {
+  if constexpr (std::is_integral_v<T>) {
+    return std::to_string(v);
+  } else {
+    return format_double(static_cast<double>(v));
+  }
+}
+
 /// Options whose value semantic carries a Domain.
 class HasDomain {
  public:
@@ -75,6 +88,14 @@ class CheckedValue final : public boost::program_options::typed_value<T>, public
     }
   }
   const Domain& domain() const override { return domain_; }
+  using boost::program_options::typed_value<T>::default_value;
+  /// The default printed in --help as the shortest text that reads back to it
+  /// (common/number_format.hpp's format_double: "1e-06", not Boost's
+  /// "9.9999999999999995e-07").
+  CheckedValue* default_value(const T& v) {
+    boost::program_options::typed_value<T>::default_value(v, default_text(v));
+    return this;
+  }
   std::string name() const override {
     return boost::program_options::typed_value<T>::name() + " {" + domain_.text() + "}";
   }
@@ -86,7 +107,7 @@ class CheckedValue final : public boost::program_options::typed_value<T>, public
 /// po::value(store) with a declared domain. An integer option accepts the integers of
 /// `d` (and of its type), a real option the finite reals of `d`.
 template <class T>
-boost::program_options::typed_value<T>* checked(T* store, Domain d) {
+CheckedValue<T>* checked(T* store, Domain d) {
   static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>,
                 "checked() is for numeric options");
   return new CheckedValue<T>(store, d);  // NOLINT(cppcoreguidelines-owning-memory): Boost owns it

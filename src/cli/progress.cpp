@@ -22,6 +22,7 @@ std::function<void(long, long)> progress_reporter(const std::string& label, bool
     Clock::time_point start = Clock::now();
     Clock::time_point last_print{};
     bool printed = false;
+    bool finished = false;  ///< the last call finished a run
     bool tty = isatty(STDERR_FILENO) != 0;
   };
   auto state = std::make_shared<State>();
@@ -33,8 +34,20 @@ std::function<void(long, long)> progress_reporter(const std::string& label, bool
   return [state, label, delay_s](long done, long total) {
     const std::lock_guard<std::mutex> lock(state->mutex);
     const auto now = Clock::now();
+    // A run begins: (0, total) says so, and so does the first call after a finished run
+    // (one reporter serves every configuration of a pipeline): its rate and time are
+    // its own, counted from here.
+    if (done == 0 || state->finished) {
+      state->start = now;
+      state->printed = false;
+      state->finished = false;
+      if (done == 0) {
+        return;
+      }
+    }
     const double elapsed = std::chrono::duration<double>(now - state->start).count();
     const bool finished = done >= total;
+    state->finished = finished;
     if (elapsed < delay_s && !(finished && state->printed)) {
       return;
     }

@@ -33,22 +33,44 @@
 namespace sitfly::jumplog {
 namespace {
 
-/// Mean of `value(row)` over the rows with |t - t_s| <= half_window_s; nullopt for none.
+/// The smoother's filter applied to a sensor: sum_k W_k value(row_k) / sum_k W_k over
+/// the rows in the window, W_k the integral of the GNSS smoother's kernel over the row's
+/// cell (from the midpoint with the row before to the midpoint with the row after;
+/// SmootherWindow::kernel_integral), so the sensor's mean and the GNSS acceleration are
+/// the same linear filter of the same signal (exactly for a signal constant over each
+/// cell). nullopt with fewer than 3 rows or no positive weight.
 template <class Row, class Value>
-std::optional<Eigen::Vector3d> window_mean(const std::vector<Row>& rows, double t_s,
-                                           double half_window_s, Value value) {
-  const auto lo = std::lower_bound(rows.begin(), rows.end(), t_s - half_window_s,
-                                   [](const Row& r, double t) { return r.t_s < t; });
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int count = 0;
-  for (auto it = lo; it != rows.end() && it->t_s <= t_s + half_window_s; ++it) {
-    sum += value(*it);
-    ++count;
-  }
-  if (count == 0) {
+std::optional<Eigen::Vector3d> kernel_mean(const std::vector<Row>& rows,
+                                           const std::vector<GnssSample>& samples,
+                                           const SmootherWindow& window, Value value) {
+  if (window.index.empty()) {
     return std::nullopt;
   }
-  return Eigen::Vector3d(sum / count);
+  const double t0 = samples[window.index.front()].t_s;
+  const double t1 = samples[window.index.back()].t_s;
+  auto it = std::lower_bound(rows.begin(), rows.end(), t0,
+                             [](const Row& r, double t) { return r.t_s < t; });
+  if (it != rows.begin()) {
+    --it;  // the row before t0 holds part of [t0, ...]
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  int count = 0;
+  for (; it != rows.end() && (it == rows.begin() || std::prev(it)->t_s < t1); ++it) {
+    const double lo = it == rows.begin() ? it->t_s : 0.5 * (std::prev(it)->t_s + it->t_s);
+    const double hi = std::next(it) == rows.end() ? it->t_s : 0.5 * (it->t_s + std::next(it)->t_s);
+    const double w = window.kernel_integral(samples, lo, hi);
+    if (w == 0.0) {
+      continue;
+    }
+    sum += w * value(*it);
+    weight += w;
+    ++count;
+  }
+  if (count < 3 || !(weight > 0.0)) {
+    return std::nullopt;
+  }
+  return Eigen::Vector3d(sum / weight);
 }
 
 /// The TRIAD triad of a primary and a secondary direction: columns t1 = p, t2 = p x s
@@ -191,6 +213,8 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
     out.statement = "no $IMU and $MAG rows: no attitude";
     return out;
   }
+  const std::vector<SmootherWindow> windows =
+      acceleration_windows(track.samples, options.smoothing_half_window_s);
   const std::vector<Eigen::Vector3d> a_W =
       smoothed_acceleration(track.samples, options.smoothing_half_window_s);
   struct Pair {
@@ -203,11 +227,11 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
     if (!s.usable() || s.t_s < t_start_s || s.t_s > t_end_s || !a_W[i].allFinite()) {
       continue;
     }
-    const double h = options.smoothing_half_window_s;
-    const auto f_D =
-        window_mean(track.imu, s.t_s, h, [](const ImuSample& r) { return r.f_D_mps2; });
-    const auto B_D =
-        window_mean(track.mag, s.t_s, h, [](const MagSample& r) { return r.B_D_gauss; });
+    // Both sensors through the GNSS acceleration's own filter (kernel_mean).
+    const auto f_D = kernel_mean(track.imu, track.samples, windows[i],
+                                 [](const ImuSample& r) { return r.f_D_mps2; });
+    const auto B_D = kernel_mean(track.mag, track.samples, windows[i],
+                                 [](const MagSample& r) { return r.B_D_gauss; });
     if (!f_D || !B_D) {
       continue;
     }
@@ -245,31 +269,45 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
         "(above {}: an uncalibrated hard-iron offset?)",
         format_double(out.field_spread, 3), format_double(B_median, 4),
         format_double(options.max_field_spread, 3));
-    out.hard_iron = fit_hard_iron(track.mag, t_start_s, t_end_s, options);
-    const HardIronFit& h = *out.hard_iron;
-    if (!h.usable) {
-      out.statement = fmt::format("{}; {}: no attitude", as_written, h.statement);
-      return out;
+    // Fitted on the whole recording first, where the unit turns about every axis (on
+    // the ground, in the climb, under canopy), then on the window alone.
+    out.hard_iron = fit_hard_iron(track.mag, -HUGE_VAL, HUGE_VAL, options);
+    out.hard_iron_on = "recording";
+    if (!out.hard_iron->usable) {
+      HardIronFit window_fit = fit_hard_iron(track.mag, t_start_s, t_end_s, options);
+      if (!window_fit.usable) {
+        out.statement = fmt::format("{}; on the whole recording {}; on the window {}: no attitude",
+                                    as_written, out.hard_iron->statement, window_fit.statement);
+        out.hard_iron = std::move(window_fit);
+        out.hard_iron_on = "window";
+        return out;
+      }
+      out.hard_iron = std::move(window_fit);
+      out.hard_iron_on = "window";
     }
+    const HardIronFit& h = *out.hard_iron;
     out.field_spread = spread(h.offset_D_gauss, &B_median);
     if (!(out.field_spread <= options.max_field_spread)) {
       // The rows lie on the sphere, their means over the window do not: the unit turns
       // within the smoothing window, and the means are not one attitude's.
       out.statement = fmt::format(
-          "{}; with the {}, the field's means over the +-{} s window still span {}: the unit "
-          "turns within the window, no attitude",
-          as_written, h.statement, format_double(options.smoothing_half_window_s, 3),
-          format_double(out.field_spread, 3));
+          "{}; with the {} on the {}, the field's means over the +-{} s window still span {}: "
+          "the unit turns within the window, no attitude",
+          as_written, h.statement, out.hard_iron_on,
+          format_double(options.smoothing_half_window_s, 3), format_double(out.field_spread, 3));
       return out;
     }
     for (Pair& p : pairs) {
       p.B_D -= h.offset_D_gauss;
     }
-    calibration = fmt::format(" after the {} (|B| spread as written {})", h.statement,
-                              format_double(out.field_spread_as_written, 3));
+    calibration = fmt::format(" after the {} on the {} (|B| spread as written {})", h.statement,
+                              out.hard_iron_on, format_double(out.field_spread_as_written, 3));
   }
   // The dip: where f_W is up (within the tolerances, a steady fall or the unit at rest),
-  // f_D . B_D / (|f_D| |B_D|) = f_W . B_W / (|f_W| |B_W|) = -sin I.
+  // f_D . B_D / (|f_D| |B_D|) = f_W . B_W / (|f_W| |B_W|) = -sin I. The small tilt left
+  // (up to 5 deg) is taken out: with f_W normalised and B_W = R_z(D) (cos I, 0, sin I),
+  // f.B = A cos I + B sin I, A = cos D fN + sin D fE, B = fD, solved for I by Newton
+  // from the vertical value.
   std::vector<double> sin_dip;
   for (const Pair& p : pairs) {
     const double g = p.f_W.norm();
@@ -277,6 +315,19 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
     if (tilt <= options.vertical_tolerance_rad &&
         std::abs(g / kStandardGravity_mps2 - 1.0) <= options.gravity_tolerance) {
       sin_dip.push_back(-p.f_D.normalized().dot(p.B_D.normalized()));
+      const Eigen::Vector3d f = p.f_W / g;
+      const double A =
+          std::cos(options.declination_rad) * f.x() + std::sin(options.declination_rad) * f.y();
+      const double y = -sin_dip.back();
+      double I = std::asin(std::clamp(sin_dip.back(), -1.0, 1.0));
+      for (int it = 0; it < 5; ++it) {
+        const double slope = -A * std::sin(I) + f.z() * std::cos(I);
+        if (slope == 0.0) {
+          break;
+        }
+        I -= (A * std::cos(I) + f.z() * std::sin(I) - y) / slope;
+      }
+      sin_dip.back() = std::sin(I);
     }
   }
   if (sin_dip.size() < 10) {
@@ -287,7 +338,17 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
     return out;
   }
   out.dip_rad = std::asin(std::clamp(detail::median(sin_dip), -1.0, 1.0));
-  const Eigen::Vector3d B_W(std::cos(out.dip_rad), 0.0, std::sin(out.dip_rad));
+  // The declination D: TRIAD needs both reference directions in one frame, and f_W is
+  // geographic NED, so the field is B_W = R_z(D) (cos I, 0, sin I) there. D is an input
+  // (AttitudeOptions::declination_rad, from a field model for the place and date): the
+  // angle between f and B alone does not determine it on a log (a unit turning within
+  // the window biases that angle, by tens of degrees in the 6-DOF round trip's exit, and
+  // an exit along one track leaves D two-fold). With D unknown (0), the fit's
+  // heading offset takes it up, exactly where f_W is vertical; in the exit transient the
+  // pairing then errs by about the tilt of f_W times D.
+  out.declination_rad = options.declination_rad;
+  const Eigen::Vector3d B_W = Eigen::AngleAxisd(out.declination_rad, Eigen::Vector3d::UnitZ()) *
+                              Eigen::Vector3d(std::cos(out.dip_rad), 0.0, std::sin(out.dip_rad));
   // The reference: the unit's axis least aligned with the mean specific force, made
   // perpendicular to it (in a steady fall a horizontal direction fixed in the unit).
   Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
@@ -308,12 +369,17 @@ LiftReference lift_reference(const Track& track, double t_start_s, double t_end_
   }
   out.samples = static_cast<int>(pairs.size());
   out.available = true;
+  const std::string declination =
+      options.declination_rad != 0.0
+          ? fmt::format("declination {} deg (given)",
+                        format_double(rad_to_deg(out.declination_rad), 4))
+          : std::string("declination not given (0: the fit's heading offset takes it up)");
   out.statement = fmt::format(
       "attitude by TRIAD at {} samples (specific force from the IMU and the GNSS "
-      "accelerations, then the magnetic field of dip {} deg; |B| spread {}{}); reference: the "
-      "unit's {} axis made perpendicular to the mean specific force",
-      pairs.size(), format_double(out.dip_rad * 180.0 / kPi, 4), format_double(out.field_spread, 3),
-      calibration, "xyz"[axis]);
+      "accelerations, then the magnetic field of dip {} deg, {}; |B| spread {}{}); "
+      "reference: the unit's {} axis made perpendicular to the mean specific force",
+      pairs.size(), format_double(out.dip_rad * 180.0 / kPi, 4), declination,
+      format_double(out.field_spread, 3), calibration, "xyz"[axis]);
   return out;
 }
 

@@ -26,6 +26,7 @@
 #include <Eigen/SVD>
 
 #include "atmosphere/atmosphere.hpp"
+#include "common/autocorrelation.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
@@ -35,7 +36,6 @@ namespace sitfly::jumplog {
 namespace {
 
 constexpr double kMaxStep_s = 0.1;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Window {
   std::vector<double> t, h, rho, g, sigma;
@@ -425,16 +425,13 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   // Gamma_m = rho_2m + rho_2m+1 are added while positive and made non-increasing, tau =
   // -1 + 2 sum Gamma_m. The variance of a mean of autocorrelated residuals is tau times
   // that of white ones (for an AR(1) series tau = (1 + r1) / (1 - r1)); capped at 40.
-  double tau = -1.0;
-  double last = kInfinity;
-  for (std::size_t m = 0; 2 * m + 1 < n / 2; ++m) {
-    const double gamma = std::min(last, (m == 0 ? 1.0 : rho(2 * m)) + rho(2 * m + 1));
-    if (!(gamma > 0.0)) {
-      break;
-    }
-    tau += 2.0 * gamma;
-    last = gamma;
-  }
+  // (common/autocorrelation.hpp, the pairs while 2m + 1 < n/2).
+  const double tau =
+      2.0 * initial_monotone_sequence(
+                (n / 2) / 2,
+                [&](std::size_t m) { return (m == 0 ? 1.0 : rho(2 * m)) + rho(2 * m + 1); })
+                .pair_sum -
+      1.0;
   r.autocorrelation_time = std::clamp(tau, 1.0, 40.0);
   r.covariance_scale = std::max(1.0, r.chi2_per_dof) * r.autocorrelation_time;
   r.residual_statement = fmt::format(

@@ -25,9 +25,11 @@
 // Lift from the attitude: a jumper who glides and turns (a sit-flyer yawing in the
 // fall) turns its horizontal airspeed, which the vertical-plane e_L can turn only through
 // the wind, so the fit would invent a wind shear. With the unit's attitude (FlySight 2's
-// $IMU and $MAG, heading.cpp) the lift is taken toward a direction fixed in the unit,
-// r_D, turned into NED by the attitude C_WD(t) and about the vertical by a constant
-// heading offset delta (the magnetic declination and the unit's mounting, fitted):
+// $IMU and $MAG, attitude.cpp) the lift is taken toward a direction fixed in the unit,
+// r_D, turned into NED by the attitude C_WD(t) (the field paired with the specific force
+// in geographic NED with the declination given, attitude.cpp) and about the vertical by a
+// constant heading offset delta (the unit's mounting and the declination when not given,
+// fitted):
 // e_L = unit component of R_z(delta) C_WD r_D perpendicular to v_a. A trimmed jumper's
 // lift is fixed in its body, so the turn of the glide is measured, not a wind.
 //
@@ -162,6 +164,22 @@ Track parse_track(std::string_view text, const std::string& source, const ReadOp
 std::vector<Eigen::Vector3d> smoothed_acceleration(const std::vector<GnssSample>& samples,
                                                    double half_window_s);
 
+/// The smoother at one sample as weights of the window's velocities: dv/dt = sum_j
+/// weight[j] v(samples[index[j]]) (empty where smoothed_acceleration is NaN). The same
+/// linear filter acts on the acceleration itself as dv/dt = int a(t) K(t) dt, K(t) = the
+/// sum of the weights of the window's samples later than t on [t_first, t_last), 0
+/// outside (piecewise constant, integral 1; for a symmetric even window the discrete form
+/// of the parabola 3 (h^2 - tau^2) / (4 h^3)), so a sensor that measures the acceleration
+/// (the IMU) can be given exactly the filter the GNSS acceleration has.
+struct SmootherWindow {
+  std::vector<std::size_t> index;  ///< track samples of the window, in time order
+  std::vector<double> weight;
+  /// int_a^b K(t) dt, exactly.
+  double kernel_integral(const std::vector<GnssSample>& samples, double a_s, double b_s) const;
+};
+std::vector<SmootherWindow> acceleration_windows(const std::vector<GnssSample>& samples,
+                                                 double half_window_s);
+
 // ---- events --------------------------------------------------------------------------
 
 struct EventOptions {
@@ -269,6 +287,11 @@ struct AttitudeOptions {
   /// measure the magnetic dip.
   double vertical_tolerance_rad = 5.0 * kPi / 180.0;
   double gravity_tolerance = 0.05;
+  /// The magnetic declination of the place and date (a field model's, e.g. the WMM),
+  /// east of true north positive: the field is paired with the specific force in
+  /// geographic NED, B_W = R_z(D) (cos I, 0, sin I). 0 (unknown): the fit's heading
+  /// offset takes it up, exact where the specific force is vertical (attitude.cpp).
+  double declination_rad = 0.0;
 };
 
 /// A magnetometer's hard-iron offset: |B_D - b| = r for every row. Started by the linear
@@ -301,10 +324,12 @@ struct LiftReference {
   std::vector<Eigen::Vector3d> r_W;               ///< per track sample; zero where there is none
   Eigen::Vector3d r_D = Eigen::Vector3d::Zero();  ///< the reference in the unit's axes
   double dip_rad = 0.0;                           ///< the magnetic dip measured on the log
-  double field_spread = 0.0;                      ///< of |B| (AttitudeOptions::max_field_spread)
-  int samples = 0;                                ///< with an attitude
+  double declination_rad = 0.0;  ///< the one used (AttitudeOptions::declination_rad)
+  double field_spread = 0.0;     ///< of |B| (AttitudeOptions::max_field_spread)
+  int samples = 0;               ///< with an attitude
   /// The magnetometer as written spans more than max_field_spread: the hard-iron fit.
   std::optional<HardIronFit> hard_iron;
+  std::string hard_iron_on;  ///< "recording" (the whole log) or "window", with hard_iron
   double field_spread_as_written = 0.0;  ///< of |B| before any offset is removed
 };
 

@@ -99,13 +99,15 @@ Json jump_json(const Analysis& a, const Json& provenance) {
   j["mass_kg"] = a.mass_kg ? Json(*a.mass_kg) : Json(nullptr);
   if (a.attitude) {
     const LiftReference& at = *a.attitude;
-    j["attitude"] = Json{{"available", at.available},
-                         {"statement", at.statement},
-                         {"samples", at.samples},
-                         {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
-                         {"field_spread", at.field_spread},
-                         {"field_spread_as_written", at.field_spread_as_written},
-                         {"reference_D", to_json_array(at.r_D)}};
+    j["attitude"] = Json{
+        {"available", at.available},
+        {"statement", at.statement},
+        {"samples", at.samples},
+        {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
+        {"declination_deg", at.available ? Json(rad_to_deg(at.declination_rad)) : Json(nullptr)},
+        {"field_spread", at.field_spread},
+        {"field_spread_as_written", at.field_spread_as_written},
+        {"reference_D", to_json_array(at.r_D)}};
     if (at.hard_iron) {
       const HardIronFit& h = *at.hard_iron;
       j["attitude"]["hard_iron"] = Json{{"observable", h.observable},
@@ -115,7 +117,8 @@ Json jump_json(const Analysis& a, const Json& provenance) {
                                         {"field_gauss", h.radius_gauss},
                                         {"turn", h.turn},
                                         {"residual_spread", h.residual_spread},
-                                        {"rows", h.rows}};
+                                        {"rows", h.rows},
+                                        {"fitted_on", at.hard_iron_on}};
     } else {
       j["attitude"]["hard_iron"] = nullptr;
     }

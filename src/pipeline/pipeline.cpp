@@ -99,6 +99,9 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
       mc.seed = o.seed;
       mc.threads = o.threads;
       mc.progress = o.montecarlo_progress;
+      if (mc.progress) {
+        mc.progress(0, mc.draws);  // this run's clock starts here (cli/progress.hpp)
+      }
       const auto draws = validation::run_montecarlo(model, o.flight, mc, mc_flight);
       validation::write_montecarlo(out, draws, mc, mc_provenance, run.stem);
       say(fmt::format("monte carlo ({}): configuration {}: {} flights -> {}",

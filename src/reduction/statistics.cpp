@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "common/autocorrelation.hpp"
 #include "common/student_t.hpp"
 
 namespace sitfly::reduction {
@@ -45,26 +46,19 @@ SeriesStatistics autocorrelated_mean(std::span<const double> x) {
   if (!(gamma0 > 0.0)) {
     return s;  // constant series: tau = 1, u = 0
   }
-  // Initial monotone sequence: S = 2 sum Gamma_m - gamma_0 estimates n var(mean).
-  double total = 0.0;
-  double previous = gamma0 + gamma1;
-  for (std::size_t m = 0; 2 * m + 1 < s.n; ++m) {
-    double pair = previous;
-    if (m > 0) {
-      double g_even = 0.0;
-      double g_odd = 0.0;
-      gamma_pair(2 * m, g_even, g_odd);
-      pair = g_even + g_odd;
+  // Initial monotone sequence (common/autocorrelation.hpp): S = 2 sum Gamma_m - gamma_0
+  // estimates n var(mean).
+  const MonotoneSequence ims = initial_monotone_sequence(s.n / 2, [&](std::size_t m) {
+    if (m == 0) {
+      return gamma0 + gamma1;
     }
-    if (!(pair > 0.0)) {
-      break;
-    }
-    pair = std::min(pair, previous);
-    total += pair;
-    previous = pair;
-    s.window_lags = 2 * m + 1;
-  }
-  const double window = 2.0 * total - gamma0;
+    double g_even = 0.0;
+    double g_odd = 0.0;
+    gamma_pair(2 * m, g_even, g_odd);
+    return g_even + g_odd;
+  });
+  s.window_lags = std::max<std::size_t>(1, ims.window_lags);
+  const double window = 2.0 * ims.pair_sum - gamma0;
   // Bias of the centred autocovariances: E[S] = sigma^2 d / n for white noise (header).
   const auto K = static_cast<double>(s.window_lags);
   const double denominator = std::max(1.0, n - (2.0 * K + 1.0) + K * (K + 1.0) / n);

@@ -147,11 +147,18 @@ CheckCase check_case_from_json(const Json& j, const std::string& source) {
       deg_to_rad(r.number(in, pi, "latitude_deg", -90.0, 90.0, "must be in [-90, 90] deg"));
   c.longitude_rad =
       deg_to_rad(r.number(in, pi, "longitude_deg", -360.0, 360.0, "must be in [-360, 360] deg"));
-  c.altitude_m = r.number(in, pi, "altitude_m", 1e-9, atmosphere::Us1976::kMaxAltitude_m,
-                          "must be above the ground (0 m) and within the US 1976 atmosphere "
-                          "(86 km)");
+  c.altitude_m = r.number(in, pi, "altitude_m", 0.0, atmosphere::Us1976::kMaxAltitude_m,
+                          "must be at or above the ground (0 m) and within the US 1976 "
+                          "atmosphere (86 km)");
   c.v_NED_mps = {r.number(in, pi, "v_north_mps"), r.number(in, pi, "v_east_mps"),
                  r.number(in, pi, "v_down_mps")};
+  // A body at the ground flies only when it climbs (a shot fired from sea level); at rest
+  // or descending there it has already landed.
+  if (c.altitude_m == 0.0 && !(c.v_NED_mps.z() < 0.0)) {
+    r.fail("initial.altitude_m",
+           fmt::format("0 m (the ground) needs a climbing start, initial.v_down_mps < 0 (got {})",
+                       format_double(c.v_NED_mps.z())));
+  }
   c.psi_rad = deg_to_rad(r.number(in, pi, "psi_deg"));
   c.theta_rad = deg_to_rad(r.number(in, pi, "theta_deg"));
   c.phi_rad = deg_to_rad(r.number(in, pi, "phi_deg"));

@@ -290,13 +290,26 @@ StateVector Dynamics::derivative(double t_s, const StateVector& x, Sample* out) 
       case GravityModel::kInverseSquare:
         g_I = wgs84::gravitation_point_mass(p_W + com_W);
         break;
-      case GravityModel::kConstant:
-        g_I = environment_.constant_gravity_mps2 * round.R_IN.col(2);
+      case GravityModel::kConstant: {
+        // g0 is gravity as a plumb line feels it on the Earth (standard gravity, CGPM
+        // 1901: gravitation plus the centrifugal term), along the ellipsoid normal, the
+        // direction of normal gravity (Hofmann-Wellenhof & Moritz, "Physical Geodesy",
+        // 2nd ed., sec. 2.7 and 2.8: g = grad(V + Phi), Phi = Omega^2 (x^2 + y^2) / 2).
+        // The state is inertial, where the centrifugal term appears from the rotation by
+        // itself, so the gravitation is g0 down minus the centrifugal acceleration:
+        // g_grav = g0 n_down + Omega x (Omega x r).
+        const Eigen::Vector3d r_cm = p_W + com_W;
+        g_I =
+            environment_.constant_gravity_mps2 * round.R_IN.col(2) +
+            wgs84::kOmega_radps * wgs84::kOmega_radps * Eigen::Vector3d(-r_cm.x(), -r_cm.y(), 0.0);
         break;
+      }
     }
     g_B = R.transpose() * g_I;
     if (out != nullptr) {
-      g = g_I.norm();  // reported only (a square root per derivative otherwise)
+      // Reported only (a square root per derivative otherwise); constant: the g0 felt.
+      g = environment_.gravity == GravityModel::kConstant ? environment_.constant_gravity_mps2
+                                                          : g_I.norm();
     }
   }
   const AeroLoads aero = aero_->loads(air);

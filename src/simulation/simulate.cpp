@@ -798,9 +798,14 @@ Result simulate(const Scenario& scenario, const Options& options) {
   const double stop_level = std::max(scenario.open_altitude_m, scenario.ground_altitude_m);
   const std::string stop_name =
       scenario.open_altitude_m > scenario.ground_altitude_m ? "open" : "ground";
-  if (!(scenario.initial.altitude_m > stop_level)) {
+  // A start at the stop level flies when it climbs (a shot fired from the ground): the
+  // stop event is a fall through the level, and the first step ends above it.
+  const bool climbs_from_level =
+      scenario.initial.altitude_m == stop_level && scenario.initial.v_WRo_W_mps.z() < 0.0;
+  if (!(scenario.initial.altitude_m > stop_level) && !climbs_from_level) {
     throw Error(fmt::format(
-        "simulation scenario: initial altitude {} m must be above the {} altitude {} m",
+        "simulation scenario: initial altitude {} m must be above the {} altitude {} m, or at "
+        "it and climbing (v_down < 0)",
         format_double(scenario.initial.altitude_m), stop_name, format_double(stop_level)));
   }
 

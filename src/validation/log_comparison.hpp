@@ -1,6 +1,6 @@
 // The tunnel model against a real flight: the tunnel-identified jumper flown from a jump
 // log's exit through the wind the log's fit identified, and its fall held against the
-// logged one (issue #13; docs/jumplog.md, "The tunnel model against the flight").
+// logged one (docs/jumplog.md, "The tunnel model against the flight").
 //
 //  1. The flight: the 6-DOF simulator (the builder of simulate and validate,
 //     simulation/jumper_flight.hpp) from the log's exit altitude, at the aircraft's
@@ -29,9 +29,9 @@
 //     inclined atan(l/d) to the vertical). Found by bisection (common/bisection.hpp) of
 //     v_tunnel(m) - v_sl on [rig + 1 kg, 1000 kg]. Since v ~ sqrt(m), to first order
 //         (u_m* / m*)^2 = (2 u_vsl / v_sl)^2 + (2 u_vt / v_t)^2,
-//     u_vsl from u_d and u_l, u_vt from the bands of Cx and Cz, both through the partial
-//     derivatives of the v_sl formula (d, l taken independent: the fit reports no
-//     correlation between them).
+//     u_vsl from u_d, u_l and the fit's covariance of (d, l) (u_vsl^2 = a^2 u_d^2 +
+//     b^2 u_l^2 + 2 a b cov(d, l), a and b the partial derivatives of the v_sl formula;
+//     GUM eq. 13), u_vt from the bands of Cx and Cz through the same derivatives.
 #pragma once
 
 #include <filesystem>

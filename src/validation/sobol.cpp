@@ -99,17 +99,25 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
     for (long p = 0; p < k; ++p) {
       VarianceShare share;
       share.input = design.inputs[static_cast<std::size_t>(p)];
-      double first = 0.0;
-      double first_sq = 0.0;
+      // First order (header): Janon et al.'s estimator on the pairs (f(B), f(A_B^(i))),
+      // which share input i, about their own mean: S = (<y y'> - m^2) / (<(y^2 +
+      // y'^2)/2> - m^2), m = <(y + y')/2>.
+      double pair_mean = 0.0;
+      for (const long j : rows) {
+        pair_mean += def.get(at(b0 + j).metrics) + def.get(at(ab(p, j)).metrics);
+      }
+      pair_mean /= 2.0 * n;
+      double cross = 0.0;
+      double square = 0.0;
       double total = 0.0;
       double total_sq = 0.0;
       for (const long j : rows) {
         const double fa = def.get(at(j).metrics) - mean;
-        const double fb = def.get(at(b0 + j).metrics) - mean;
         const double fab = def.get(at(ab(p, j)).metrics) - mean;
-        const double term = fb * (fab - fa);  // Saltelli et al. 2010, Table 2 (b)
-        first += term;
-        first_sq += term * term;
+        const double yb = def.get(at(b0 + j).metrics) - pair_mean;
+        const double yab = def.get(at(ab(p, j)).metrics) - pair_mean;
+        cross += yb * yab;
+        square += 0.5 * (yb * yb + yab * yab);
         const double jansen = 0.5 * (fa - fab) * (fa - fab);  // Jansen 1999 (Saltelli 2010,
         total += jansen;                                      // Table 2 (f))
         total_sq += jansen * jansen;
@@ -119,12 +127,22 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
         return n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean_term * mean_term) / (n - 1.0)))
                      : std::nan("");
       };
-      const double first_mean = first / n;
-      const double first_sd = sd(first, first_sq);
+      const double first = square > 0.0 ? cross / square : std::nan("");
+      // Its standard error by the delta method (Janon et al. 2014, Prop. 2.2): the sd of
+      // psi_j = yb yab - S (yb^2 + yab^2) / 2 over sqrt(n), divided by the pairs' variance.
+      double psi = 0.0;
+      double psi_sq = 0.0;
+      for (const long j : rows) {
+        const double yb = def.get(at(b0 + j).metrics) - pair_mean;
+        const double yab = def.get(at(ab(p, j)).metrics) - pair_mean;
+        const double t = yb * yab - first * 0.5 * (yb * yb + yab * yab);
+        psi += t;
+        psi_sq += t * t;
+      }
       // V = 0 (an output that does not vary): no share can be stated.
-      const bool varies = var > 0.0 && rows.size() > 1;
-      share.first_order = varies ? first_mean / var : std::nan("");
-      share.first_order_se = varies ? first_sd / std::sqrt(n) / var : std::nan("");
+      const bool varies = var > 0.0 && square > 0.0 && rows.size() > 1;
+      share.first_order = varies ? first : std::nan("");
+      share.first_order_se = varies ? sd(psi, psi_sq) / std::sqrt(n) / (square / n) : std::nan("");
       share.total = varies ? total / n / var : std::nan("");
       share.total_se = varies ? sd(total, total_sq) / std::sqrt(n) / var : std::nan("");
       ms.shares.push_back(share);

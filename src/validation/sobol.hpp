@@ -10,17 +10,24 @@
 // way (Saltelli 2010, sec. 2). With f(.) an output (speed at an altitude, fall time,
 // drift) and V its variance over A and B together:
 //
-//   first order  S_i  = (1/M) sum_j f(B)_j (f(A_B^(i))_j - f(A)_j) / V   (Saltelli 2010,
-//                                                               Table 2 (b), eq. (b))
+//   first order  S_i  = (<y y'> - m^2) / (<(y^2 + y'^2)/2> - m^2),  y = f(B)_j,
+//                y' = f(A_B^(i))_j (the pair shares input i), m = <(y + y')/2>, <.> the
+//                mean over the M rows            (Janon, Klein, Lagnoux, Nodet & Prieur,
+//                "Asymptotic normality and efficiency of two Sobol index estimators",
+//                ESAIM: PS 18 (2014) 342-364, T_N; asymptotically efficient)
 //   total        ST_i = (1/(2M)) sum_j (f(A)_j - f(A_B^(i))_j)^2 / V     (Jansen 1999,
 //                                                               Saltelli 2010 Table 2 (f))
 //
-// f is centred on the mean of A and B first (the estimators are unbiased either way; the
-// centring removes a term of zero mean that only adds noise). S_i is the share of V that
-// input i explains alone, ST_i the share it takes part in (with interactions); sum S_i
-// <= 1, and 1 - sum S_i is the part due to interactions. first_order_se and total_se are
-// the standard errors of S_i and ST_i from the spread of their M terms (sd / sqrt(M) / V;
-// the error of V itself is left out). Cost: M (k + 2) flights for k inputs.
+// For ST, f is centred on the mean of A and B first. S_i is the share of V that input i
+// explains alone, ST_i the share it takes part in (with interactions); sum S_i <= 1, and
+// 1 - sum S_i is the part due to interactions. first_order_se is S_i's standard error by
+// the delta method (Janon et al. 2014, Prop. 2.2: sd of psi_j = y y' - S (y^2 + y'^2)/2
+// over sqrt(M), divided by the pairs' variance): it goes to 0 as a share nears 1
+// (psi_j -> 0), where Saltelli 2010's (b), (1/M) sum f(B) (f(A_B^(i)) - f(A)) / V, keeps a
+// standard error of order 1/sqrt(M) (0.11 on a dominant share of 0.87 at M = 200); near
+// 0 both are of order 1/sqrt(M). total_se is
+// ST_i's from the spread of its M terms (sd / sqrt(M) / V; the error of V left out).
+// Cost: M (k + 2) flights for k inputs.
 //
 // Runs. A Monte Carlo with N interval draws and Sobol base M <= N flies the runs
 //   [0, N)                  A rows 0..N-1: the interval draws (draw k = A row k)

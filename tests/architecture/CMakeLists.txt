@@ -9,3 +9,8 @@ add_test(NAME Architecture.CheckerCatchesPlantedViolations
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Architecture.IncludesAndLinksFollowTheTable
                      Architecture.CheckerCatchesPlantedViolations PROPERTIES LABELS architecture)
+# scripts/mutate's outcomes (kill with the test named, timeout, crash, dirty tree).
+add_test(NAME Scripts.MutateTellsTimeoutsAndCrashesFromKills
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mutate_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.MutateTellsTimeoutsAndCrashesFromKills PROPERTIES LABELS architecture)

@@ -89,6 +89,8 @@ TEST(Wind, InterpolatesLinearlyAndHoldsTheEnds) {
   const WindProfile w({{1000.0, {10.0, 0.0, 0.0}}, {0.0, {0.0, 4.0, 0.0}}});
   EXPECT_DOUBLE_EQ(w.at(500.0).x(), 5.0);
   EXPECT_DOUBLE_EQ(w.at(500.0).y(), 2.0);
+  EXPECT_DOUBLE_EQ(w.at(250.0).x(), 2.5);  // off the midpoint: linear in altitude
+  EXPECT_DOUBLE_EQ(w.at(250.0).y(), 3.0);
   EXPECT_DOUBLE_EQ(w.at(3000.0).x(), 10.0);
   EXPECT_DOUBLE_EQ(w.at(-10.0).y(), 4.0);
   EXPECT_TRUE(WindProfile().at(100.0).isZero());

@@ -4,9 +4,11 @@ sitfly_add_test(cli SOURCES kill_safety_test.cpp truncated_run_test.cpp DEPS sit
 add_dependencies(test_cli sitfly)
 # test_cli_contract: the bad-input matrix of README.md (exit status, message, what is
 # written) for every subcommand, identify/export end to end, the matrix's own check, and
-# the declared domain of every numeric option (option_domain_test.cpp).
+# the declared domain of every numeric option (option_domain_test.cpp), the progress
+# reporter (progress_test.cpp, compiled with src/cli/progress.cpp).
 sitfly_add_test(cli_contract
   SOURCES bad_input_test.cpp identify_export_test.cpp matrix_test.cpp option_domain_test.cpp
-          scenario_cli_test.cpp envelope_cli_test.cpp
+          scenario_cli_test.cpp envelope_cli_test.cpp progress_test.cpp
+          ${PROJECT_SOURCE_DIR}/src/cli/progress.cpp
   DEPS sitfly_aero sitfly_common)
 add_dependencies(test_cli_contract sitfly)

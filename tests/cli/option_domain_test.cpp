@@ -170,6 +170,27 @@ TEST_F(CliOptionDomains, EveryNumericOptionOfEveryCommandRefusesValuesOutsideIts
 }
 
 // The offenders of issue #16, each with the value that used to get through.
+TEST_F(CliOptionDomains, EveryNumericDefaultIsPrintedAsItsShortestText) {
+  // `arg (=X) {DOMAIN}`: X reads back to a number whose shortest round-trip text is X
+  // itself (1e-06, not 9.9999999999999995e-07), for every command's every numeric option.
+  const std::regex re(R"(--([A-Za-z][A-Za-z0-9-]*)(?: \])? arg \(=([^)]*)\) \{)");
+  int defaults = 0;
+  for (const std::string& command : listed_commands()) {
+    const auto r = run_sitfly({command, "--help"});
+    for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), re);
+         it != std::sregex_iterator(); ++it) {
+      const std::string text = (*it)[2].str();
+      const auto value = parse_double(text);
+      ASSERT_TRUE(value) << command << " --" << (*it)[1].str() << ": '" << text << "'";
+      EXPECT_EQ(format_double(*value), text) << command << " --" << (*it)[1].str();
+      ++defaults;
+    }
+  }
+  EXPECT_GT(defaults, 50);
+  const auto validate = run_sitfly({"validate", "--help"});
+  EXPECT_NE(validate.out.find("--mc-tolerance arg (=1e-06)"), std::string::npos) << validate.out;
+}
+
 TEST_F(CliOptionDomains, ValuesThatUsedToGetThroughAreRefused) {
   struct Case {
     std::string command, option, value, domain;

@@ -54,6 +54,31 @@ TEST_F(ScenarioCli, FliesACheckCaseWithTheSpecsColumns) {
   EXPECT_EQ(csv, read_all(out2 / "trajectory.csv"));
 }
 
+TEST_F(ScenarioCli, ACannonballFiredFromSeaLevelFliesToGroundImpact) {
+  // Scenarios 9 and 10's start (NASA TM-2015-218675): at sea level, climbing.
+  TempDir dir("scenario-cannonball");
+  std::string text = read_all(kCase);
+  auto set = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  set("\"altitude_m\": 9144.0", "\"altitude_m\": 0.0");
+  set("\"v_east_mps\": 0.0", "\"v_east_mps\": 300.0");
+  set("\"v_down_mps\": 0.0", "\"v_down_mps\": -100.0");
+  const fs::path file = dir / "cannonball.json";
+  write_all(file, text);
+  const fs::path out = dir / "out";
+  const auto r = run_sitfly({"simulate", "--scenario", file.string(), "-o", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("ok: reached the ground altitude 0 m at t = ", 0), 0U) << r.out;
+  const Json s = Json::parse(read_all(out / "summary.json"));
+  EXPECT_EQ(s["end_event"], "ground");
+  // Vacuum would land at 2 v_up / g = 20.4 s; the sphere's drag brings it down sooner.
+  EXPECT_GT(s["fall_time_s"].get<double>(), 15.0);
+  EXPECT_LT(s["fall_time_s"].get<double>(), 20.4);
+}
+
 TEST_F(ScenarioCli, BadScenarioFilesAreFatalNameTheKeyAndWriteNothing) {
   TempDir dir("scenario-bad");
   const fs::path out = dir / "out";
@@ -79,6 +104,10 @@ TEST_F(ScenarioCli, BadScenarioFilesAreFatalNameTheKeyAndWriteNothing) {
                       bad.string() + ": aero.CDrag: unknown key");
   SITFLY_EXPECT_FATAL(with("\"Ixx\": 4.880944613990913", "\"Ixx\": 40"), "simulate",
                       bad.string() + ": body.inertia_about_com_kgm2: must be a physical inertia");
+  SITFLY_EXPECT_FATAL(with("\"altitude_m\": 9144.0", "\"altitude_m\": 0"), "simulate",
+                      bad.string() +
+                          ": initial.altitude_m: 0 m (the ground) needs a climbing start, "
+                          "initial.v_down_mps < 0 (got 0)");
   SITFLY_EXPECT_FATAL(with("{", "["), "simulate", bad.string() + ": not valid JSON");
   SITFLY_EXPECT_FATAL(
       run_sitfly({"simulate", "--scenario", (dir / "none.json").string(), "-o", out.string()}),

@@ -4,6 +4,7 @@
 // hard-iron offset can be fitted (the unit turned about two axes) and removed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -237,6 +238,190 @@ TEST(LogAttitude, TheHardIronOffsetsUncertaintyCoversItsScatterOverAHundredSeeds
   EXPECT_LT(z_rms, 1.2);
   std::cout << "hard-iron offset within 2 u in " << within << " of " << n << ", z RMS " << z_rms
             << "\n";
+}
+
+// The hard-iron offset is fitted on the whole recording: a unit that turned about two
+// axes before the freefall window (on the ground, in the climb) and only about the
+// vertical in it gets its offset from the whole log, and with it an attitude in the
+// window, where the window's rows alone do not determine the offset.
+TEST(LogAttitude, TheHardIronOffsetIsFittedOnTheWholeRecording) {
+  const Eigen::Vector3d offset(0.15, -0.2, 0.05);
+  // Yawing only; before 25 s the unit also rocks +-1.2 rad about its roll axis, twice.
+  const auto unit = [&](const Eigen::Vector3d& b) {
+    auto s = sensors(2.0 * kPi / 50.0, b, 0.0);
+    const Eigen::Vector3d B_W = 0.5 * Eigen::Vector3d(std::cos(kDip_rad), 0.0, std::sin(kDip_rad));
+    for (SensorPoint& p : s) {
+      if (p.t_s < 25.0) {
+        const Eigen::Matrix3d C_WD = rocking_attitude(p.t_s * 50.0 / 12.5, 2.0 * kPi / 50.0, 1.2);
+        p.f_D_mps2 = C_WD.transpose() * Eigen::Vector3d(0.0, 0.0, -p.f_D_mps2.norm());
+        p.B_D_gauss = C_WD.transpose() * B_W + b;
+      }
+    }
+    return read(s);
+  };
+  const Track t = unit(offset);
+  const LiftReference calibrated = lift_reference(unit(Eigen::Vector3d::Zero()), 30.0, 55.0);
+  ASSERT_TRUE(calibrated.available) << calibrated.statement;
+  std::vector<MagSample> window_rows;
+  for (const MagSample& m : t.mag) {
+    if (m.t_s >= 30.0 && m.t_s <= 55.0) {
+      window_rows.push_back(m);
+    }
+  }
+  EXPECT_FALSE(fit_hard_iron(window_rows, 30.0, 55.0).observable);
+  const LiftReference r = lift_reference(t, 30.0, 55.0);
+  ASSERT_TRUE(r.available) << r.statement;
+  ASSERT_TRUE(r.hard_iron);
+  EXPECT_EQ(r.hard_iron_on, "recording");
+  EXPECT_LT((r.hard_iron->offset_D_gauss - offset).norm(), 2e-4)
+      << r.hard_iron->offset_D_gauss.transpose();
+  EXPECT_NE(r.statement.find("on the recording"), std::string::npos) << r.statement;
+  // The attitude is the calibrated unit's (rows written to 1e-4 gauss).
+  EXPECT_NEAR(r.dip_rad, calibrated.dip_rad, 1e-3) << r.statement;
+  int checked = 0;
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    if (calibrated.r_W[i] != Eigen::Vector3d::Zero()) {
+      EXPECT_LT((r.r_W[i] - calibrated.r_W[i]).norm(), 2e-3) << t.samples[i].t_s;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 240);
+}
+
+// TRIAD keeps its primary direction exact: with a magnetometer whose direction is a
+// little off (a mild soft-iron distortion, so the angle between field and specific force
+// changes as the unit yaws), the attitude still maps the measured specific force onto
+// the GNSS one, and the reference (perpendicular to the specific force in the unit)
+// stays horizontal in the steady fall. With the field as the primary it would tilt by
+// the distortion's angle, ~1e-2 rad.
+TEST(LogAttitude, TheSpecificForceIsTriadsExactPrimary) {
+  const Eigen::Matrix3d soft = Eigen::Vector3d(1.06, 1.0, 0.95).asDiagonal();
+  const Track t = read(sensors(2.0 * kPi / 50.0, Eigen::Vector3d::Zero(), 0.0, soft));
+  const LiftReference r = lift_reference(t, 5.0, 55.0);
+  ASSERT_TRUE(r.available) << r.statement;
+  int checked = 0;
+  double worst_heading = 0.0;
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    if (r.r_W[i] == Eigen::Vector3d::Zero()) {
+      continue;
+    }
+    EXPECT_LT(std::abs(r.r_W[i].z()), 2e-4) << t.samples[i].t_s;  // CSV precision
+    worst_heading =
+        std::max(worst_heading,
+                 (r.r_W[i] - unit_attitude(t.samples[i].t_s, 2.0 * kPi / 50.0) * r.r_D).norm());
+    ++checked;
+  }
+  EXPECT_GT(checked, 490);
+  EXPECT_GT(worst_heading, 5e-3) << "the distortion shows in the heading";
+}
+
+// The exit transient: a point mass with quadratic drag (terminal 55 m/s) leaves the
+// aircraft at 40 m/s, so its specific force f = -k |v| v turns from horizontal (backward)
+// to vertical (up) over ~10 s. Integrated by RK4 at 1 ms (its truth independent of the
+// smoother), logged at 10 Hz (GNSS) and 50 Hz (IMU, magnetometer) by a unit fixed in the
+// jumper, in a field of dip 70 deg and declination 12 deg.
+struct ExitTransient {
+  std::vector<TrackPoint> track;
+  std::vector<SensorPoint> sensors;
+  std::vector<Eigen::Matrix3d> C_WD_at_track;
+  std::vector<double> tilt_rad;  ///< of the true specific force from vertical, per track row
+};
+
+ExitTransient exit_transient(double yaw_rate_radps) {
+  constexpr double kDecl_rad = 12.0 * kPi / 180.0;
+  const double k = kStandardGravity_mps2 / (55.0 * 55.0);  // terminal 55 m/s
+  const Eigen::Vector3d B_W = 0.5 * (Eigen::AngleAxisd(kDecl_rad, Eigen::Vector3d::UnitZ()) *
+                                     Eigen::Vector3d(std::cos(kDip_rad), 0.0, std::sin(kDip_rad)));
+  // Gravity at the altitude (US 1976 eq. 17), as the unit's fall feels it.
+  const auto accel = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(atmosphere::gravity_mps2(-p.z()) * Eigen::Vector3d::UnitZ() -
+                           k * v.norm() * v);
+  };
+  ExitTransient e;
+  Eigen::Vector3d p(0.0, 0.0, -4000.0);
+  Eigen::Vector3d v = 40.0 * Eigen::Vector3d(std::cos(1.0), std::sin(1.0), 0.0);
+  const double h = 1e-3;
+  for (int step = 0; step <= 60000; ++step) {
+    const double t = step * h;
+    const Eigen::Vector3d f_W = -k * v.norm() * v;
+    const Eigen::Matrix3d C_WD = unit_attitude(t, yaw_rate_radps);
+    if (step % 20 == 0) {
+      e.sensors.push_back({t, Eigen::Vector3d(0.0, 0.0, yaw_rate_radps), C_WD.transpose() * f_W,
+                           C_WD.transpose() * B_W});
+    }
+    if (step % 100 == 0) {
+      e.track.push_back(track_point(t, p.x(), p.y(), -p.z(), v, 41.4, -88.79));
+      e.C_WD_at_track.push_back(C_WD);
+      e.tilt_rad.push_back(std::acos(std::clamp(-f_W.z() / f_W.norm(), -1.0, 1.0)));
+    }
+    // RK4 on (p, v).
+    const Eigen::Vector3d k1v = accel(p, v), k1p = v;
+    const Eigen::Vector3d k2v = accel(p + 0.5 * h * k1p, v + 0.5 * h * k1v),
+                          k2p = v + 0.5 * h * k1v;
+    const Eigen::Vector3d k3v = accel(p + 0.5 * h * k2p, v + 0.5 * h * k2v),
+                          k3p = v + 0.5 * h * k2v;
+    const Eigen::Vector3d k4v = accel(p + h * k3p, v + h * k3v), k4p = v + h * k3v;
+    p += h / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
+    v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+  return e;
+}
+
+// TRIAD pairs the specific force and the field in one frame (geographic NED, with the
+// declination given), and the accelerometer passes through the GNSS acceleration's own
+// filter: the attitude holds through the exit transient, where the specific force is up
+// to 80 deg from vertical, not only in the steady fall. Without the declination (0, left
+// to the fit's heading offset) the pairing errs where the specific force tilts.
+TEST(LogAttitude, TheAttitudeHoldsThroughTheExitTransient) {
+  for (const double yaw_rate : {0.0, 0.02}) {
+    const ExitTransient e = exit_transient(yaw_rate);
+    const Track t = parse_track(flysight2_track_csv(e.track), "TRACK.CSV", {},
+                                flysight2_sensor_csv(e.sensors), "SENSOR.CSV");
+    ASSERT_EQ(t.samples.size(), e.track.size());
+    const auto worst = [&](const LiftReference& r, bool transient_only) {
+      double w = 0.0;
+      for (std::size_t i = 0; i < t.samples.size(); ++i) {
+        if (r.r_W[i] == Eigen::Vector3d::Zero() ||
+            (transient_only && !(e.tilt_rad[i] > deg_to_rad(20.0)))) {
+          continue;
+        }
+        // Up to the heading offset the fit adds: compare tilt-free, about the vertical.
+        w = std::max(w, (r.r_W[i] - e.C_WD_at_track[i] * r.r_D).norm());
+      }
+      return w;
+    };
+    AttitudeOptions given;
+    given.declination_rad = deg_to_rad(12.0);
+    const LiftReference r = lift_reference(t, 0.0, 60.0, given);
+    ASSERT_TRUE(r.available) << r.statement;
+    EXPECT_NEAR(r.dip_rad, kDip_rad, 1e-3);
+    EXPECT_NE(r.statement.find("declination 12 deg (given)"), std::string::npos) << r.statement;
+    const double w = worst(r, false), w_transient = worst(r, true);
+    std::cout << "yaw rate " << yaw_rate << " rad/s: worst attitude error " << w
+              << " rad, in the transient (tilt > 20 deg) " << w_transient << " rad\n";
+    // Held by the sensors' written precision (4 decimals of gauss, 5 of g: ~2e-4 rad) and,
+    // turning, by the window's average of the turn (0.02 rad/s over the kernel's +-5 s).
+    EXPECT_LT(w, yaw_rate == 0.0 ? 5e-4 : 2e-2) << yaw_rate;
+    if (yaw_rate == 0.0) {
+      // Not given, the steady fall is the same up to the constant heading (the fit's
+      // delta), but the transient is bent by about tilt x 12 deg.
+      const LiftReference none = lift_reference(t, 0.0, 60.0);
+      ASSERT_TRUE(none.available) << none.statement;
+      double worst_bent = 0.0;
+      const Eigen::Matrix3d Rz =
+          Eigen::AngleAxisd(deg_to_rad(12.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (std::size_t i = 0; i < t.samples.size(); ++i) {
+        if (none.r_W[i] != Eigen::Vector3d::Zero() && e.tilt_rad[i] > deg_to_rad(20.0)) {
+          worst_bent =
+              std::max(worst_bent, (Rz * none.r_W[i] - e.C_WD_at_track[i] * none.r_D).norm());
+        }
+      }
+      std::cout << "declination not given: worst transient error after the best constant "
+                   "heading "
+                << worst_bent << " rad\n";
+      EXPECT_GT(worst_bent, 10.0 * w_transient);
+    }
+  }
 }
 
 TEST(LogAttitude, WithoutTheSensorRowsThereIsNone) {

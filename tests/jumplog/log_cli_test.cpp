@@ -77,11 +77,12 @@ TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   const auto run = run_sitfly({"log", track.string(), "-o", (dir / "out").string()});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = read_json(dir / "out" / "jump.json");
-  // The unit's magnetometer is not calibrated (|B| spans 0.56 of its median in the
-  // freefall). The unit turns about every axis there, so a hard-iron offset is fitted and
-  // its rows then lie on a sphere (|B| spread ~0.03); but it turns within the +-5 s
-  // window, so the sensors' means still span ~0.24 and are not one attitude's: no
-  // attitude, the lift in the vertical plane, said on stderr and in jump.json.
+  // The unit's magnetometer is not calibrated (|B| spans 0.525 of its median in the
+  // freefall). Over the whole recording the unit turns about every axis, so a hard-iron
+  // offset is fitted there (docs/jumplog.md's figures: 23682 rows, turn 0.26, field 0.525
+  // gauss, |B| spread 0.136); but it turns within the +-5 s window, so the sensors' means
+  // still span 0.272 and are not one attitude's: no attitude, the lift in the vertical
+  // plane, said in one line on stderr and in jump.json.
   EXPECT_GT(j["log"]["imu_rows"].get<int>(), 20000);
   EXPECT_GT(j["log"]["magnetometer_rows"].get<int>(), 20000);
   EXPECT_FALSE(j["attitude"]["available"].get<bool>());
@@ -90,7 +91,13 @@ TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   ASSERT_TRUE(j["attitude"]["hard_iron"].is_object());
   EXPECT_TRUE(j["attitude"]["hard_iron"]["observable"].get<bool>());
   EXPECT_LT(j["attitude"]["hard_iron"]["residual_spread"].get<double>(), 0.15);
-  EXPECT_NEAR(j["attitude"]["hard_iron"]["field_gauss"].get<double>(), 0.55, 0.05);
+  EXPECT_EQ(j["attitude"]["hard_iron"]["fitted_on"], "recording");
+  EXPECT_EQ(j["attitude"]["hard_iron"]["rows"].get<int>(), 23682);
+  EXPECT_NEAR(j["attitude"]["hard_iron"]["turn"].get<double>(), 0.26, 0.005);
+  EXPECT_NEAR(j["attitude"]["hard_iron"]["field_gauss"].get<double>(), 0.525, 0.0005);
+  EXPECT_NEAR(j["attitude"]["hard_iron"]["residual_spread"].get<double>(), 0.136, 0.0005);
+  EXPECT_NEAR(j["attitude"]["field_spread_as_written"].get<double>(), 0.525, 0.0005);
+  EXPECT_NEAR(j["attitude"]["field_spread"].get<double>(), 0.272, 0.0005);
   EXPECT_NE(run.err.find("the unit turns within the window, no attitude (no_attitude)"),
             std::string::npos)
       << run.err;

@@ -237,6 +237,80 @@ TEST(CheckCaseFeatures, CannonballsFiredEastAndNorthOnTheFlatEarthFlyTheParabola
   }
 }
 
+TEST(CheckCaseFeatures, ACannonballFiredFromSeaLevelFliesItsParabolaToGroundImpact) {
+  // Scenarios 9 and 10 fire their ball from sea level (altitude 0, climbing). Drag-free
+  // over the flat Earth with constant gravity g0 = 9.80665 m/s^2 the flight is the
+  // parabola h(t) = v_up t - g0 t^2 / 2 (RK4 integrates a quadratic without error, so
+  // the tolerance is round-off: 20400 steps of 1 ms, each adding ~2^-52 |x|, ~3e-8 m at
+  // the 6 km the ball travels east), and it ends at the ground at t = 2 v_up / g0 (the
+  // event located to Options::event_time_tolerance_s), before the duration.
+  Json j = Json::parse(read_text_file(kCases / "case-01/scenario.json"));
+  j["earth"] = "flat";
+  j["gravity"] = "constant";
+  j["initial"]["P_radps"] = 0.0;
+  j["initial"]["altitude_m"] = 0.0;
+  j["initial"]["v_east_mps"] = 300.0;
+  j["initial"]["v_down_mps"] = -100.0;
+  j["duration_s"] = 30.0;
+  const Result r = fly(j);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  EXPECT_EQ(r.end_event, "ground");
+  const double g0 = 9.80665, t_impact = 2.0 * 100.0 / g0;
+  ASSERT_GT(r.trajectory.size(), 200U);
+  for (const Sample& s : r.trajectory) {
+    const double t = s.t_s;
+    EXPECT_NEAR(s.east_m, 300.0 * t, 3e-8);
+    EXPECT_NEAR(s.north_m, 0.0, 1e-12);
+    EXPECT_NEAR(s.altitude_m, 100.0 * t - 0.5 * g0 * t * t, 3e-8);
+    EXPECT_NEAR(s.v_WRo_N_mps.z(), -100.0 + g0 * t, 1e-9);
+  }
+  EXPECT_NEAR(r.final_time_s, t_impact, 1e-8);
+  EXPECT_NEAR(r.trajectory.back().altitude_m, 0.0, 1e-6);
+  // The same shot with a duration shorter than its flight ends at the duration, aloft.
+  j["duration_s"] = 10.0;
+  const Result d = fly(j);
+  ASSERT_EQ(d.status, Status::kOk) << d.message;
+  EXPECT_EQ(d.end_event, "duration");
+  EXPECT_NEAR(d.trajectory.back().altitude_m, 1000.0 - 0.5 * g0 * 100.0, 1e-8);
+  // With air (scenario 6's sphere, CD 0.1) over the round rotating Earth it flies too,
+  // lands sooner and shorter than in vacuum.
+  Json a = base_case();
+  a["initial"]["altitude_m"] = 0.0;
+  a["initial"]["P_radps"] = 0.0;
+  a["initial"]["v_east_mps"] = 300.0;
+  a["initial"]["v_down_mps"] = -100.0;
+  const Result w = fly(a);
+  ASSERT_EQ(w.status, Status::kOk) << w.message;
+  EXPECT_EQ(w.end_event, "ground");
+  EXPECT_LT(w.final_time_s, t_impact);
+  EXPECT_GT(w.final_time_s, 0.8 * t_impact);
+  EXPECT_LT(w.trajectory.back().east_m, 300.0 * t_impact);
+}
+
+TEST(CheckCaseFeatures, AStartAtTheGroundThatDoesNotClimbIsRefused) {
+  Json j = base_case();
+  j["initial"]["altitude_m"] = 0.0;
+  for (const double v_down : {0.0, 5.0}) {
+    j["initial"]["v_down_mps"] = v_down;
+    try {
+      (void)check_case_from_json(j, "bad.json");
+      ADD_FAILURE() << "accepted a start at the ground with v_down " << v_down;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                fmt::format("bad.json: initial.altitude_m: 0 m (the ground) needs a climbing "
+                            "start, initial.v_down_mps < 0 (got {})",
+                            format_double(v_down)));
+    }
+  }
+  // simulate() itself holds the same rule for any scenario.
+  j["initial"]["v_down_mps"] = -1.0;
+  CheckCaseFlight f = make_check_case_flight(check_case_from_json(j, "ok.json"), Options{});
+  f.scenario.initial.v_WRo_W_mps.z() = 0.0;
+  EXPECT_THROW((void)simulate(f.scenario, f.options), Error);
+  j["initial"]["altitude_m"] = -1.0;
+  EXPECT_THROW((void)check_case_from_json(j, "bad.json"), Error);
+}
+
 TEST(CheckCaseFeatures, CannonballsOnTheRotatingEarthFeelCoriolis) {
   // Fired east, the ball is pushed up (Eotvos: it is lighter); fired north at 45 deg N,
   // it is pushed east (Coriolis 2 Omega v sin(lat)). Vacuum, J2, each shot compared

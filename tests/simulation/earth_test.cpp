@@ -123,6 +123,40 @@ TEST(RoundEarth, InertialEnergyIsConservedInVacuum) {
   }
 }
 
+TEST(RoundEarth, ConstantGravityIsTheGravityFeltOnTheEarth) {
+  // g0 = 9.80665 m/s^2 is the gravity a plumb line feels (gravitation plus centrifugal),
+  // so a ball released at rest relative to the Earth in vacuum falls g0 t^2 / 2 along
+  // the ellipsoid normal. Counting the centrifugal term a second time would make it
+  // fall Omega^2 R cos^2(lat) t^2 / 2 short (1.7 m in 10 s at the equator) and drift
+  // toward the equator by Omega^2 R sin cos t^2 / 2 (0.85 m at 45 deg). What remains is
+  // Coriolis: east, (1/3) Omega g t^3 cos(lat) (0.24 m), nothing north, and the
+  // altitude it costs through the Earth's curvature (microns).
+  for (const double lat_deg : {0.0, 45.0, -60.0}) {
+    Environment env;
+    env.earth = EarthModel::kWgs84Rotating;
+    env.gravity = GravityModel::kConstant;
+    env.latitude_rad = deg_to_rad(lat_deg);
+    env.longitude_rad = deg_to_rad(20.0);
+    Scenario sc;
+    sc.dynamics = std::make_shared<const Dynamics>(MassModel(testing::jumper_like()), nullptr, env);
+    sc.initial.altitude_m = 1000.0;
+    sc.initial.theta_rad = 0.0;
+    Options opt;
+    opt.step_s = 1e-2;
+    opt.max_time_s = 10.0;
+    opt.end_at_max_time = true;
+    const Result r = simulate(sc, opt);
+    ASSERT_EQ(r.status, Status::kOk) << r.message;
+    const Sample& e = r.trajectory.back();
+    const double t = 10.0, g0 = 9.80665, lat = deg_to_rad(lat_deg);
+    EXPECT_NEAR(e.altitude_m, 1000.0 - 0.5 * g0 * t * t, 2e-3) << lat_deg;
+    EXPECT_NEAR(e.north_m, 0.0, 2e-3) << lat_deg;
+    EXPECT_NEAR(e.east_m, wgs84::kOmega_radps * g0 * t * t * t * std::cos(lat) / 3.0, 2e-3)
+        << lat_deg;
+    EXPECT_EQ(e.gravity_mps2, g0);
+  }
+}
+
 TEST(RoundEarth, InitialStateIsRelativeToTheEarthAndTheLocalNed) {
   const Scenario sc = round_drop(GravityModel::kJ2, nullptr, 35.0);
   Options opt;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "atmosphere/atmosphere.hpp"
 #include "common/atomic_write.hpp"
@@ -238,6 +239,43 @@ TEST(Sobol, RecoversKnownIndicesOverManySeeds) {
   // At 4 standard errors a normal estimate falls outside with probability 6e-5: over
   // 240 checks, none is expected (one allowed for the error of the error).
   EXPECT_LE(outside, 1) << "of " << checks;
+}
+
+TEST(Sobol, ADominantShareIsStatedToBetterThanFivePercentAtTheDefaultBase) {
+  // Y = 3 zm + 0.5 zs: S = (36/37, 1/37, 0) = (0.973, 0.027, 0). At the pipeline's base
+  // of 200 the dominant share's 95 % interval (1.96 standard errors) is narrower than
+  // +-0.05 at every one of 40 seeds, and the standard errors are honest: the z of the
+  // three first-order shares has an RMS near 1 over the 120 cases (its own standard
+  // error ~0.065) and at least 108 of 120 fall within 2 (expected 114).
+  const DrawSimulator f = [](const JumperDraw& d) {
+    const Z z = standardised(d);
+    DrawMetrics m;
+    m.fall_time_s = 3.0 * z.m + 0.5 * z.s;
+    m.drift_m = 1.0;
+    return m;
+  };
+  const double truth[] = {36.0 / 37.0, 1.0 / 37.0, 0.0};
+  double z2 = 0.0, worst_half_width = 0.0;
+  int within = 0, n = 0;
+  for (int seed = 1; seed <= 40; ++seed) {
+    const MonteCarloOptions o = sobol_options(static_cast<std::uint64_t>(seed) + 100U, 200);
+    const auto shares = variance_shares(design(o), run_draws(nominal(), f, o), o.altitudes_m);
+    for (int i = 0; i < 3; ++i) {
+      const VarianceShare& v = shares[0].shares[static_cast<std::size_t>(i)];
+      const double z = (v.first_order - truth[i]) / v.first_order_se;
+      z2 += z * z;
+      within += std::abs(z) <= 2.0 ? 1 : 0;
+      ++n;
+    }
+    worst_half_width = std::max(worst_half_width, 1.96 * shares[0].shares[0].first_order_se);
+  }
+  const double z_rms = std::sqrt(z2 / n);
+  std::cout << "dominant share: widest 95 % half-width " << worst_half_width << "; z RMS " << z_rms
+            << ", " << within << " of " << n << " within 2 se\n";
+  EXPECT_LT(worst_half_width, 0.05);
+  EXPECT_GT(z_rms, 0.8);
+  EXPECT_LT(z_rms, 1.25);
+  EXPECT_GE(within, 108);
 }
 
 TEST(Sobol, ShardedDesignMergesToTheUnshardedIndices) {

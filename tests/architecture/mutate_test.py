@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""scripts/mutate's outcomes on stand-in test commands: a failed assertion is a kill that
+names its test, a test past its timeout is a timeout, a test killed by a signal is a crash,
+and a dirty tree is refused. Usage: mutate_test.py SOURCE_DIR"""
+
+import importlib.machinery
+import importlib.util
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def load(source):
+    path = os.path.join(source, "scripts", "mutate")
+    loader = importlib.machinery.SourceFileLoader("mutate", path)
+    spec = importlib.util.spec_from_loader("mutate", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+def main(source):
+    m = load(source)
+    failures = []
+
+    def expect(what, got, want):
+        if got != want:
+            failures.append(f"{what}: got {got!r}, want {want!r}")
+
+    py = sys.executable
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "log")
+        gtest_fail = ("print('[ RUN      ] Suite.A'); print('[  FAILED  ] Suite.A (3 ms)');"
+                      "print('[  FAILED  ] 1 test, listed below:');"
+                      "print('[  FAILED  ] Suite.A, where GetParam() = 1'); raise SystemExit(1)")
+        expect("failed assertion", m.run_tests([py, "-c", gtest_fail], log, tmp),
+               ("killed", ["Suite.A"]))
+        expect("passing", m.run_tests([py, "-c", "print('ok')"], log, tmp), (None, []))
+        hang = "print('[ RUN      ] Suite.Slow', flush=True); import time; time.sleep(30)"
+        expect("timeout", m.run_tests([py, "-c", hang], log, tmp, timeout=1.0),
+               ("timeout", ["Suite.Slow"]))
+        crash = ("import os, signal; print('[ RUN      ] Suite.Crash', flush=True);"
+                 "os.kill(os.getpid(), signal.SIGSEGV)")
+        expect("crash", m.run_tests([py, "-c", crash], log, tmp), ("crashed", ["Suite.Crash"]))
+        ctest = ("print('The following tests FAILED:');"
+                 "print('\\t 12 - Jump.Log (Failed)'); print('\\t 13 - Jump.Slow (Timeout)');"
+                 "raise SystemExit(8)")
+        expect("ctest timeout", m.run_tests([py, "-c", ctest], log, tmp),
+               ("timeout", ["Jump.Slow"]))
+        ctest_kill = "print('\\t  7 - Sim.Ground (Failed)'); raise SystemExit(8)"
+        expect("ctest kill", m.run_tests([py, "-c", ctest_kill], log, tmp),
+               ("killed", ["Sim.Ground"]))
+        ctest_crash = "print('\\t  7 - Sim.Ground (SEGFAULT)'); raise SystemExit(8)"
+        expect("ctest crash", m.run_tests([py, "-c", ctest_crash], log, tmp),
+               ("crashed", ["Sim.Ground"]))
+        # A dirty tree: a git repository with an uncommitted file.
+        repo = os.path.join(tmp, "repo")
+        os.makedirs(os.path.join(repo, "scripts"))
+        subprocess.run(["git", "init", "-q", repo], check=True)
+        m.ROOT = repo
+        expect("clean tree", m.clean_tree(), [])
+        with open(os.path.join(repo, "x.cpp"), "w", encoding="utf-8") as f:
+            f.write("int x;\n")
+        expect("dirty tree", m.clean_tree(), ["?? x.cpp"])
+    for f in failures:
+        print(f"FAIL {f}")
+    print(f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))
