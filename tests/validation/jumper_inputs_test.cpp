@@ -254,7 +254,7 @@ TEST(Sobol, ADominantShareIsStatedToBetterThanFivePercentAtTheDefaultBase) {
   // +-0.05 at every one of 40 seeds, and the standard errors are honest: the z of the
   // three first-order shares has an RMS near 1 over the 120 cases (its own standard
   // error ~0.065) and at least 108 of 120 fall within 2 (expected 114).
-  const DrawSimulator f = [](const JumperDraw& d) {
+  const DrawSimulator f = [](const simulation::FlightRequest& d) {
     const Z z = standardised(d);
     DrawMetrics m;
     m.fall_time_s = 3.0 * z.m + 0.5 * z.s;
