@@ -9,30 +9,28 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "common/error.hpp"
+#include "common/text.hpp"
 #include "identification/io.hpp"
 
 namespace sitfly::cli {
 namespace {
+
+/// Exit status when some configurations could not be identified (README "Bad input").
+constexpr int kNotIdentifiedStatus = 5;
 
 std::vector<aero::StructureKind> parse_families(const std::string& text) {
   std::vector<aero::StructureKind> out;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item == "fourier") {
-      out.push_back(aero::StructureKind::kFourier);
-    } else if (item == "polynomial") {
-      out.push_back(aero::StructureKind::kPolynomial);
-    } else if (item == "crossflow") {
-      out.push_back(aero::StructureKind::kCrossFlow);
-    } else if (item == "polar") {
-      out.push_back(aero::StructureKind::kPolar);
-    } else {
+    const auto family = identification::family_from_name(item);
+    if (!family) {
       throw Error(
           fmt::format("--candidates: unknown family '{}' (fourier, polynomial, "
                       "crossflow, polar)",
                       item));
     }
+    out.push_back(*family);
   }
   if (out.empty()) {
     throw Error("--candidates: give at least one family");
@@ -55,6 +53,8 @@ int run_identify(const Args& args) {
   bool no_joint = false;
   std::vector<std::string> fixed;
   identification::IdentifyFilesOptions o;
+  double reference_area_m2 = 0.25;
+  double reference_length_m = 0.5;
   opts.add_options()("coefficients", po::value(&csv)->required(), "coefficients.csv")(
       "output,o", po::value(&out_dir)->required(), "output directory")(
       "campaign", po::value(&campaign), "campaign name (default: from reduction.json)")(
@@ -84,10 +84,10 @@ int run_identify(const Args& args) {
       "fix a structure, e.g. Cm=fourier-2, Cy=zero, Cx=crossflow-joint (repeatable)")(
       "grid-step", checked(&o.grid_step_deg, positive())->default_value(1.0),
       "step of DIR/<configuration>.csv, deg")(
-      "reference-area", checked(&o.reference_area_m2, positive())->default_value(0.25),
-      "S, m^2, only without reduction.json")(
-      "reference-length", checked(&o.reference_length_m, positive())->default_value(0.5),
-      "h, m, only without reduction.json");
+      "reference-area", checked(&reference_area_m2, positive())->default_value(0.25),
+      "S, m^2, without reduction.json (with it: must equal its value)")(
+      "reference-length", checked(&reference_length_m, positive())->default_value(0.5),
+      "h, m, without reduction.json (with it: must equal its value)");
   po::positional_options_description pos;
   pos.add("coefficients", 1);
   po::variables_map vm;
@@ -95,32 +95,30 @@ int run_identify(const Args& args) {
     return 0;
   }
   o.campaign_name = campaign;
+  if (!vm["reference-area"].defaulted()) {
+    o.reference_area_m2 = reference_area_m2;
+  }
+  if (!vm["reference-length"].defaulted()) {
+    o.reference_length_m = reference_length_m;
+  }
   o.identify.selection.families = parse_families(candidates);
   const auto crit = identification::criterion_from_name(criterion);
   if (!crit) {
     throw Error(fmt::format("--criterion: unknown '{}' (bic, aicc, cv, pse)", criterion));
   }
   o.identify.selection.criterion = *crit;
-  if (averaging == "bic") {
-    o.identify.averaging = identification::Averaging::kBIC;
-  } else if (averaging == "aicc") {
-    o.identify.averaging = identification::Averaging::kAICc;
-  } else if (averaging == "none") {
-    o.identify.averaging = identification::Averaging::kNone;
-  } else {
+  const auto averaging_kind = identification::averaging_from_name(averaging);
+  if (!averaging_kind) {
     throw Error(fmt::format("--averaging: unknown '{}' (bic, aicc, none)", averaging));
   }
+  o.identify.averaging = *averaging_kind;
   o.identify.selection.include_zero = !no_zero;
   o.identify.joint_crossflow = !no_joint;
-  if (loss == "none") {
-    o.identify.selection.fit.loss = identification::Loss::kNone;
-  } else if (loss == "huber") {
-    o.identify.selection.fit.loss = identification::Loss::kHuber;
-  } else if (loss == "cauchy") {
-    o.identify.selection.fit.loss = identification::Loss::kCauchy;
-  } else {
+  const auto loss_kind = identification::loss_from_name(loss);
+  if (!loss_kind) {
     throw Error(fmt::format("--loss: unknown '{}' (none, huber, cauchy)", loss));
   }
+  o.identify.selection.fit.loss = *loss_kind;
   for (const auto& f : fixed) {
     const auto eq = f.find('=');
     const auto c = aero::coefficient_from_name(f.substr(0, eq));
@@ -144,8 +142,18 @@ int run_identify(const Args& args) {
     }
     std::cout << line << "; " << r.model.trim.statement << "\n";
   }
-  std::cout << fmt::format("wrote {} files to {} ({} diagnostics)\n", res.written.size(), out_dir,
-                           res.diagnostics.size());
+  std::cout << fmt::format("wrote {} to {} ({})\n",
+                           counted(static_cast<long long>(res.written.size()), "file"), out_dir,
+                           counted(static_cast<long long>(res.diagnostics.size()), "diagnostic"));
+  if (!res.not_identified.empty()) {
+    std::string names;
+    for (const auto& f : res.not_identified) {
+      names += (names.empty() ? "" : ", ") + f.configuration;
+    }
+    std::cerr << fmt::format(
+        "sitfly identify: not identified: {} (listed in {}/identification.json)\n", names, out_dir);
+    return kNotIdentifiedStatus;
+  }
   return 0;
 }
 

@@ -59,17 +59,6 @@ Domain integer_at_least(long long n);
 /// type's, a real interval turned into the integers inside it.
 Domain integer_domain(const Domain& d, long long tmin, unsigned long long tmax);
 
-/// A numeric option's default as --help prints it: the shortest round-trip text of a
-/// real (format_double), the decimal digits of an integer.
-template <class T>
-std::string default_text(const T& v) {
-  if constexpr (std::is_integral_v<T>) {
-    return std::to_string(v);
-  } else {
-    return format_double(static_cast<double>(v));
-  }
-}
-
 /// Options whose value semantic carries a Domain.
 class HasDomain {
  public:
@@ -88,13 +77,16 @@ class CheckedValue final : public boost::program_options::typed_value<T>, public
     }
   }
   const Domain& domain() const override { return domain_; }
-  using boost::program_options::typed_value<T>::default_value;
-  /// The default printed in --help as the shortest text that reads back to it
-  /// (common/number_format.hpp's format_double: "1e-06", not Boost's
+  /// Boost's default_value, its text for --help the shortest that reads back to the same
+  /// number (format_double), not lexical_cast's 17 digits ("1e-06", not
   /// "9.9999999999999995e-07").
-  CheckedValue* default_value(const T& v) {
-    boost::program_options::typed_value<T>::default_value(v, default_text(v));
-    return this;
+  using boost::program_options::typed_value<T>::default_value;  // (v, text) as Boost's
+  boost::program_options::typed_value<T>* default_value(const T& v) {
+    if constexpr (std::is_floating_point_v<T>) {
+      return boost::program_options::typed_value<T>::default_value(v, format_double(v));
+    } else {
+      return boost::program_options::typed_value<T>::default_value(v);
+    }
   }
   std::string name() const override {
     return boost::program_options::typed_value<T>::name() + " {" + domain_.text() + "}";

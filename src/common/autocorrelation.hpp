@@ -9,7 +9,7 @@
 //
 // The one home of that sum: the reduction's uncertainty of a mean (reduction/
 // statistics.hpp, which adds its bias correction) and the jump-log fit's residual check
-// (jumplog/fit.cpp) call initial_monotone_sequence with their own autocovariances.
+// (jumplog/colored_residuals.hpp) call initial_monotone_sequence with their own autocovariances.
 #pragma once
 
 #include <algorithm>

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -116,11 +118,7 @@ PointTable read_coefficients_csv(const std::filesystem::path& path) {
 }
 
 Json read_reduction_json(const std::filesystem::path& path) {
-  try {
-    return Json::parse(read_text_file(path));
-  } catch (const Json::exception& e) {
-    throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
-  }
+  return parse_json(read_text_file(path), path.string());
 }
 
 CampaignInfo read_campaign_block(const std::filesystem::path& path) {
@@ -187,8 +185,18 @@ CampaignInfo campaign_block_from_json(const Json& j, const std::filesystem::path
   return info;
 }
 
-IdentifyInputs read_identify_inputs(const std::filesystem::path& csv) {
+IdentifyInputs read_identify_inputs(const std::filesystem::path& given) {
   IdentifyInputs in;
+  std::filesystem::path csv = given;
+  if (std::filesystem::is_directory(given)) {  // reduce's output folder: its table
+    csv = given / "coefficients.csv";
+    if (!std::filesystem::is_regular_file(csv)) {
+      throw Error(fmt::format(
+          "{}: a directory without coefficients.csv: identify reads the coefficients.csv "
+          "that sitfly reduce writes",
+          given.string()));
+    }
+  }
   in.csv = csv;
   in.coefficients = read_csv_file(csv);
   const auto reduction = csv.parent_path() / "reduction.json";
@@ -209,6 +217,34 @@ void check_options(const IdentifyFilesOptions& options) {
 
 }  // namespace
 
+IdentifyFilesResult identify_table(const PointTable& table, const CampaignInfo& campaign,
+                                   const IdentifyOptions& options, const Json& provenance) {
+  IdentifyFilesResult res;
+  for (const auto& conf : table.configurations) {
+    // A configuration that cannot be fitted (too few points, one alpha, ...) is confined
+    // to itself: listed, and the others identified.
+    std::optional<ConfigurationResult> tried;
+    try {
+      tried = identify_configuration(conf, table.points, campaign, options);
+    } catch (const Error& e) {
+      res.not_identified.push_back({conf, e.what()});
+      res.diagnostics.push_back({table.source, 0, "", "configuration_not_identified",
+                                 std::string(e.what()) + "; the other configurations go on"});
+      continue;
+    }
+    ConfigurationResult& r = *tried;
+    for (auto& d : r.diagnostics) {
+      if (d.file.empty() && d.line > 0) {
+        d.file = table.source;
+      }
+      res.diagnostics.push_back(d);
+    }
+    r.model.provenance = provenance;
+    res.configurations.push_back(std::move(r));
+  }
+  return res;
+}
+
 IdentifyFilesResult identify_files(const std::filesystem::path& csv,
                                    const std::filesystem::path& out_dir,
                                    const IdentifyFilesOptions& options) {
@@ -224,27 +260,45 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
   const PointTable table = coefficients_from_csv(in.coefficients);
   res.diagnostics = table.diagnostics;
   Json inputs = Json::object();
-  inputs[csv.filename().string()] = sha256_hex_of_file(csv);
+  // Inputs are named relative to the output folder, so that a reader of the outputs
+  // (sitfly report) finds them again from there.
+  const auto input_name = [&](const std::filesystem::path& file) {
+    return std::filesystem::relative(file, out_dir).generic_string();
+  };
+  inputs[input_name(csv)] = sha256_hex_of_file(csv);
   const auto reduction = csv.parent_path() / "reduction.json";
   CampaignInfo campaign;
   Json reduction_provenance;
   if (in.reduction) {
     campaign = campaign_block_from_json(*in.reduction, reduction);
-    inputs["reduction.json"] = sha256_hex_of_file(reduction);
+    inputs[input_name(reduction)] = sha256_hex_of_file(reduction);
     if (in.reduction->contains("provenance")) {
       reduction_provenance = in.reduction->at("provenance");
     }
+    for (const auto& [given, held, option, key] :
+         {std::tuple{options.reference_area_m2, campaign.reference.area_m2, "--reference-area",
+                     "reference_area_m2"},
+          std::tuple{options.reference_length_m, campaign.reference.length_m, "--reference-length",
+                     "reference_length_m"}}) {
+      if (given && *given != held) {
+        throw Error(fmt::format(
+            "{} {} disagrees with {}: campaign.model.{} = {}, the value the coefficients were "
+            "reduced with (leave the option out, or reduce again)",
+            option, format_double(*given), reduction.string(), key, format_double(held)));
+      }
+    }
   } else {
-    if (!(options.reference_area_m2 > 0.0) || !(options.reference_length_m > 0.0)) {
+    const double area_m2 = options.reference_area_m2.value_or(0.25);
+    const double length_m = options.reference_length_m.value_or(0.5);
+    if (!(area_m2 > 0.0) || !(length_m > 0.0)) {
       throw Error("--reference-area and --reference-length must be positive");
     }
-    campaign.reference.area_m2 = options.reference_area_m2;
-    campaign.reference.length_m = options.reference_length_m;
+    campaign.reference.area_m2 = area_m2;
+    campaign.reference.length_m = length_m;
     campaign.reference_source = fmt::format(
         "defaulted: no reduction.json beside {}; S = {} m^2, h = {} m from the options, "
         "mrc_in_body_m = [0, 0, 0], full_scale_length_m = 1.7, no poses",
-        csv.filename().string(), format_double(options.reference_area_m2),
-        format_double(options.reference_length_m));
+        csv.filename().string(), format_double(area_m2), format_double(length_m));
   }
   if (!options.campaign_name.empty()) {
     campaign.name = options.campaign_name;
@@ -264,17 +318,18 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
     provenance["reduction"] = reduction_provenance;
   }
 
-  OutputSet out;
+  IdentifyFilesResult identified = identify_table(table, campaign, options.identify, provenance);
+  res.diagnostics.insert(res.diagnostics.end(), identified.diagnostics.begin(),
+                         identified.diagnostics.end());
+  res.not_identified = std::move(identified.not_identified);
+  OutputSet out(out_dir, "identify");
   Json summary = Json::array();
-  for (const auto& conf : table.configurations) {
-    ConfigurationResult r = identify_configuration(conf, table.points, campaign, options.identify);
-    for (auto& d : r.diagnostics) {
-      if (d.file.empty() && d.line > 0) {
-        d.file = table.source;
-      }
-      res.diagnostics.push_back(d);
-    }
-    r.model.provenance = provenance;
+  Json not_identified = Json::array();
+  for (const NotIdentified& f : res.not_identified) {
+    not_identified.push_back({{"configuration", f.configuration}, {"reason", f.reason}});
+  }
+  for (ConfigurationResult& r : identified.configurations) {
+    const std::string& conf = r.model.configuration;
     const auto json_path = out_dir / (conf + ".json");
     const auto csv_path = out_dir / (conf + ".csv");
     out.stage(json_path, dump_json(aero::to_json(r.model)));
@@ -300,11 +355,19 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
   log["campaign"] = campaign.name;
   log["provenance"] = provenance;
   log["configurations"] = summary;
+  log["not_identified"] = not_identified;
   Json diags = Json::array();
   for (const auto& d : res.diagnostics) {
     diags.push_back(diagnostic_json(d));
   }
   log["diagnostics"] = diags;
+  if (res.configurations.empty()) {
+    std::string why;
+    for (const auto& f : res.not_identified) {
+      why += (why.empty() ? "" : "; ") + f.reason;
+    }
+    throw Error(fmt::format("{}: no configuration could be identified: {}", table.source, why));
+  }
   const auto log_path = out_dir / "identification.json";
   out.stage(log_path, dump_json(log));
   res.written.push_back(log_path);

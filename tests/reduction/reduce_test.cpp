@@ -73,7 +73,8 @@ TEST(Reduce, HandComputedCoefficients) {
   const Result r = reduce(t);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.points.size(), 2U);
-  EXPECT_TRUE(r.diagnostics.empty());
+  EXPECT_TRUE(sitfly::testing::besides_no_end_zero(r.diagnostics).empty());
+  EXPECT_NE(find_rule(r, "no_end_zero"), nullptr);  // its run ends on data
   const ReducedPoint& p = r.points[0];
   EXPECT_EQ(p.configuration, "A");
   EXPECT_EQ(p.run, "A-1");
@@ -631,7 +632,8 @@ TEST(TruncatedPoint, CutInsideTheLastLineFlagsThePartialPoint) {
             "reduced from the 3 samples before the cut, flagged 'truncated' (truncated_line)");
   EXPECT_EQ(r.counts.samples_rejected, 1U);
   EXPECT_EQ(r.counts.samples_read, whole.counts.samples_read);  // 24 tare + 12 wind lines
-  EXPECT_EQ(r.diagnostics.size(), 1U);  // reported once (the zero pass skips the cut line)
+  EXPECT_EQ(sitfly::testing::besides_no_end_zero(r.diagnostics).size(),
+            1U);  // reported once (the zero pass skips the cut line)
 }
 
 TEST(TruncatedPoint, WholeLastLineWithoutLineEndIsStillACut) {
