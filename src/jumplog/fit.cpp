@@ -358,9 +358,9 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   Layout used = layout;
   // The lift from the attitude (jumplog.hpp): the same problem with e_L toward the unit's
   // reference direction, turned by a fitted heading offset. The offset is started at
-  // four quarter turns (the lift, with its sign free, makes a half turn equivalent) from
-  // the vertical-plane fit's lift; the converged, full-rank solve of least cost is kept,
-  // and when none is, the vertical-plane fit stands, with the reason.
+  // four quarter turns from the vertical-plane fit's lift; the converged, full-rank solve
+  // of least cost with ClS/m >= 0 is kept (the parameters and the covariance both at that
+  // optimum), and when none is, the vertical-plane fit stands, with the reason.
   if (!lift_reference_W.empty()) {
     if (without_reference > 0) {
       r.lift_direction_statement = fmt::format(
@@ -397,9 +397,23 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
         std::vector<double> s = best.p;
         s.push_back(delta0 + quarter * kPi / 2.0);
         s[Layout::kLift] = std::abs(best.p[Layout::kLift]);
-        const Attempt a =
-            solve(heading_model, n, s, wind_held, options, "the lift from the attitude");
+        Attempt a = solve(heading_model, n, s, wind_held, options, "the lift from the attitude");
         iterations += a.iterations;
+        if (a.ok && a.p[Layout::kLift] < 0.0) {
+          // A lift away from the reference: (-ClS, delta + pi) is a different lift unless
+          // r is horizontal (R_z turns only its horizontal part), so the solve is started
+          // again there and its own optimum taken; a lift that stays negative is refused.
+          std::vector<double> flipped = a.p;
+          flipped[Layout::kLift] = -a.p[Layout::kLift];
+          flipped[hl.offset()] += kPi;
+          a = solve(heading_model, n, flipped, wind_held, options, "the lift from the attitude");
+          iterations += a.iterations;
+          if (a.ok && a.p[Layout::kLift] < 0.0) {
+            a.ok = false;
+            a.failure =
+                "negative_lift: the lift converged away from the unit's reference direction";
+          }
+        }
         if (a.ok && (!chosen.ok || a.cost < chosen.cost)) {
           chosen = a;
         } else if (!a.ok && failures.empty()) {
@@ -410,12 +424,6 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
       if (chosen.ok) {
         best = chosen;
         used = hl;
-        if (best.p[Layout::kLift] < 0.0) {  // (-ClS, delta + pi) is the same lift
-          best.p[Layout::kLift] = -best.p[Layout::kLift];
-          best.p[hl.offset()] += kPi;
-          best.cov.row(Layout::kLift) *= -1.0;
-          best.cov.col(Layout::kLift) *= -1.0;
-        }
         best.p[hl.offset()] = std::remainder(best.p[hl.offset()], 2.0 * kPi);
         r.lift_direction = "attitude";
         r.lift_direction_statement =

@@ -315,19 +315,50 @@ TEST(Sobol, ShardedDesignMergesToTheUnshardedIndices) {
 }
 
 TEST(Sobol, AnInputThatChangesNothingHasZeroShares) {
+  // Y = zm: S = ST = (1, 0, 0). What Janon et al.'s first-order estimator promises for an
+  // input that changes nothing is not an estimate of exactly 0: f(B) and f(A_B^(i)) are
+  // then independent draws, and S_i is their sample correlation, 0 +- ~1/sqrt(M). Held:
+  //  - exactly (every seed): the total shares of stature and temperature are 0 (Jansen's
+  //    terms f(A) - f(A_B^(i)) vanish), mass's first-order share is 1 with SE 0 (the pairs
+  //    are equal), and an output that does not vary has no share (NaN);
+  //  - the SE is honest: over 100 seeds (M = 200) stature's first-order estimate is within
+  //    2 of its stated SE in at least 90 (p = 0.9545 if it is: P(more than 10 outside) =
+  //    0.6 %, binomial), and its z has an RMS in [0.8, 1.2] (its standard error ~0.07).
+  //    Temperature's estimate is the same number (both A_B^(i) give f(A), the output
+  //    depending on mass alone), so it is not counted twice. Measured: 96 of 100, z RMS 0.93.
   const DrawSimulator f = [](const simulation::FlightRequest& d) {
     DrawMetrics m;
     m.fall_time_s = standardised(d).m;
     m.drift_m = 1.0;  // constant: no share can be stated
     return m;
   };
-  const MonteCarloOptions o = sobol_options(2, 200);
-  const auto shares = variance_shares(design(o), run_draws(nominal(), f, o), o.altitudes_m);
-  const auto& mass = shares[0].shares[0];
-  EXPECT_NEAR(mass.first_order, 1.0, 4 * mass.first_order_se);
-  EXPECT_EQ(shares[0].shares[1].first_order, 0.0);
-  EXPECT_EQ(shares[0].shares[1].total, 0.0);
-  EXPECT_TRUE(std::isnan(shares[1].shares[0].first_order));
+  int within = 0;
+  double z2 = 0.0;
+  constexpr int kSeeds = 100;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE(seed);
+    const MonteCarloOptions o = sobol_options(static_cast<std::uint64_t>(seed) + 1000U, 200);
+    const auto shares = variance_shares(design(o), run_draws(nominal(), f, o), o.altitudes_m);
+    const VarianceShare& mass = shares[0].shares[0];
+    const VarianceShare& stature = shares[0].shares[1];
+    const VarianceShare& temperature = shares[0].shares[2];
+    EXPECT_EQ(mass.first_order, 1.0);
+    EXPECT_EQ(mass.first_order_se, 0.0);
+    EXPECT_EQ(stature.total, 0.0);
+    EXPECT_EQ(temperature.total, 0.0);
+    EXPECT_EQ(temperature.first_order, stature.first_order);
+    ASSERT_GT(stature.first_order_se, 0.0);
+    const double z = stature.first_order / stature.first_order_se;
+    within += std::abs(z) <= 2.0 ? 1 : 0;
+    z2 += z * z;
+    EXPECT_TRUE(std::isnan(shares[1].shares[0].first_order));
+  }
+  const double z_rms = std::sqrt(z2 / kSeeds);
+  std::cout << "an input that changes nothing: first-order share within 2 se in " << within
+            << " of " << kSeeds << ", z RMS " << z_rms << "\n";
+  EXPECT_GE(within, 90);
+  EXPECT_GT(z_rms, 0.8);
+  EXPECT_LT(z_rms, 1.2);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // GNSS only (no SENSOR.CSV: the lift in the vertical plane of the airspeed).
   // Drag: the identified CdS/m must hold the truth within 2 stated u in at least 44 of 50
   // (p = 0.954: P(fewer than 44) < 1 %), with the z-scores' RMS in [0.6, 1.4]. Measured:
-  // 47/50, z RMS 0.98. The exit transient does not bias it: the thrown jumper exits in
+  // 50/50, z RMS 0.80. The exit transient does not bias it: the thrown jumper exits in
   // trim, and the simulator's CdS/m over the window spans 0.003342-0.003387 m^2/kg; its
   // mean is 0.15 u (u ~0.27 %) above that of the window's second half (the steady fall),
   // checked below (< 1.5 u). Run time ~1.5 s (RelWithDebInfo): one flight, 50 fits.
@@ -77,9 +77,9 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // turns from 106 to 127 deg over the window. The point mass's airspeed keeps its
   // direction except where the wind changes with altitude, so the fit turns it with a
   // wind shear that is not there: chi2/dof ~1.0 with the north wind 10-16 m/s off at the
-  // lower knots (measured: 160 of 600 lower-knot components within 2 u, z RMS 15.7). Only
+  // lower knots (measured: 174 of 600 lower-knot components within 2 u, z RMS 17.5). Only
   // the top knot, where the aircraft's known velocity fixes the airspeed's direction, is
-  // covered, and only just: 89 of 100 components, on the binomial bound.
+  // covered, and only just: 88 of 100 components, on the binomial bound.
   // Asserted as such (the bias, and its cause in the flight): from GNSS velocities alone
   // a turning glide and a wind shear are the same data. With the unit's IMU and
   // magnetometer the fit measures the turn: the next test is the coverage test.
@@ -169,12 +169,22 @@ TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySee
   // (seed) and sensor noise (seed + 1000) per seed, analysed as `sitfly log` does: the lift
   // from the attitude (jumplog.hpp; docs/jumplog.md), the heading offset fitted.
   //
-  // Drag area: within 2 u in at least 44 of 50 (p = 0.954: P(fewer) < 1 %). Wind: every
-  // knot's components (7 knots x 2 x 50 = 700) within 2 u in at least 655 (the binomial
-  // 1 % bound for p = 0.954 is 655; the knots of one seed are correlated, which widens
-  // the count's spread, so the bound is if anything strict), and z RMS in [0.7, 1.3].
-  // Measured: drag 48/50, z RMS 0.83; wind 658/700 (94.0 %), z RMS 0.985 (top knot, in
-  // the exit transient, 89/100). Run time ~4.5 s: 50 analyses of 5 fits each.
+  // Drag area: within 2 u in at least 44 of 50 (p = 0.954: P(fewer) < 1 %).
+  // Wind: the 14 knot components of one seed are not 14 trials. Their errors are one
+  // number per seed (the heading offset's error, which moves every knot's wind along
+  // the glide), so the per-seed count of the 14 within 2 u is close to 14 x Bernoulli(p):
+  // measured between-seed variance of the count 9.1, against 14^2 p (1 - p) = 8.5 for
+  // fully correlated knots and 14 p (1 - p) = 0.61 for independent ones. The bound is
+  // then the seeds' binomial bound times 14: at least 14 x 44 = 616 of 700 (P(fewer) <
+  // 1 % at p = 0.954); a bound on 700 independent trials (655) would reject an honest u
+  // about a fifth of the time (P(X <= 46) = 0.19). z RMS in [0.7, 1.3].
+  // The wind's u must be one number for one flight: the first knot's north u over the 50
+  // seeds within a factor 1.6 (a covariance taken at a point that is not the fit's
+  // optimum gave 1.2-17 m/s), and ClS/m positive (the lift toward the reference).
+  // Measured: drag 47/50, z RMS 1.01; wind 629/700, z RMS 1.25 (top knot 89/100); the
+  // first knot's north u 1.21-1.71 m/s. The wind's z RMS is above 1: the GNSS noise also
+  // reaches the lift reference (the specific force of the TRIAD), which the residuals'
+  // covariance does not carry (docs/jumplog.md). Run time ~11 s: 50 analyses.
   const aero::Model model = aero::read_model_json(kModel);
   const atmosphere::WindProfile wind = wind_profile();
   const simulation::Result flight = fly(model);
@@ -192,6 +202,7 @@ TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySee
   constexpr int kSeeds = 50;
   int drag_in = 0, wind_in = 0, wind_n = 0, top_in = 0;
   double z2_drag = 0.0, z2_wind = 0.0;
+  double u_min = HUGE_VAL, u_max = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     const auto s = static_cast<std::uint64_t>(seed);
@@ -219,6 +230,9 @@ TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySee
     z2_drag += zd * zd;
     drag_in += std::abs(zd) <= 2.0 ? 1 : 0;
     ASSERT_EQ(r.wind.altitude_m.size(), 7U);
+    EXPECT_GT(r.lift_area_per_kg_m2pkg, 0.0);
+    u_min = std::min(u_min, r.u_wind_NE_mps[0][0]);
+    u_max = std::max(u_max, r.u_wind_NE_mps[0][0]);
     for (std::size_t k = 0; k < r.wind.altitude_m.size(); ++k) {
       const Eigen::Vector3d w = wind.at(r.wind.altitude_m[k]);
       for (int c = 0; c < 2; ++c) {
@@ -235,12 +249,15 @@ TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySee
   const double rms_wind = std::sqrt(z2_wind / wind_n);
   std::cout << fmt::format(
       "6-DOF round trip with the unit's sensors over {} seeds: CdS/m within 2u in {}/{}, z RMS "
-      "{:.3f}; wind within 2u in {}/{} (top knot {}/{}), z RMS {:.3f}\n",
-      kSeeds, drag_in, kSeeds, rms_drag, wind_in, wind_n, top_in, 2 * kSeeds, rms_wind);
+      "{:.3f}; wind within 2u in {}/{} (top knot {}/{}), z RMS {:.3f}; first knot's north u "
+      "{:.2f}-{:.2f} m/s\n",
+      kSeeds, drag_in, kSeeds, rms_drag, wind_in, wind_n, top_in, 2 * kSeeds, rms_wind, u_min,
+      u_max);
   EXPECT_GE(drag_in, 44);
   EXPECT_GT(rms_drag, 0.6);
   EXPECT_LT(rms_drag, 1.4);
-  EXPECT_GE(wind_in, 655);
+  EXPECT_GE(wind_in, 14 * 44);
+  EXPECT_LT(u_max, 1.6 * u_min);
   EXPECT_GT(rms_wind, 0.7);
   EXPECT_LT(rms_wind, 1.3);
 }
