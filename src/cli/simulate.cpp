@@ -3,9 +3,11 @@
 // the Scenario through the simulation stage's builders (jumper_flight.hpp,
 // check_case.hpp) and writes DIR/trajectory.csv and DIR/summary.json. No physics here.
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include "common/sha256.hpp"
 #include "common/units.hpp"
 #include "common/version.hpp"
+#include "jumplog/climb_and_canopy.hpp"
 #include "jumplog/jumplog.hpp"
 #include "simulation/check_case.hpp"
 #include "simulation/compressibility.hpp"
@@ -57,6 +60,43 @@ int run_scenario(const std::string& file, const simulation::Options& numerics,
   return result.status == simulation::Status::kFailed ? 1 : 0;
 }
 
+// `--flysight DIR`: the flight as one FlySight 2 session, TRACK.CSV and SENSOR.CSV (the
+// round trip of `sitfly log`, docs/jumplog.md): the aircraft's climb in turns to the
+// exit and the canopy's descent in turns from the opening to the ground
+// (jumplog/climb_and_canopy.hpp) through the wind the flight flew (its horizontal part),
+// around the simulated freefall, so that `sitfly log` finds its circling winds; the
+// sensors cover the freefall, on the same clock. Noise seeded when `seed` is given.
+void write_flysight(const std::string& dir, const simulation::Result& result,
+                    const simulation::FlightRequest& request, std::optional<std::uint64_t> seed) {
+  const simulation::EnvironmentRequest& env = request.environment;
+  const atmosphere::WindProfile flown =
+      atmosphere::transformed_wind(env.wind, env.wind_scale, env.wind_direction_rad);
+  jumplog::WindKnots wind;
+  for (const atmosphere::WindKnot& k : flown.knots()) {
+    wind.altitude_m.push_back(k.altitude_m);
+    wind.wind_NE_mps.emplace_back(k.wind_W_mps.x(), k.wind_W_mps.y());
+  }
+  jumplog::ClimbAndCanopy flights;
+  flights.ground_altitude_m = request.ground_altitude_m;
+  double shift_s = 0.0;
+  std::vector<jumplog::TrackPoint> track =
+      jumplog::with_climb_and_canopy(validation::flysight_track(result), wind, flights, &shift_s);
+  std::vector<jumplog::SensorPoint> sensor =
+      validation::flysight_sensor(result, request.jumper.mass_kg);
+  for (jumplog::SensorPoint& p : sensor) {
+    p.t_s += shift_s;
+  }
+  if (seed) {
+    track = jumplog::add_gnss_noise(std::move(track), {}, *seed);
+    sensor = jumplog::add_sensor_noise(std::move(sensor), {}, *seed + 1);
+  }
+  // the two files of one unit's session, published together
+  OutputSet out(dir, "flysight");
+  out.stage(std::filesystem::path(dir) / "TRACK.CSV", jumplog::flysight2_track_csv(track));
+  out.stage(std::filesystem::path(dir) / "SENSOR.CSV", jumplog::flysight2_sensor_csv(sensor));
+  out.commit();
+}
+
 }  // namespace
 
 int run_simulate(const Args& args) {
@@ -83,7 +123,7 @@ int run_simulate(const Args& args) {
     ("max-mach", checked(&sim.max_mach, positive())->default_value(0.6),
      "report the time above this Mach number (the coefficients are low-speed data)")
     ("output,o", po::value(&output_arg), "output directory (required)")
-    ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV and DIR/SENSOR.CSV (IMU, magnetometer)")
+    ("flysight", po::value(&flysight_arg), "also write the flight as a FlySight 2 DIR/TRACK.CSV (with a climb and a canopy descent in turns through the wind) and DIR/SENSOR.CSV (IMU, magnetometer)")
     ("gnss-noise-seed", checked(&gnss_seed, integer_at_least(0)), "seeded GNSS noise on --flysight's track, and sensor noise (seed + 1) on its SENSOR.CSV (docs/jumplog.md)");
   // clang-format on
   po::variables_map vm;
@@ -159,20 +199,9 @@ int run_simulate(const Args& args) {
                   {"arguments", args}};
   simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
-    std::vector<jumplog::TrackPoint> track = validation::flysight_track(result);
-    std::vector<jumplog::SensorPoint> sensor =
-        validation::flysight_sensor(result, request.jumper.mass_kg);
-    if (vm.count("gnss-noise-seed") != 0U) {
-      track = jumplog::add_gnss_noise(std::move(track), {}, gnss_seed);
-      sensor = jumplog::add_sensor_noise(std::move(sensor), {}, gnss_seed + 1);
-    }
-    // the two files of one unit's session, published together
-    OutputSet out(flysight_arg, "flysight");
-    out.stage(std::filesystem::path(flysight_arg) / "TRACK.CSV",
-              jumplog::flysight2_track_csv(track));
-    out.stage(std::filesystem::path(flysight_arg) / "SENSOR.CSV",
-              jumplog::flysight2_sensor_csv(sensor));
-    out.commit();
+    write_flysight(
+        flysight_arg, result, request,
+        vm.count("gnss-noise-seed") != 0U ? std::optional<std::uint64_t>(gnss_seed) : std::nullopt);
   }
 
   const auto& s = result.summary;

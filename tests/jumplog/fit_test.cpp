@@ -85,6 +85,24 @@ TEST(JumpEvents, RealLogsGiveTheirExitDeploymentAndLanding) {
     // steady sea-level-equivalent speed; not a hop-and-pop either.
     EXPECT_FALSE(e.hop_and_pop);
   }
+  // The figures docs/jumplog.md quotes, to its precision (1 m, 0.1 s).
+  {
+    const Events e = analyse(read_track(fs1("test-data-00.CSV"))).events;
+    EXPECT_NEAR(e.exit.altitude_m, 4192.0, 0.5);
+    EXPECT_NEAR(e.exit.t_s, 1482.9, 0.05);
+    EXPECT_NEAR(e.deployment.altitude_m, 1149.0, 0.5);
+    EXPECT_NEAR(e.freefall_time_s, 36.4, 0.05);
+  }
+  {
+    const Events e = analyse(read_track(fs2_dir() / "TRACK.CSV")).events;
+    EXPECT_NEAR(e.exit.altitude_m, 4354.0, 0.5);
+    EXPECT_NEAR(e.deployment.altitude_m, 1125.0, 0.5);
+    EXPECT_NEAR(e.freefall_time_s, 38.3, 0.05);
+    ASSERT_TRUE(e.landing.has_value());
+    EXPECT_NEAR(e.landing->altitude_m, 184.0, 0.5);
+  }
+  EXPECT_NEAR(analyse(read_track(fs1("test-data-07-BAD-ISC.CSV"))).events.deployment.altitude_m,
+              902.0, 0.5);
 }
 
 TEST(JumpEvents, GapInsideTheFreefallLeavesTheExitWhereItWas) {

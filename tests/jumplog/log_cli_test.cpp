@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -87,6 +88,8 @@ TEST_F(LogCli, RealLogsGiveClimbAndCanopyWindsPhasesAndNoConfidentImpossibleWind
   EXPECT_NE(r.out.find("m^2 at 85 kg"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("m^2/kg"), std::string::npos) << r.out;
   int determined = 0;
+  nlohmann::json determined_band;
+  double fs2_climb_start_m = 0.0;
   for (std::size_t k = 0; k < logs.size(); ++k) {
     SCOPED_TRACE(logs[k]);
     const auto j = read_json(dir / "out" / fmt::format("jump-{}", k + 1) / "jump.json");
@@ -99,12 +102,18 @@ TEST_F(LogCli, RealLogsGiveClimbAndCanopyWindsPhasesAndNoConfidentImpossibleWind
     ASSERT_EQ(j["circling_wind"].size(), 2U);
     EXPECT_EQ(j["circling_wind"][0]["flight"], "climb");
     EXPECT_EQ(j["circling_wind"][1]["flight"], "canopy");
+    if (k == 1 && !j["circling_wind"][0]["bands"].empty()) {
+      fs2_climb_start_m = j["circling_wind"][0]["bands"][0]["altitude_lo_m"].get<double>();
+    }
     for (const auto& c : j["circling_wind"]) {
       EXPECT_TRUE(c["available"].get<bool>()) << c["statement"];
       for (const auto& b : c["bands"]) {
         EXPECT_LE(b["altitude_lo_m"].get<double>(), b["altitude_hi_m"].get<double>());
         if (b["determined"].get<bool>()) {
           ++determined;
+          determined_band = b;
+          determined_band["log"] = k;
+          determined_band["flight"] = c["flight"];
           EXPECT_GE(b["arc_deg"].get<double>(), 150.0);
           EXPECT_GT(b["u_north_mps"].get<double>(), 0.0);
           EXPECT_LT(std::hypot(b["north_mps"].get<double>(), b["east_mps"].get<double>()), 30.0);
@@ -131,8 +140,22 @@ TEST_F(LogCli, RealLogsGiveClimbAndCanopyWindsPhasesAndNoConfidentImpossibleWind
     }
   }
   // docs/jumplog.md: test-data-00's canopy determines its lowest band (the landing
-  // pattern, 337 deg of heading); every other band of the three logs says why not.
+  // pattern, 337 deg of heading); every other band of the three logs says why not. Its
+  // figures as the docs quote them, to their precision: below 521 m, heading through 337
+  // deg, airspeed 17.8 m/s, wind (-3.9, 2.5) +- 1.3 m/s; the FlySight 2 log's climb
+  // starts at 3.76 km.
   EXPECT_EQ(determined, 1);
+  ASSERT_TRUE(determined_band.is_object());
+  EXPECT_EQ(determined_band["log"], 0);
+  EXPECT_EQ(determined_band["flight"], "canopy");
+  EXPECT_NEAR(determined_band["altitude_hi_m"].get<double>(), 521.0, 0.5);
+  EXPECT_NEAR(determined_band["arc_deg"].get<double>(), 337.0, 0.5);
+  EXPECT_NEAR(determined_band["airspeed_mps"].get<double>(), 17.8, 0.05);
+  EXPECT_NEAR(determined_band["north_mps"].get<double>(), -3.9, 0.05);
+  EXPECT_NEAR(determined_band["east_mps"].get<double>(), 2.5, 0.05);
+  EXPECT_NEAR(determined_band["u_north_mps"].get<double>(), 1.3, 0.05);
+  EXPECT_NEAR(determined_band["u_east_mps"].get<double>(), 1.3, 0.05);
+  EXPECT_NEAR(fs2_climb_start_m, 3760.0, 5.0);
   const auto w = read_json(dir / "out" / "winds.json");
   EXPECT_EQ(w["format"], "sitfly-winds/1");
   EXPECT_EQ(w["jumps"].size(), 3U);
@@ -319,10 +342,11 @@ namespace {
 TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
   // `sitfly simulate --flysight DIR` writes the 6-DOF flight as a FlySight 2 TRACK.CSV
   // and SENSOR.CSV ($IMU, $MAG, $TIME); `sitfly log` reads both back (the attitude from
-  // the unit's sensors): the drop (at rest, 3000 m), the log ending in freefall,
-  // and a drag area that balances the weight at the end of the fall, CdS = 2 m g /
-  // (rho V^2) (within 5 %: the 6-DOF jumper glides and still slows there). The seeded
-  // noise makes the same bytes for the same seed.
+  // the unit's sensors): the drop (at rest, 3000 m) after the aircraft's climb from the
+  // ground (0 m) at 5 m/s and a 10 s jump run (exit at 610 s), the canopy down to the
+  // ground after the fall, and a drag area that balances the weight at the end of the
+  // fall, CdS = 2 m g / (rho V^2) (within 5 %: the 6-DOF jumper glides and still slows
+  // there). The seeded noise makes the same bytes for the same seed.
   TempDir dir("log-sim");
   const std::string model =
       (cli_test::source_dir() / "identification" / "sitfly-2010" / "A.json").string();
@@ -344,8 +368,10 @@ TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = read_json(dir / "log" / "jump.json");
   EXPECT_NEAR(j["exit"]["altitude_m"].get<double>(), 3000.0, 5.0);
-  EXPECT_NEAR(j["exit"]["t_s"].get<double>(), 0.0, 0.3);
-  EXPECT_NE(j["statement"].get<std::string>().find("the log ends in freefall"), std::string::npos);
+  EXPECT_NEAR(j["exit"]["t_s"].get<double>(), 610.0, 0.3);
+  EXPECT_EQ(j["statement"].get<std::string>().find("the log ends in freefall"), std::string::npos);
+  ASSERT_TRUE(j["landing"].is_object()) << j["statement"];
+  EXPECT_NEAR(j["landing"]["altitude_m"].get<double>(), 0.0, 15.0);  // vAcc 4 m noise
   EXPECT_GT(j["log"]["imu_rows"].get<long>(), 100);
   EXPECT_EQ(j["log"]["imu_rows"], j["log"]["magnetometer_rows"]);
   ASSERT_TRUE(j["attitude"].is_object());
@@ -365,6 +391,64 @@ TEST_F(LogCli, SimulatedFlightWrittenAsFlySight2IsReadBack) {
             0);
   EXPECT_EQ(cli_test::read_all(dir / "fs" / "TRACK.CSV"), track);
   EXPECT_EQ(cli_test::read_all(dir / "fs" / "SENSOR.CSV"), sensor);
+}
+
+TEST_F(LogCli, SimulatedSessionGivesTheClimbsAndTheCanopysWindWithinTheirBands) {
+  // The round trip through the binary: `sitfly simulate --wind FILE --flysight D` writes
+  // the aircraft's climb in turns, the 6-DOF freefall and the canopy's descent in turns
+  // through the flight's wind; `sitfly log D/TRACK.CSV` finds the climb's and the canopy's
+  // circling winds per band. Held here (one noise seed: the plumbing; the coverage rate
+  // over 50 seeds is LogCirclingRoundTrip's): the climb determines every band from 1 km
+  // to the exit, and at least 80 % of the determined bands' components hold the wind the
+  // flight flew within 2 u (expected ~95 %).
+  TempDir dir("log-sim-circling");
+  const fs::path wind = dir / "wind.csv";
+  {
+    std::ofstream w(wind);
+    w << "altitude_m,north_mps,east_mps\n0,3,-2\n5000,12,6\n";
+  }
+  const auto truth = [](double h) {
+    return std::pair<double, double>{3.0 + 9.0 * h / 5000.0, -2.0 + 8.0 * h / 5000.0};
+  };
+  const std::string model =
+      (cli_test::source_dir() / "identification" / "sitfly-2010" / "A.json").string();
+  const auto sim = run_sitfly({"simulate", "--model", model, "--altitude", "4000",
+                               "--open-altitude", "1000", "--initial-speed", "40", "--heading",
+                               "90", "--wind", wind.string(), "-o", (dir / "sim").string(),
+                               "--flysight", (dir / "fs").string(), "--gnss-noise-seed", "3"});
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto r = run_sitfly(
+      {"log", (dir / "fs" / "TRACK.CSV").string(), "-o", (dir / "log").string(), "--mass", "70"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = read_json(dir / "log" / "jump.json");
+  ASSERT_EQ(j["circling_wind"].size(), 2U);
+  int within = 0, components = 0, climb_bands = 0;
+  double climb_lo_m = 1e9, climb_hi_m = 0.0;
+  for (const auto& c : j["circling_wind"]) {
+    SCOPED_TRACE(c["flight"].get<std::string>());
+    ASSERT_TRUE(c["available"].get<bool>()) << c["statement"];
+    for (const auto& b : c["bands"]) {
+      if (!b["determined"].get<bool>()) {
+        continue;
+      }
+      if (c["flight"] == "climb") {
+        ++climb_bands;
+        climb_lo_m = std::min(climb_lo_m, b["altitude_lo_m"].get<double>());
+        climb_hi_m = std::max(climb_hi_m, b["altitude_hi_m"].get<double>());
+      }
+      const auto [n, e] = truth(b["altitude_m"].get<double>());
+      within += std::abs(b["north_mps"].get<double>() - n) <= 2 * b["u_north_mps"].get<double>();
+      within += std::abs(b["east_mps"].get<double>() - e) <= 2 * b["u_east_mps"].get<double>();
+      components += 2;
+    }
+  }
+  std::cout << "simulated session: " << climb_bands << " climb bands determined over ["
+            << climb_lo_m << ", " << climb_hi_m << "] m; " << within << " of " << components
+            << " components within 2 u\n";
+  EXPECT_GE(climb_bands, 6);
+  EXPECT_LT(climb_lo_m, 1000.0);
+  EXPECT_GT(climb_hi_m, 3500.0);
+  EXPECT_GE(within, 0.8 * components);
 }
 
 }  // namespace
