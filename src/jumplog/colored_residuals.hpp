@@ -10,7 +10,6 @@
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "common/autocorrelation.hpp"
 
@@ -51,42 +50,52 @@ inline double geyer_autocorrelation_time(const Eigen::VectorXd& r, Eigen::Index 
   return std::max(2.0 * s.pair_sum - 1.0, 1.0);
 }
 
+/// The AR(1) coefficient of residuals whose lag-1 autocorrelation is r1: r1 in [0, 0.99]
+/// (a negative r1 is white noise's sampling scatter; 0.99 caps the long-run variance
+/// factor (1 + a) / (1 - a) at 199).
+inline double ar1_coefficient(double lag1_autocorrelation) {
+  return std::clamp(lag1_autocorrelation, 0.0, 0.99);
+}
+
 /// The sandwich covariance of least-squares estimates with colored residuals (Morelli &
 /// Klein 1997, "Accuracy of aircraft parameter estimates from flight data with colored
 /// residuals", J. Aircraft 34(1), eq. 16): C = M^-1 [sum_i sum_j J_i^T R(i - j) J_j] M^-1,
-/// with J_i the Jacobian rows of sample i (`components` rows each, of the weighted
-/// residuals), M^-1 = (J^T J)^-1 (`information_inverse`) and R(k) the residuals'
-/// autocorrelation matrix estimated from them, R(k) = 1/N sum_i r_i r_(i-k)^T, summed to
-/// `max_lag` (beyond it the estimates are noise). With white residuals it is s^2 M^-1,
-/// s^2 the residual variance: it deflates as well as inflates. Symmetric positive
-/// semi-definite (negative eigenvalues, from a truncated sum, are set to 0).
-inline Eigen::MatrixXd sandwich_covariance(const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
-                                           Eigen::Index components, Eigen::Index max_lag,
-                                           const Eigen::MatrixXd& information_inverse) {
+/// J_i the Jacobian rows of sample i (`components` rows each, of the weighted residuals),
+/// M^-1 = (J^T J)^-1 (`information_inverse`), with R(k) modelled as AR(1), R(k) = R(0)
+/// a^|k| at every lag, R(0) = 1/N sum_i r_i r_i^T and a the lag-1 coefficient per sample
+/// (ar1_coefficient). For a receiver whose velocity errors are AR(1) that is their
+/// correlation at every lag; the residuals' own R(k) summed to a cutoff is not: the
+/// fitted parameters absorb the slow part of the noise, so its long-lag estimates are
+/// biased low (negative), and the cutoff wanders between noise draws (in the 6-DOF round
+/// trip with the sensor file it left the drag area 36 of 50 within 2 u). With white
+/// residuals (a = 0) it is s^2 M^-1, s^2 the residual variance: it deflates as well as
+/// inflates.
+/// a in [0, 1). The double sum in O(N p^2)
+/// by the recursion G_i = a G_(i-1) + J_i: sum_i sum_j a^|i-j| J_i^T R J_j = sum_i
+/// (J_i^T R G_i + G_i^T R J_i - J_i^T R J_i).
+inline Eigen::MatrixXd ar1_sandwich_covariance(const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
+                                               Eigen::Index components, double a,
+                                               const Eigen::MatrixXd& information_inverse) {
   const Eigen::Index n = r.size() / components;
   const Eigen::Index p = J.cols();
-  Eigen::MatrixXd omega = Eigen::MatrixXd::Zero(p, p);
-  for (Eigen::Index k = 0; k <= std::min(max_lag, n - 1); ++k) {
-    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(components, components);
-    for (Eigen::Index i = k; i < n; ++i) {
-      R += r.segment(components * i, components) *
-           r.segment(components * (i - k), components).transpose();
-    }
-    R /= static_cast<double>(n);
-    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(p, p);
-    for (Eigen::Index i = k; i < n; ++i) {
-      sum += J.middleRows(components * i, components).transpose() * R *
-             J.middleRows(components * (i - k), components);
-    }
-    omega += k == 0 ? sum : Eigen::MatrixXd(sum + sum.transpose());
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(components, components);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    R += r.segment(components * i, components) * r.segment(components * i, components).transpose();
   }
-  // Degrees of freedom: the residual variance of N samples with p parameters fitted.
+  R /= static_cast<double>(n);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(components, p);
+  Eigen::MatrixXd cross = Eigen::MatrixXd::Zero(p, p);
+  Eigen::MatrixXd diagonal = Eigen::MatrixXd::Zero(p, p);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto Ji = J.middleRows(components * i, components);
+    G = a * G + Ji;
+    cross += Ji.transpose() * R * G;
+    diagonal += Ji.transpose() * R * Ji;
+  }
+  const Eigen::MatrixXd omega = cross + cross.transpose() - diagonal;
   const double dof = static_cast<double>(r.size()) / static_cast<double>(r.size() - p);
   Eigen::MatrixXd C = information_inverse * omega * information_inverse * dof;
-  C = 0.5 * (C + C.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(C);
-  const Eigen::VectorXd values = eig.eigenvalues().cwiseMax(0.0);
-  return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+  return 0.5 * (C + C.transpose());
 }
 
 }  // namespace sitfly::jumplog::detail

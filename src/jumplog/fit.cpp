@@ -13,10 +13,10 @@
 // time between samples.
 //
 // Residual check: GNSS velocity errors are correlated in time and a real jumper is not
-// a constant point mass, so the covariance is scaled by s = max(1, chi2/dof) tau, tau the
-// integrated autocorrelation time of the weighted residuals by Geyer's initial monotone
-// sequence (the effective sample size is N / tau; for an AR(1) series tau = (1 + r1) /
-// (1 - r1), the factor of the tunnel's Type A uncertainties, docs/reduction.md).
+// a constant point mass, so the covariance is the sandwich estimator (Morelli & Klein
+// 1997) with the residuals' autocorrelation modelled as AR(1) of their lag-1 coefficient
+// at every lag (colored_residuals.hpp); Geyer's integrated autocorrelation time of the
+// weighted residuals is reported beside it.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -455,7 +455,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   r.autocorrelation_time = detail::geyer_autocorrelation_time(rv, 3, &lag);
   r.covariance_max_lag = static_cast<int>(lag);
   // Covariance: the sandwich estimator over the free parameters F (Morelli & Klein 1997;
-  // colored_residuals.hpp), from the residuals' own autocorrelation up to Geyer's cutoff,
+  // colored_residuals.hpp), the residuals' autocorrelation an AR(1) of their lag-1 one,
   // then the held wind knots H: the estimate moves with them by S = -(J_F^T J_F)^-1 J_F^T
   // J_H (the linearised solution's sensitivity), so C_FF += S C_H S^T, C_FH = S C_H.
   const auto npu = static_cast<Eigen::Index>(used.size());
@@ -488,7 +488,8 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
         static_cast<std::size_t>(H[2 * k] - static_cast<Eigen::Index>(Layout::kWind)) / 2;
     CH.block<2, 2>(2 * k, 2 * k) = known[knot]->cov_NE_mps2;
   }
-  const Eigen::MatrixXd CF = detail::sandwich_covariance(JF, rv, 3, lag, MinvF);
+  const double ar1 = detail::ar1_coefficient(r.lag1_autocorrelation);
+  const Eigen::MatrixXd CF = detail::ar1_sandwich_covariance(JF, rv, 3, ar1, MinvF);
   const Eigen::MatrixXd S = -MinvF * JF.transpose() * JH;
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(npu, npu);
   {
@@ -562,10 +563,12 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   }
   r.residual_statement = fmt::format(
       "chi2/dof = {}, lag-1 autocorrelation of the residuals {}, integrated autocorrelation "
-      "time {} samples: sandwich covariance (Morelli & Klein 1997) to lag {}, the drag area's "
+      "time {} samples: sandwich covariance (Morelli & Klein 1997) with an AR(1) "
+      "autocorrelation of lag-1 coefficient {} at every lag, the drag area's "
       "variance {} times the white-residual value{}{}{}",
       format_double(r.chi2_per_dof, 4), format_double(r.lag1_autocorrelation, 3),
-      format_double(r.autocorrelation_time, 3), lag, format_double(r.covariance_scale, 3),
+      format_double(r.autocorrelation_time, 3), format_double(ar1, 3),
+      format_double(r.covariance_scale, 3),
       r.chi2_per_dof > 4.0 ? "; the point-mass model does not explain the velocities to their "
                              "stated accuracy (a jumper changing position?)"
                            : "",

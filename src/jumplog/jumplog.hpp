@@ -406,7 +406,7 @@ struct FitResult {
   /// propagated), "freefall" (fitted), "freefall_glide_ambiguous" (fitted, its u holding
   /// the glide ambiguity: the lift in the vertical plane).
   std::vector<std::string> wind_source;
-  /// The largest lag of the residuals' autocorrelation summed by the sandwich covariance.
+  /// Geyer's cutoff lag of the residuals' autocorrelation (reported; the covariance models R(k)).
   int covariance_max_lag = 0;
 };
 

@@ -117,9 +117,9 @@ CirclingBand fit_circle_band(const std::vector<Eigen::Vector2d>& v, const std::v
     b.statement = "the circle fit did not converge: not determined";
     return b;
   }
-  Eigen::Index lag = 0;
-  b.autocorrelation_time = detail::geyer_autocorrelation_time(e, 1, &lag);
-  const Eigen::MatrixXd C = detail::sandwich_covariance(J, e, 1, lag, lu.inverse());
+  b.autocorrelation_time = detail::geyer_autocorrelation_time(e, 1);
+  const Eigen::MatrixXd C = detail::ar1_sandwich_covariance(
+      J, e, 1, detail::ar1_coefficient(detail::pooled_autocorrelation(e, 1, 1)), lu.inverse());
   b.cov_wind_NE_mps2 = C.topLeftCorner<2, 2>();
   b.u_airspeed_mps = std::sqrt(C(4, 4));
   if (b.arc_deg < o.min_arc_deg) {

@@ -48,7 +48,9 @@ double drag_area_per_kg(const simulation::Sample& s, const atmosphere::WindProfi
 
 struct Coverage {
   int drag_in = 0, seeds = 0, wind_in = 0, wind_n = 0, band_in = 0, band_n = 0;
+  int drag_far = 0;  ///< seeds with |z| > 4
   double z2_drag = 0.0, z2_wind = 0.0, z2_band = 0.0;
+  double z2_drag_near = 0.0;  ///< over the seeds within 4 u
   double rms(double z2, int n) const { return std::sqrt(z2 / n); }
 };
 
@@ -94,6 +96,8 @@ Coverage run(bool with_sensor) {
     }
     const double zd = (r.drag_area_per_kg_m2pkg - sum / count) / r.u_drag_area_per_kg_m2pkg;
     c.z2_drag += zd * zd;
+    c.drag_far += std::abs(zd) > 4.0 ? 1 : 0;
+    c.z2_drag_near += std::abs(zd) > 4.0 ? 0.0 : zd * zd;
     c.drag_in += std::abs(zd) <= 2.0 ? 1 : 0;
     ++c.seeds;
     for (std::size_t k = 0; k < r.wind.altitude_m.size(); ++k) {
@@ -122,29 +126,38 @@ Coverage run(bool with_sensor) {
     }
   }
   std::cout << fmt::format(
-      "round trip with climb and canopy{} over {} seeds: CdS/m within 2u in {}, z RMS {:.3f}; "
+      "round trip with climb and canopy{} over {} seeds: CdS/m within 2u in {}, z RMS {:.3f} ({} "
+      "beyond 4 u; the others' z RMS {:.3f}); "
       "freefall wind within 2u in {}/{}, z RMS {:.3f}; circling bands within 2u in {}/{}, z RMS "
       "{:.3f}\n",
       with_sensor ? " and the sensor file" : " (GNSS only)", c.seeds, c.drag_in,
-      c.rms(c.z2_drag, c.seeds), c.wind_in, c.wind_n, c.rms(c.z2_wind, c.wind_n), c.band_in,
-      c.band_n, c.rms(c.z2_band, c.band_n));
+      c.rms(c.z2_drag, c.seeds), c.drag_far, c.rms(c.z2_drag_near, c.seeds - c.drag_far), c.wind_in,
+      c.wind_n, c.rms(c.z2_wind, c.wind_n), c.band_in, c.band_n, c.rms(c.z2_band, c.band_n));
   return c;
 }
 
+// The covariance (both fits, the freefall's and the circles'): the sandwich of Morelli &
+// Klein (1997) with the residuals' autocorrelation modelled as AR(1) of their lag-1
+// coefficient at every lag (colored_residuals.hpp). Measured (RelWithDebInfo, seeds
+// 1-50, both tests): the freefall knots' winds within 2 u in 644 of 700 (92 %), z RMS
+// 1.16; the circling bands' 839 of 912 (92 %), z RMS 1.17. The winds' knots and bands of
+// one seed share the climb's noise (the counts are not binomial): asserted, z RMS within
+// [0.7, 1.3] and at least 88 % within 2 u. ~4 s CPU (GNSS only), ~30 s (with the sensors).
+
 // GNSS only: the lift in the vertical plane, the wind held at the climb's (and the
-// canopy's) at the freefall's knots. Measured (RelWithDebInfo, seeds 1-50): the freefall
-// knots' winds within 2 u in 637 of 700 (91 %), z RMS 1.18; the circling bands' winds 833
-// of 912 (91 %), z RMS 1.21; CdS/m within 2 u in 49 of 50 but z RMS 2.36: a few seeds lie
-// far out (the steady phase found differs between seeds, and the point mass cannot follow
-// the 6-DOF jumper's turning glide in it). Asserted: for the winds, whose knots and bands
-// of one seed share the climb's noise (the counts are not binomial), z RMS within [0.7,
-// 1.3] and at least 88 % within 2 u; for the drag, the binomial 1 % bound (44 of 50) and
-// the heavy tail as the known shortfall (z RMS above 1.5). ~4 s CPU.
+// canopy's) at the freefall's knots. The point mass cannot follow the 6-DOF jumper's
+// turning glide (chi2/dof 48-87, lag-1 autocorrelation 0.99): the AR(1) covariance then
+// states a u that is conservative (z RMS 0.6 over 49 seeds), and one seed (20) converges
+// to another optimum, CdS/m 13 % low at z = -12 (chi2/dof 48, the lowest of the 50: the
+// glide ambiguity). Measured: 49 of 50 within 2 u, z RMS 1.84. Asserted: the binomial 1 %
+// bound (44 of 50), and the tail as the known shortfall: one seed beyond 4 u, the
+// others' z RMS below 1.
 TEST(LogCirclingRoundTrip, GnssOnlyGivesTheWindWithinItsUncertaintyAndTheDragAreaWithATail) {
   const Coverage c = run(false);
   EXPECT_EQ(c.seeds, 50);
   EXPECT_GE(c.drag_in, 44);
-  EXPECT_GT(c.rms(c.z2_drag, c.seeds), 1.5);
+  EXPECT_EQ(c.drag_far, 1);
+  EXPECT_LT(c.rms(c.z2_drag_near, c.seeds - c.drag_far), 1.0);
   EXPECT_GT(c.wind_n, 500);
   EXPECT_GE(c.wind_in, 0.88 * c.wind_n);
   EXPECT_GT(c.rms(c.z2_wind, c.wind_n), 0.7);
@@ -155,20 +168,19 @@ TEST(LogCirclingRoundTrip, GnssOnlyGivesTheWindWithinItsUncertaintyAndTheDragAre
   EXPECT_LT(c.rms(c.z2_band, c.band_n), 1.3);
 }
 
-// With the unit's SENSOR.CSV: the lift from the attitude; the winds are the circling ones
-// as above. The drag area is NOT covered: 36 of 50 within 2 u, z RMS 1.75 (measured).
-// With the attitude the fit's chi2/dof falls to ~0.9, and the sandwich covariance, built
-// from the residuals' own autocorrelation, misses the slow part of the AR(1) noise that
-// the fitted v0, drag bands, lift and heading offset absorb (summing more lags, 2x-1000x
-// Geyer's cutoff, lowered the count further: the long-lag estimates are negative).
-// Asserted as the known shortfall, so that a better estimator shows here.
-TEST(LogCirclingRoundTrip, WithTheSensorFileGivesTheWindNotYetTheDragAreasUncertainty) {
+// With the unit's SENSOR.CSV: the lift from the attitude (chi2/dof ~0.9); the winds are
+// the circling ones as above. The drag area is covered: 44 of 50 within 2 u, z RMS 1.25
+// (measured; the residuals' own autocorrelation summed to Geyer's cutoff gave 36 of 50,
+// z RMS 1.75). Asserted: the binomial 1 % bound (p = 0.954: 44 of 50) and z RMS within
+// [0.7, 1.3].
+TEST(LogCirclingRoundTrip, WithTheSensorFileGivesTheWindAndTheDragAreaWithinTheirUncertainty) {
   const Coverage c = run(true);
   EXPECT_EQ(c.seeds, 50);
   EXPECT_GE(c.wind_in, 0.88 * c.wind_n);
   EXPECT_LT(c.rms(c.z2_wind, c.wind_n), 1.3);
-  EXPECT_LT(c.drag_in, 44);
-  EXPECT_GT(c.rms(c.z2_drag, c.seeds), 1.5);
+  EXPECT_GE(c.drag_in, 44);
+  EXPECT_GT(c.rms(c.z2_drag, c.seeds), 0.7);
+  EXPECT_LT(c.rms(c.z2_drag, c.seeds), 1.3);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // GNSS only (no SENSOR.CSV: the lift in the vertical plane of the airspeed).
   // Drag: the identified CdS/m must hold the truth within 2 stated u in at least 44 of 50
   // (p = 0.954: P(fewer than 44) < 1 %), with the z-scores' RMS in [0.6, 1.4]. Measured:
-  // 50/50, z RMS 0.80. The exit transient does not bias it: the thrown jumper exits in
+  // 46/50, z RMS 1.06. The exit transient does not bias it: the thrown jumper exits in
   // trim, and the simulator's CdS/m over the window spans 0.003342-0.003387 m^2/kg; its
   // mean is 0.15 u (u ~0.27 %) above that of the window's second half (the steady fall),
   // checked below (< 1.5 u). Run time ~1.5 s (RelWithDebInfo): one flight, 50 fits.
@@ -77,7 +77,7 @@ TEST(LogRoundTrip, SixDofFlightGivesItsDragAreaOverFiftySeedsNotItsWind) {
   // turns from 106 to 127 deg over the window. The point mass's airspeed keeps its
   // direction except where the wind changes with altitude, so the fit turns it with a
   // wind shear that is not there: chi2/dof ~1.0 with the north wind 10-16 m/s off at the
-  // lower knots (measured: 174 of 600 lower-knot components within 2 u, z RMS 17.5). Only
+  // lower knots (measured: 157 of 600 lower-knot components within 2 u, z RMS 16.7). Only
   // the top knot, where the aircraft's known velocity fixes the airspeed's direction, is
   // covered, and only just: 88 of 100 components, on the binomial bound.
   // Asserted as such (the bias, and its cause in the flight): from GNSS velocities alone
@@ -181,8 +181,8 @@ TEST(LogRoundTrip, SixDofFlightWithItsSensorsGivesItsDragAreaAndWindOverFiftySee
   // The wind's u must be one number for one flight: the first knot's north u over the 50
   // seeds within a factor 1.6 (a covariance taken at a point that is not the fit's
   // optimum gave 1.2-17 m/s), and ClS/m positive (the lift toward the reference).
-  // Measured: drag 47/50, z RMS 1.01; wind 629/700, z RMS 1.25 (top knot 89/100); the
-  // first knot's north u 1.21-1.71 m/s. The wind's z RMS is above 1: the GNSS noise also
+  // Measured: drag 47/50, z RMS 1.00; wind 634/700, z RMS 1.23 (top knot 90/100); the
+  // first knot's north u 1.26-1.66 m/s. The wind's z RMS is above 1: the GNSS noise also
   // reaches the lift reference (the specific force of the TRIAD), which the residuals'
   // covariance does not carry (docs/jumplog.md). Run time ~11 s: 50 analyses.
   const aero::Model model = aero::read_model_json(kModel);
