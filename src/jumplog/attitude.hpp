@@ -33,6 +33,11 @@ struct AttitudeOptions {
   /// measure the magnetic dip.
   double vertical_tolerance_rad = 5.0 * kPi / 180.0;
   double gravity_tolerance = 0.05;
+  /// The magnetic declination of the place and date (a field model's, e.g. the WMM),
+  /// east of true north positive: the field is paired with the specific force in
+  /// geographic NED, B_W = R_z(D) (cos I, 0, sin I). 0 (unknown): the fit's heading
+  /// offset takes it up, exact where the specific force is vertical (attitude.cpp).
+  double declination_rad = 0.0;
 };
 
 /// A magnetometer's hard-iron offset: |B_D - b| = r for every row. Started by the linear
@@ -65,10 +70,12 @@ struct LiftReference {
   std::vector<Eigen::Vector3d> r_W;               ///< per track sample; zero where there is none
   Eigen::Vector3d r_D = Eigen::Vector3d::Zero();  ///< the reference in the unit's axes
   double dip_rad = 0.0;                           ///< the magnetic dip measured on the log
-  double field_spread = 0.0;                      ///< of |B| (AttitudeOptions::max_field_spread)
-  int samples = 0;                                ///< with an attitude
+  double declination_rad = 0.0;  ///< the one used (AttitudeOptions::declination_rad)
+  double field_spread = 0.0;     ///< of |B| (AttitudeOptions::max_field_spread)
+  int samples = 0;               ///< with an attitude
   /// The magnetometer as written spans more than max_field_spread: the hard-iron fit.
   std::optional<HardIronFit> hard_iron;
+  std::string hard_iron_on;  ///< "recording" (the whole log) or "window", with hard_iron
   double field_spread_as_written = 0.0;  ///< of |B| before any offset is removed
 };
 

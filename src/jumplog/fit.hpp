@@ -5,9 +5,11 @@
 // Lift from the attitude: a jumper who glides and turns (a sit-flyer yawing in the
 // fall) turns its horizontal airspeed, which the vertical-plane e_L can turn only through
 // the wind, so the fit would invent a wind shear. With the unit's attitude (FlySight 2's
-// $IMU and $MAG, attitude.hpp) the lift is taken toward a direction fixed in the unit,
-// r_D, turned into NED by the attitude C_WD(t) and about the vertical by a constant
-// heading offset delta (the magnetic declination and the unit's mounting, fitted):
+// $IMU and $MAG, attitude.cpp) the lift is taken toward a direction fixed in the unit,
+// r_D, turned into NED by the attitude C_WD(t) (the field paired with the specific force
+// in geographic NED with the declination given, attitude.cpp) and about the vertical by a
+// constant heading offset delta (the unit's mounting and the declination when not given,
+// fitted):
 // e_L = unit component of R_z(delta) C_WD r_D perpendicular to v_a. A trimmed jumper's
 // lift is fixed in its body, so the turn of the glide is measured, not a wind.
 #pragma once
@@ -85,7 +87,7 @@ struct FitResult {
   /// propagated), "freefall" (fitted), "freefall_glide_ambiguous" (fitted, its u holding
   /// the glide ambiguity: the lift in the vertical plane).
   std::vector<std::string> wind_source;
-  /// The largest lag of the residuals' autocorrelation summed by the sandwich covariance.
+  /// Geyer's cutoff lag of the residuals' autocorrelation (reported; the covariance models R(k)).
   int covariance_max_lag = 0;
 };
 

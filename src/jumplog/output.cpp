@@ -110,13 +110,15 @@ Json attitude_json(const std::optional<LiftReference>& attitude) {
     return nullptr;
   }
   const LiftReference& at = *attitude;
-  Json j = Json{{"available", at.available},
-                {"statement", at.statement},
-                {"samples", at.samples},
-                {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
-                {"field_spread", at.field_spread},
-                {"field_spread_as_written", at.field_spread_as_written},
-                {"reference_D", to_json_array(at.r_D)}};
+  Json j =
+      Json{{"available", at.available},
+           {"statement", at.statement},
+           {"samples", at.samples},
+           {"dip_deg", at.available ? Json(rad_to_deg(at.dip_rad)) : Json(nullptr)},
+           {"declination_deg", at.available ? Json(rad_to_deg(at.declination_rad)) : Json(nullptr)},
+           {"field_spread", at.field_spread},
+           {"field_spread_as_written", at.field_spread_as_written},
+           {"reference_D", to_json_array(at.r_D)}};
   if (at.hard_iron) {
     const HardIronFit& h = *at.hard_iron;
     j["hard_iron"] = Json{{"observable", h.observable},
@@ -126,7 +128,8 @@ Json attitude_json(const std::optional<LiftReference>& attitude) {
                           {"field_gauss", h.radius_gauss},
                           {"turn", h.turn},
                           {"residual_spread", h.residual_spread},
-                          {"rows", h.rows}};
+                          {"rows", h.rows},
+                          {"fitted_on", at.hard_iron_on}};
   } else {
     j["hard_iron"] = nullptr;
   }

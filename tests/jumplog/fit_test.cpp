@@ -90,6 +90,24 @@ TEST(JumpEvents, RealLogsGiveTheirExitDeploymentAndLanding) {
     // steady sea-level-equivalent speed; not a hop-and-pop either.
     EXPECT_FALSE(e.hop_and_pop);
   }
+  // The figures docs/jumplog.md quotes, to its precision (1 m, 0.1 s).
+  {
+    const Events e = analyse(read_track(fs1("test-data-00.CSV"))).events;
+    EXPECT_NEAR(e.exit.altitude_m, 4192.0, 0.5);
+    EXPECT_NEAR(e.exit.t_s, 1482.9, 0.05);
+    EXPECT_NEAR(e.deployment.altitude_m, 1149.0, 0.5);
+    EXPECT_NEAR(e.freefall_time_s, 36.4, 0.05);
+  }
+  {
+    const Events e = analyse(read_track(fs2_dir() / "TRACK.CSV")).events;
+    EXPECT_NEAR(e.exit.altitude_m, 4354.0, 0.5);
+    EXPECT_NEAR(e.deployment.altitude_m, 1125.0, 0.5);
+    EXPECT_NEAR(e.freefall_time_s, 38.3, 0.05);
+    ASSERT_TRUE(e.landing.has_value());
+    EXPECT_NEAR(e.landing->altitude_m, 184.0, 0.5);
+  }
+  EXPECT_NEAR(analyse(read_track(fs1("test-data-07-BAD-ISC.CSV"))).events.deployment.altitude_m,
+              902.0, 0.5);
 }
 
 TEST(JumpEvents, GapInsideTheFreefallLeavesTheExitWhereItWas) {
@@ -410,7 +428,7 @@ TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
   // The figures docs/jumplog.md quotes, to its precision. FlySight 2: the steady phase is
   // the head-down fall [1735.6, 1750.6] s, CdS/m 0.00070 +- 0.000012 m^2/kg (0.060 m^2 at
   // 85 kg), chi2/dof 2.1. test-data-00: the steady phase [1488.9, 1505.9] s, CdS/m
-  // 0.00113 +- 0.000016, chi2/dof 0.63.
+  // 0.00113 +- 0.000018, chi2/dof 0.63.
   {
     const Analysis a = analyse(read_track(fs2_dir() / "TRACK.CSV"));
     ASSERT_TRUE(a.fit && a.fit->ok) << (a.fit ? a.fit->message : "no fit");
@@ -428,7 +446,7 @@ TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
     EXPECT_NEAR(a.fit->t_start_s, 1488.9, 0.05);
     EXPECT_NEAR(a.fit->t_end_s, 1505.9, 0.05);
     EXPECT_NEAR(a.fit->drag_area_per_kg_m2pkg, 0.00113, 0.000005);
-    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.000016, 0.0000005);
+    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.000018, 0.0000005);
     EXPECT_NEAR(a.fit->chi2_per_dof, 0.63, 0.005);
   }
 }
