@@ -15,7 +15,8 @@
 // BM_ReadLayoutFile / BM_ReduceLayoutCampaign: the same campaign as a facility export
 // read through a [[layout]] (semicolon, decimal comma, a units line checked by file_unit,
 // clock times, p in hPa, T in deg C), against BM_ReadRunFile / BM_ReduceCampaign/1/1000/0
-// on the run files: the layout's cost per sample.
+// on the run files: the layout's cost per sample. BM_ReadLvmFile: the same run as a
+// LabVIEW LVM file (tab-separated, a segment per point, X_Value times, p in kPa).
 // Run: build-*/bench/reduction/bench_reduction   (SITFLY_BENCH_DIR overrides /tmp;
 // SITFLY_BENCH_KEEP=1 keeps the generated campaigns, e.g. to profile `sitfly reduce` on them)
 #include <benchmark/benchmark.h>
@@ -271,6 +272,109 @@ data = ["D"]
   return dir;
 }
 
+// A run file as LabVIEW LVM: tab-separated, one segment per point (a header block with
+// the segment's start as Time, then a names line; X_Value the time within the segment),
+// the phase as 0/1, p in kPa (the layout of tunnel_data/sitfly-2010-lvm).
+void write_lvm(const std::filesystem::path& run_file, const std::filesystem::path& out) {
+  std::FILE* in = std::fopen(run_file.c_str(), "rb");
+  std::FILE* f = std::fopen(out.c_str(), "wb");
+  fmt::memory_buffer buf;
+  fmt::format_to(std::back_inserter(buf),
+                 "LabVIEW Measurement\t\nWriter_Version\t2\nReader_Version\t2\nSeparator\tTab\n"
+                 "Decimal_Separator\t.\nMulti_Headings\tNo\nX_Columns\tOne\n"
+                 "Time_Pref\tAbsolute\nDate\t2010/06/01\nTime\t23:59:00.0000\n"
+                 "***End_of_Header***\t\n\n");
+  char line[512];
+  std::string segment;  // point and phase of the open segment
+  long long segment_ms = 0;
+  while (std::fgets(line, sizeof line, in) != nullptr) {
+    std::string text(line);
+    if (text.empty() || text[0] < '0' || text[0] > '9') {
+      continue;  // metadata and header
+    }
+    text.pop_back();
+    std::vector<std::string> fields;
+    std::size_t at = 0;
+    while (true) {
+      const auto comma = text.find(',', at);
+      fields.push_back(text.substr(at, comma - at));
+      if (comma == std::string::npos) {
+        break;
+      }
+      at = comma + 1;
+    }
+    const long long ms = std::llround(std::stod(fields[0]) * 1000.0);
+    if (fields[1] + fields[2] != segment) {
+      segment = fields[1] + fields[2];
+      segment_ms = ms;
+      const long long day_ms = (ms + (23 * 3600 + 59 * 60) * 1000LL) % (86400 * 1000LL);
+      fmt::format_to(std::back_inserter(buf),
+                     "Channels\t12\nTime\t{:02}:{:02}:{:02}.{:03}0\n***End_of_Header***\n"
+                     "X_Value\tPhase\tAlpha\tBeta\tQ\tP\tT\tN1\tN2\tAF\tS1\tS2\tRM\tComment\n",
+                     day_ms / 3600000, day_ms / 60000 % 60, day_ms / 1000 % 60, day_ms % 1000);
+    }
+    fmt::format_to(std::back_inserter(buf), "{}.{:03}\t{}", (ms - segment_ms) / 1000,
+                   (ms - segment_ms) % 1000, fields[2] == "zero" ? "0" : "1");
+    fields[6] = "101.325";  // 101325 Pa in kPa
+    for (std::size_t i = 3; i < fields.size(); ++i) {
+      fmt::format_to(std::back_inserter(buf), "\t{}", fields[i]);
+    }
+    buf.push_back('\n');
+  }
+  std::fwrite(buf.data(), 1, buf.size(), f);
+  std::fclose(f);
+  std::fclose(in);
+}
+
+// The campaign of make_campaign(1, P) with its runs as LVM files.
+std::filesystem::path make_lvm_campaign(int points_per_run) {
+  const auto dir = make_campaign(1, points_per_run);
+  std::string manifest;
+  {
+    std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "rb");
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+      manifest.append(buffer, n);
+    }
+    std::fclose(f);
+  }
+  for (const char* run : {"tare", "wind_1"}) {
+    write_lvm(dir / fmt::format("runs/{}.csv", run), dir / fmt::format("runs/{}.lvm", run));
+    const std::string from = fmt::format("file = \"runs/{}.csv\"", run);
+    manifest.replace(manifest.find(from), from.size(),
+                     fmt::format("file = \"runs/{}.lvm\"\nlayout = \"lvm\"", run));
+  }
+  manifest += R"(
+[[layout]]
+id = "lvm"
+format = "labview-lvm"
+rows = "sample"
+
+[layout.columns]
+phase = "Phase"
+alpha_deg = "Alpha"
+beta_deg = "Beta"
+q_Pa = "Q"
+p_Pa = { column = "P", unit = "kPa" }
+T_K = { index = 7, unit = "K" }
+N1 = "N1"
+N2 = "N2"
+AF = "AF"
+S1 = "S1"
+S2 = "S2"
+RM = "RM"
+
+[layout.phase_values]
+zero = ["0"]
+data = ["1"]
+)";
+  std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "wb");
+  std::fputs(manifest.c_str(), f);
+  std::fclose(f);
+  return dir;
+}
+
 void remove_campaign(const std::filesystem::path& dir) {
   const char* keep = std::getenv("SITFLY_BENCH_KEEP");
   if (keep != nullptr && std::string(keep) == "1") {
@@ -352,6 +456,15 @@ void BM_ReadLayoutFile(benchmark::State& state) {
   remove_campaign(dir);
 }
 
+// The layout reader alone over the same run as BM_ReadRunFile, as an LVM file.
+void BM_ReadLvmFile(benchmark::State& state) {
+  const auto dir = make_lvm_campaign(1000);
+  const auto campaign = sitfly::campaign::read_campaign(dir);
+  read_every_sample(
+      state, [&] { return sitfly::campaign::RunSource(campaign, *campaign.find_run("A-1")); });
+  remove_campaign(dir);
+}
+
 // End to end on the export form of BM_ReduceCampaign/1/1000/0's campaign.
 void BM_ReduceLayoutCampaign(benchmark::State& state) {
   const auto dir = make_export_campaign(1000);
@@ -402,6 +515,12 @@ BENCHMARK(BM_ReadRunFile)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_ReadLayoutFile)
+    ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kDataOnly))
+    ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kZeroOnly))
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_ReadLvmFile)
     ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kDataOnly))
     ->Arg(static_cast<int>(sitfly::campaign::PhaseFilter::kZeroOnly))
     ->Iterations(3)

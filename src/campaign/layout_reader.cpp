@@ -167,10 +167,15 @@ std::pair<std::string_view, std::string_view> header_entry(std::string_view line
 //
 // As the run-file reader's fast path: each field is read where it starts, with no split
 // and no copy; anything unusual gives up (nullptr) and the general path parses the line
-// again with the same values and the diagnostics.
+// again with the same values and the diagnostics. The line handed to them is followed by
+// its line end ('\n' or '\r': LineReader keeps it after the view), a sentinel that ends
+// the digit loops without a test of the line's end.
 
 inline bool is_blank_char(char c) {
   return c == ' ' || c == '\t';
+}
+inline unsigned digit_of(char c) {
+  return static_cast<unsigned>(static_cast<unsigned char>(c)) - unsigned{'0'};
 }
 
 // The end of a field starting at p: its separator (or, with runs of blanks, its first
@@ -188,13 +193,16 @@ inline const char* field_end(const char* p, const char* end, char separator, boo
   return p;
 }
 
-// After a field's last character: trailing blanks (delimited fields), then the field must
-// end. nullptr otherwise.
+// After a field's last character: trailing blanks that are not the separator (a tab
+// separates LVM fields), then the field must end. nullptr otherwise.
 inline const char* close_field(const char* p, const char* end, char separator, bool whitespace) {
-  if (whitespace) {
-    return (p == end || is_blank_char(*p)) ? p : nullptr;
+  if (p == end || *p == separator) {
+    return p;  // the common case first
   }
-  while (p != end && (is_blank_char(*p) || *p == '\r')) {
+  if (whitespace) {
+    return is_blank_char(*p) ? p : nullptr;
+  }
+  while (p != end && *p != separator && (is_blank_char(*p) || *p == '\r')) {
     ++p;
   }
   return (p == end || *p == separator) ? p : nullptr;
@@ -203,7 +211,7 @@ inline const char* close_field(const char* p, const char* end, char separator, b
 // [blanks][+|-]digits[(.|decimal)digits] of at most 18 digits, then the field's end.
 inline const char* scan_decimal(const char* p, const char* end, char separator, bool whitespace,
                                 char decimal, std::int64_t& mantissa, int& fraction) {
-  while (!whitespace && p != end && is_blank_char(*p)) {
+  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
     ++p;
   }
   bool negative = false;
@@ -211,18 +219,18 @@ inline const char* scan_decimal(const char* p, const char* end, char separator, 
     negative = *p == '-';
     ++p;
   }
-  std::int64_t m = 0;
+  std::uint64_t m = 0;  // wraps past 19 digits, but is then not used
   const char* const first = p;
-  while (p != end && static_cast<unsigned>(*p - '0') < 10U) {
-    m = m * 10 + (*p - '0');
+  while (digit_of(*p) < 10) {  // the line end after the line stops it
+    m = m * 10 + digit_of(*p);
     ++p;
   }
   long digits = p - first;
   fraction = 0;
   if (p != end && (*p == decimal || *p == '.')) {
     const char* const point = ++p;
-    while (p != end && static_cast<unsigned>(*p - '0') < 10U) {
-      m = m * 10 + (*p - '0');
+    while (digit_of(*p) < 10) {
+      m = m * 10 + digit_of(*p);
       ++p;
     }
     fraction = static_cast<int>(p - point);
@@ -231,7 +239,72 @@ inline const char* scan_decimal(const char* p, const char* end, char separator, 
   if (digits == 0 || digits > 18 || (negative && m == 0)) {
     return nullptr;
   }
-  mantissa = negative ? -m : m;
+  mantissa = negative ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
+  return close_field(p, end, separator, whitespace);
+}
+
+// [blanks][-]digits (at most 18)[blanks], then the field's end: the point number, as
+// std::from_chars of the trimmed field.
+inline const char* scan_integer(const char* p, const char* end, char separator, bool whitespace,
+                                long long& value) {
+  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
+    ++p;
+  }
+  const bool negative = p != end && *p == '-';
+  p += negative ? 1 : 0;
+  long long v = 0;
+  const char* const first = p;
+  while (digit_of(*p) < 10 && p - first < 18) {
+    v = v * 10 + static_cast<long long>(digit_of(*p));
+    ++p;
+  }
+  if (p == first || digit_of(*p) < 10) {
+    return nullptr;
+  }
+  value = negative ? -v : v;
+  return close_field(p, end, separator, whitespace);
+}
+
+// [blanks]H:M:S[(.|decimal)f][blanks] (1 or 2 digits per part, fraction digits past the
+// ninth dropped), then the field's end: as parse_clock_ns() of the trimmed field.
+inline const char* scan_clock(const char* p, const char* end, char separator, bool whitespace,
+                              char decimal, long long& clock_ns) {
+  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
+    ++p;
+  }
+  long long part[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    if (digit_of(*p) >= 10) {
+      return nullptr;
+    }
+    part[k] = digit_of(*p++);
+    if (digit_of(*p) < 10) {
+      part[k] = part[k] * 10 + digit_of(*p++);
+    }
+    if (k < 2) {
+      if (p == end || *p != ':') {
+        return nullptr;
+      }
+      ++p;
+    }
+  }
+  if (part[0] > 23 || part[1] > 59 || part[2] > 59) {
+    return nullptr;
+  }
+  long long ns = ((part[0] * 60 + part[1]) * 60 + part[2]) * kNsPerSecond;
+  if (p != end && (*p == '.' || *p == decimal)) {
+    const char* const first = ++p;
+    long long scale = kNsPerSecond / 10;
+    while (digit_of(*p) < 10) {
+      ns += digit_of(*p) * scale;  // past the ninth digit scale is 0: dropped
+      scale /= 10;
+      ++p;
+    }
+    if (p == first) {
+      return nullptr;
+    }
+  }
+  clock_ns = ns;
   return close_field(p, end, separator, whitespace);
 }
 
@@ -736,43 +809,44 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
       p = field_end(p, end, separator, whitespace);
       continue;
     }
-    if (role == kPhaseQ || role == kPointQ || (role == kTimeQ && clock_)) {
+    if (role == kPhaseQ) {
       const char* const e = field_end(p, end, separator, whitespace);
       const std::string_view text = trim_blanks({p, static_cast<std::size_t>(e - p)});
       p = e;
-      if (role == kPhaseQ) {
-        if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
-            layout_.zero_values.end()) {
-          phase = Phase::kZero;
-        } else if (std::find(layout_.data_values.begin(), layout_.data_values.end(), text) ==
-                   layout_.data_values.end()) {
-          return false;
-        }
-      } else if (role == kPointQ) {
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), point);
-        if (text.empty() || r.ec != std::errc{} || r.ptr != text.data() + text.size()) {
-          return false;
-        }
-      } else {
-        const auto ns = parse_clock_ns(text, decimal_);
-        if (!ns) {
-          return false;
-        }
-        clock_ns = *ns;
+      if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
+          layout_.zero_values.end()) {
+        phase = Phase::kZero;
+      } else if (std::find(layout_.data_values.begin(), layout_.data_values.end(), text) ==
+                 layout_.data_values.end()) {
+        return false;
       }
       continue;
     }
-    std::int64_t mantissa = 0;
-    int fraction = 0;
-    p = scan_decimal(p, end, separator, whitespace, decimal_, mantissa, fraction);
-    if (p == nullptr) {
-      return false;
-    }
-    if (role == kXValueRole) {
-      if (!x_value_seconds(mantissa, fraction, x_value)) {
+    if (role == kPointQ) {
+      p = scan_integer(p, end, separator, whitespace, point);
+    } else if (role == kTimeQ && clock_) {
+      p = scan_clock(p, end, separator, whitespace, decimal_, clock_ns);
+    } else {
+      std::int64_t mantissa = 0;
+      int fraction = 0;
+      p = scan_decimal(p, end, separator, whitespace, decimal_, mantissa, fraction);
+      if (p == nullptr) {
         return false;
       }
-    } else if (!short_value(role, mantissa, fraction, value[role])) {
+      const Conversion& k = conversion_[role < kQuantityCount ? role : std::size_t{kTimeQ}];
+      if (role == kXValueRole) {
+        if (!x_value_seconds(mantissa, fraction, x_value)) {
+          return false;
+        }
+      } else if (!k.exact && mantissa <= kTwoPow53 && mantissa >= -kTwoPow53) {
+        // Clinger's fast path, as short_value() (at most 18 digits: fraction <= 18).
+        const double x = static_cast<double>(mantissa) / kPow10[fraction];
+        value[role] = k.linear ? k.scale * x + k.offset : x;
+      } else if (!short_value(role, mantissa, fraction, value[role])) {
+        return false;
+      }
+    }
+    if (p == nullptr) {
       return false;
     }
   }
