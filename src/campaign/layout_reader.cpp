@@ -211,14 +211,11 @@ inline const char* close_field(const char* p, const char* end, char separator, b
 // [blanks][+|-]digits[(.|decimal)digits] of at most 18 digits, then the field's end.
 inline const char* scan_decimal(const char* p, const char* end, char separator, bool whitespace,
                                 char decimal, std::int64_t& mantissa, int& fraction) {
-  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
+  while (!whitespace && *p != separator && is_blank_char(*p)) {  // the line end stops it
     ++p;
   }
-  bool negative = false;
-  if (p != end && (*p == '-' || *p == '+')) {
-    negative = *p == '-';
-    ++p;
-  }
+  const bool negative = *p == '-';
+  p += (negative || *p == '+') ? 1 : 0;
   std::uint64_t m = 0;  // wraps past 19 digits, but is then not used
   const char* const first = p;
   while (digit_of(*p) < 10) {  // the line end after the line stops it
@@ -227,7 +224,7 @@ inline const char* scan_decimal(const char* p, const char* end, char separator, 
   }
   long digits = p - first;
   fraction = 0;
-  if (p != end && (*p == decimal || *p == '.')) {
+  if (*p == decimal || *p == '.') {  // the line end is neither
     const char* const point = ++p;
     while (digit_of(*p) < 10) {
       m = m * 10 + digit_of(*p);
@@ -475,6 +472,7 @@ void LayoutReader::resolve_columns(std::string_view names_line, long line) {
                   (!layout_.maps(kPointQ) && layout_.rows == RowForm::kPoint);
   // What each field is, for the one-pass parser; a field in two roles: general path only.
   clock_ = layout_.maps(kTimeQ) && layout_.columns[kTimeQ]->clock;
+  single_phase_values_ = layout_.zero_values.size() == 1 && layout_.data_values.size() == 1;
   role_.assign(needed_fields_, kIgnoreRole);
   fast_ = true;
   auto assign = [&](std::size_t field, std::uint8_t role) {
@@ -488,6 +486,12 @@ void LayoutReader::resolve_columns(std::string_view names_line, long line) {
   }
   if (x_value_ != kNone) {
     assign(x_value_, kXValueRole);
+  }
+  plain_.assign(needed_fields_, 0);
+  for (std::size_t i = 0; i < needed_fields_; ++i) {
+    const std::uint8_t q = role_[i];
+    plain_[i] = q < kQuantityCount && q != kPointQ && q != kPhaseQ && !(q == kTimeQ && clock_) &&
+                !conversion_[q].exact && !conversion_[q].linear;
   }
 }
 
@@ -744,53 +748,108 @@ bool LayoutReader::time_of(RunSample& s) {
   return true;
 }
 
-bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSample& s,
-                              LineKind& kind) {
+inline bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSample& s,
+                                     LineKind& kind) {
+  if (filter == PhaseFilter::kZeroOnly && layout_.maps(kPhaseQ) && !uses_ordinal_ &&
+      skip_data_line(line, kind)) {
+    return true;
+  }
+  return whitespace_ ? parse_fields<true>(line, filter, s, kind)
+                     : parse_fields<false>(line, filter, s, kind);
+}
+
+bool LayoutReader::phase_of(std::string_view text, Phase& phase) const {
+  if (single_phase_values_) {  // the common case: one value each, compared directly
+    if (text == layout_.zero_values.front()) {
+      phase = Phase::kZero;
+      return true;
+    }
+    return text == layout_.data_values.front();
+  }
+  if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
+      layout_.zero_values.end()) {
+    phase = Phase::kZero;
+    return true;
+  }
+  return std::find(layout_.data_values.begin(), layout_.data_values.end(), text) !=
+         layout_.data_values.end();
+}
+
+// Zero pass: a data line is skipped after its phase (and clock) only; its other fields,
+// and any problem in them, are the data pass's.
+bool LayoutReader::skip_data_line(std::string_view line, LineKind& kind) {
+  const char* const end = line.data() + line.size();
+  const char separator = separator_;
+  const bool whitespace = whitespace_;
+  std::string_view phase_text;
+  long long clock_ns = 0;
+  bool clock_read = !clock_;
+  const std::size_t last =
+      clock_ ? std::max(position_[kPhaseQ], position_[kTimeQ]) : position_[kPhaseQ];
+  const char* q = line.data();
+  for (std::size_t i = 0; i <= last; ++i) {
+    if (whitespace) {
+      while (q != end && is_blank_char(*q)) {
+        ++q;
+      }
+    }
+    const char* e = nullptr;
+    if (clock_ && i == position_[kTimeQ]) {  // read where it starts, its end found on the way
+      e = scan_clock(q, end, separator, whitespace, decimal_, clock_ns);
+      clock_read = e != nullptr;
+    }
+    if (e == nullptr) {
+      e = field_end(q, end, separator, whitespace);
+    }
+    if (i == position_[kPhaseQ]) {
+      phase_text = trim_blanks({q, static_cast<std::size_t>(e - q)});
+    }
+    if (e == end) {
+      break;
+    }
+    q = whitespace ? e : e + 1;
+  }
+  const bool data = single_phase_values_
+                        ? phase_text == layout_.data_values.front()
+                        : std::find(layout_.data_values.begin(), layout_.data_values.end(),
+                                    phase_text) != layout_.data_values.end();
+  if (data) {
+    if (!clock_read) {
+      kind = LineKind::kSkipped;
+      return true;
+    }
+    if (clock_) {
+      clock_seconds(clock_ns);
+    }
+    kind = LineKind::kOtherPhase;
+    return true;
+  }
+  return false;
+}
+
+template <bool kWhitespace>
+bool LayoutReader::parse_fields(std::string_view line, PhaseFilter filter, RunSample& s,
+                                LineKind& kind) {
   const char* p = line.data();
   const char* const end = p + line.size();
   const char separator = separator_;
-  const bool whitespace = whitespace_;
-  if (filter == PhaseFilter::kZeroOnly && layout_.maps(kPhaseQ) && !uses_ordinal_) {
-    // Zero pass: a data line is skipped after its phase (and clock) only; its other
-    // fields, and any problem in them, are the data pass's.
-    const auto field = [&](std::size_t index) {
-      const char* q = p;
-      for (std::size_t i = 0;; ++i) {
-        if (whitespace) {
-          while (q != end && is_blank_char(*q)) {
-            ++q;
-          }
-        }
-        const char* const e = field_end(q, end, separator, whitespace);
-        if (i == index) {
-          return trim_blanks({q, static_cast<std::size_t>(e - q)});
-        }
-        if (e == end) {
-          return std::string_view();
-        }
-        q = whitespace ? e : e + 1;
-      }
-    };
-    if (std::find(layout_.data_values.begin(), layout_.data_values.end(),
-                  field(position_[kPhaseQ])) != layout_.data_values.end()) {
-      if (clock_) {
-        const auto ns = parse_clock_ns(field(position_[kTimeQ]), decimal_);
-        if (!ns) {
-          kind = LineKind::kSkipped;
-          return true;
-        }
-        clock_seconds(*ns);
-      }
-      kind = LineKind::kOtherPhase;
-      return true;
-    }
-  }
-  std::array<double, kQuantityCount> value{};
+  constexpr bool whitespace = kWhitespace;
+  // The members the loop reads, as locals: the stores into the sample could alias them.
+  const char decimal = decimal_;
+  const bool clock = clock_;
+  const std::uint8_t* const roles = role_.data();
+  const std::uint8_t* const plain = plain_.data();
+  const std::size_t fields = needed_fields_;
+  // Each quantity's value is read straight into the sample (a line the general path
+  // parses again is overwritten there; set conditions have no field).
+  double* const target[kQuantityCount] = {
+      &s.time_s, nullptr,   nullptr,   &s.alpha_deg, &s.beta_deg, &s.q_Pa,   &s.p_Pa,
+      &s.T_K,    &s.raw[0], &s.raw[1], &s.raw[2],    &s.raw[3],   &s.raw[4], &s.raw[5]};
   long long clock_ns = 0;
   double x_value = 0.0;
   long long point = 0;
   Phase phase = Phase::kData;
-  for (std::size_t i = 0; i < needed_fields_; ++i) {
+  for (std::size_t i = 0; i < fields; ++i) {
     if (whitespace) {
       while (p != end && is_blank_char(*p)) {
         ++p;
@@ -804,7 +863,18 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
       }
       ++p;  // the separator
     }
-    const std::uint8_t role = role_[i];
+    const std::uint8_t role = roles[i];
+    if (plain[i] != 0) {  // the common field: a short decimal in the campaign's unit
+      std::int64_t mantissa = 0;
+      int fraction = 0;
+      p = scan_decimal(p, end, separator, whitespace, decimal, mantissa, fraction);
+      if (p == nullptr || mantissa > kTwoPow53 || mantissa < -kTwoPow53) {
+        return false;
+      }
+      // Clinger's fast path, as short_value() (at most 18 digits: fraction <= 18).
+      *target[role] = static_cast<double>(mantissa) / kPow10[fraction];
+      continue;
+    }
     if (role == kIgnoreRole) {
       p = field_end(p, end, separator, whitespace);
       continue;
@@ -813,23 +883,19 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
       const char* const e = field_end(p, end, separator, whitespace);
       const std::string_view text = trim_blanks({p, static_cast<std::size_t>(e - p)});
       p = e;
-      if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
-          layout_.zero_values.end()) {
-        phase = Phase::kZero;
-      } else if (std::find(layout_.data_values.begin(), layout_.data_values.end(), text) ==
-                 layout_.data_values.end()) {
+      if (!phase_of(text, phase)) {
         return false;
       }
       continue;
     }
     if (role == kPointQ) {
       p = scan_integer(p, end, separator, whitespace, point);
-    } else if (role == kTimeQ && clock_) {
-      p = scan_clock(p, end, separator, whitespace, decimal_, clock_ns);
+    } else if (role == kTimeQ && clock) {
+      p = scan_clock(p, end, separator, whitespace, decimal, clock_ns);
     } else {
       std::int64_t mantissa = 0;
       int fraction = 0;
-      p = scan_decimal(p, end, separator, whitespace, decimal_, mantissa, fraction);
+      p = scan_decimal(p, end, separator, whitespace, decimal, mantissa, fraction);
       if (p == nullptr) {
         return false;
       }
@@ -841,8 +907,8 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
       } else if (!k.exact && mantissa <= kTwoPow53 && mantissa >= -kTwoPow53) {
         // Clinger's fast path, as short_value() (at most 18 digits: fraction <= 18).
         const double x = static_cast<double>(mantissa) / kPow10[fraction];
-        value[role] = k.linear ? k.scale * x + k.offset : x;
-      } else if (!short_value(role, mantissa, fraction, value[role])) {
+        *target[role] = k.linear ? k.scale * x + k.offset : x;
+      } else if (!short_value(role, mantissa, fraction, *target[role])) {
         return false;
       }
     }
@@ -862,20 +928,16 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
     kind = LineKind::kOtherPhase;
     return true;
   }
-  if (!clock_) {
-    s.time_s = layout_.maps(kTimeQ) ? value[kTimeQ]
-               : x_value_ != kNone  ? x_value
-                                    : static_cast<double>(ordinal);
+  if (!clock_ && !layout_.maps(kTimeQ)) {
+    s.time_s = x_value_ != kNone ? x_value : static_cast<double>(ordinal);
   }
   s.point = layout_.maps(kPointQ)             ? point
             : layout_.rows == RowForm::kPoint ? ordinal
                                               : std::max(segment_, 0LL);
-  double* const set_target[5] = {&s.alpha_deg, &s.beta_deg, &s.q_Pa, &s.p_Pa, &s.T_K};
   for (std::size_t k = 0; k < 5; ++k) {
-    *set_target[k] = set_[k] ? *set_[k] : value[kAlphaQ + k];
-  }
-  for (std::size_t c = 0; c < 6; ++c) {
-    s.raw[c] = value[kChannel0Q + c];
+    if (set_[k]) {
+      *target[kAlphaQ + k] = *set_[k];
+    }
   }
   kind = LineKind::kSample;
   return true;
@@ -883,10 +945,6 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
 
 LayoutReader::LineKind LayoutReader::parse(std::string_view line, PhaseFilter filter,
                                            RunSample& s) {
-  LineKind fast = LineKind::kSample;
-  if (fast_ && parse_fast(line, filter, s, fast)) {
-    return fast;
-  }
   const bool zero_pass = filter == PhaseFilter::kZeroOnly;
   if (split(line, needed_fields_) < needed_fields_) {
     if (zero_pass) {
@@ -981,7 +1039,8 @@ RunFileReader::Status LayoutReader::next(RunSample& sample, Diagnostic& diagnost
         t.substr(0, layout_.comment_prefix.size()) == layout_.comment_prefix) {
       continue;
     }
-    if (layout_.format == LayoutFormat::kLabviewLvm && header_entry(t).first == "Channels") {
+    if (layout_.format == LayoutFormat::kLabviewLvm && t.front() == 'C' &&
+        header_entry(t).first == "Channels") {
       read_lvm_segment_header(t);
       continue;
     }
@@ -991,7 +1050,10 @@ RunFileReader::Status LayoutReader::next(RunSample& sample, Diagnostic& diagnost
       }
       return cut_line(line, sample, diagnostic);
     }
-    const LineKind kind = parse(line, filter, sample);
+    LineKind kind = LineKind::kSample;
+    if (!fast_ || !parse_fast(line, filter, sample, kind)) {
+      kind = parse(line, filter, sample);
+    }
     if (kind == LineKind::kSkipped) {
       continue;
     }

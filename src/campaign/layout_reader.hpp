@@ -88,12 +88,22 @@ class LayoutReader {
   void read_lvm_segment_header(std::string_view first_line);
   void resolve_columns(std::string_view names_line, long line);
   std::size_t split(std::string_view line, std::size_t max_fields);
+  /// The general path (after the one-pass parser gave up): split, then every rule in turn.
   LineKind parse(std::string_view line, PhaseFilter filter, RunSample& s);
   bool number(std::size_t quantity, double& value);
   bool short_value(std::size_t quantity, std::int64_t mantissa, int fraction, double& value) const;
   double clock_seconds(long long clock_ns);
   bool x_value_seconds(std::int64_t mantissa, int fraction, double& time_s) const;
+  /// The one-pass parser: true when it read the line (its kind set), false when the
+  /// general path must parse it.
   bool parse_fast(std::string_view line, PhaseFilter filter, RunSample& s, LineKind& kind);
+  /// A phase field's text: false when it is neither a zero nor a data value; a zero
+  /// value sets `phase` to kZero (else it is left as it is).
+  bool phase_of(std::string_view text, Phase& phase) const;
+  /// Zero pass: true (kind set) when the line is a data line, read up to its phase and clock.
+  bool skip_data_line(std::string_view line, LineKind& kind);
+  template <bool kWhitespace>
+  bool parse_fields(std::string_view line, PhaseFilter filter, RunSample& s, LineKind& kind);
   bool time_of(RunSample& s);
   RunFileReader::Status cut_line(std::string_view line, RunSample& sample, Diagnostic& d);
 
@@ -111,10 +121,12 @@ class LayoutReader {
   std::size_t x_value_ = static_cast<std::size_t>(-1);  ///< LVM X_Value column
   static constexpr std::uint8_t kIgnoreRole = 255;
   static constexpr std::uint8_t kXValueRole = 254;
-  std::vector<std::uint8_t> role_;  ///< per field up to the needed: its Quantity or a role
-  bool fast_ = false;               ///< the one-pass parser may be tried
-  bool clock_ = false;              ///< time_s is a clock column
-  bool uses_ordinal_ = false;       ///< the line's ordinal stands for time or point
+  std::vector<std::uint8_t> plain_;   ///< per field: a decimal taken as it is (no conversion)
+  std::vector<std::uint8_t> role_;    ///< per field up to the needed: its Quantity or a role
+  bool fast_ = false;                 ///< the one-pass parser may be tried
+  bool clock_ = false;                ///< time_s is a clock column
+  bool single_phase_values_ = false;  ///< one zero and one data value
+  bool uses_ordinal_ = false;         ///< the line's ordinal stands for time or point
   /// Each quantity's unit conversion, as short_value() applies it.
   struct Conversion {
     bool exact = false;  ///< decimal-exact with a power of ten or an offset

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -271,6 +272,140 @@ data = ["1"]
   EXPECT_EQ(s[3].time_s, 2.75);
   EXPECT_EQ(s[2].raw[5], 2.5);  // decimal comma
   EXPECT_EQ(s[3].line, 21);
+}
+
+// A delimited file of `lines` random lines (clock time, point, phase, alpha, beta, q,
+// p in hPa, T in deg C, six channels, the last scaled), its fields padded with blanks,
+// signed and unsigned, as `separator` and `decimal` write them; with `exponent`, one
+// channel field of every line is written with an exponent (the same decimal), so that
+// the one-pass parser gives the line up to the general path.
+std::string random_export(std::uint64_t seed, int lines, char separator, char decimal,
+                          bool exponent) {
+  std::mt19937_64 rng(seed);
+  const auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  const std::string sep(1, separator);
+  const bool blanks = separator != ' ';  // padding only where blanks do not separate
+  const auto pad = [&](const std::string& text) {
+    return blanks ? std::string(static_cast<std::size_t>(pick(2)), ' ') + text +
+                        std::string(static_cast<std::size_t>(pick(2)), ' ')
+                  : text;
+  };
+  // A decimal of `digits` digits with `fraction` after the mark; or its exponent form.
+  const auto number = [&](int digits, int fraction, bool signed_, bool as_exponent) {
+    long long m = 0;
+    for (int k = 0; k < digits; ++k) {
+      m = m * 10 + pick(10);
+    }
+    const bool negative = signed_ && pick(2) == 1 && m != 0;
+    const bool plus = signed_ && !negative && pick(4) == 0;
+    if (as_exponent) {  // the same draws either way: the two files differ in this field only
+      return fmt::format("{}{}E-{}", negative ? "-" : "", m, fraction);
+    }
+    std::string text = fmt::format("{:0{}}", m, fraction + 1);
+    if (fraction > 0) {
+      text.insert(text.size() - static_cast<std::size_t>(fraction), 1, decimal);
+    }
+    return (negative ? "-" : (plus ? "+" : "")) + text;
+  };
+  std::string out =
+      fmt::format("Time{0}Pt{0}Ph{0}A{0}B{0}Q{0}P{0}T{0}N1{0}N2{0}AF{0}S1{0}S2{0}RM\n", sep);
+  long long ms = (23 * 3600 + 59 * 60) * 1000LL;
+  for (int i = 0; i < lines; ++i) {
+    ms += 1 + pick(900);
+    const long long day = ms % (86400 * 1000LL);
+    std::vector<std::string> f = {
+        fmt::format("{}:{:02}:{:02}{}{:03}", day / 3600000, day / 60000 % 60, day / 1000 % 60,
+                    pick(2) == 0 ? '.' : decimal, day % 1000),
+        std::to_string(pick(40)),
+        pick(5) == 0 ? "Z" : "D",
+        number(1 + pick(4), pick(3), true, false),
+        number(1, 0, true, false),
+        number(3 + pick(3), pick(3), false, false),
+        number(6, 2, false, false),
+        number(1 + pick(4), pick(3), true, false)};
+    const int exponent_field = pick(6);
+    for (int c = 0; c < 6; ++c) {
+      f.push_back(number(1 + pick(7), pick(7), true, exponent && c == exponent_field));
+    }
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      out += pad(f[k]) + (k + 1 < f.size() ? sep : "\n");
+    }
+  }
+  return out;
+}
+
+TEST(LayoutReader, OnePassParserAgreesWithTheGeneralPath) {
+  // Each form read twice: as written (the one-pass parser) and with one field per line
+  // in exponent form (every line through the general path): the same samples, bit for bit.
+  struct Form {
+    const char* delimiter;
+    char separator;
+    char decimal;
+  };
+  for (const Form form : {Form{"semicolon", ';', ','}, Form{"tab", '\t', '.'},
+                          Form{"comma", ',', '.'}, Form{"whitespace", ' ', ','}}) {
+    const std::string layout = fmt::format(R"(
+[[layout]]
+id = "f"
+format = "delimited"
+delimiter = "{}"
+decimal = "{}"
+header_line = 1
+
+[layout.columns]
+time_s = {{ column = "Time", unit = "clock" }}
+point = "Pt"
+phase = "Ph"
+alpha_deg = "A"
+beta_deg = "B"
+q_Pa = "Q"
+p_Pa = {{ column = "P", unit = "hPa" }}
+T_K = {{ column = "T", unit = "degC" }}
+N1 = "N1"
+N2 = "N2"
+AF = "AF"
+S1 = "S1"
+S2 = "S2"
+RM = {{ column = "RM", scale = 2.0, offset = -1.0 }}
+
+[layout.phase_values]
+zero = ["Z"]
+data = ["D"]
+)",
+                                           form.delimiter, form.decimal);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(fmt::format("{}, seed {}", form.delimiter, seed));
+      TinyCampaign plain_dir("one-pass");
+      TinyCampaign general_dir("general");
+      const Campaign plain = layout_campaign(
+          plain_dir, layout, random_export(seed, 400, form.separator, form.decimal, false));
+      const Campaign general = layout_campaign(
+          general_dir, layout, random_export(seed, 400, form.separator, form.decimal, true));
+      for (const PhaseFilter filter :
+           {PhaseFilter::kAll, PhaseFilter::kDataOnly, PhaseFilter::kZeroOnly}) {
+        const auto a = samples(plain, filter);
+        const auto b = samples(general, filter);
+        ASSERT_EQ(a.size(), b.size());
+        ASSERT_GT(a.size(), 20U);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          SCOPED_TRACE(fmt::format("sample {} (line {})", i, a[i].line));
+          EXPECT_EQ(a[i].line, b[i].line);
+          EXPECT_EQ(a[i].point, b[i].point);
+          EXPECT_EQ(a[i].phase, b[i].phase);
+          const double va[] = {a[i].time_s, a[i].alpha_deg, a[i].beta_deg,
+                               a[i].q_Pa,   a[i].p_Pa,      a[i].T_K};
+          const double vb[] = {b[i].time_s, b[i].alpha_deg, b[i].beta_deg,
+                               b[i].q_Pa,   b[i].p_Pa,      b[i].T_K};
+          for (std::size_t k = 0; k < 6; ++k) {
+            EXPECT_EQ(va[k], vb[k]) << "quantity " << k;
+          }
+          for (std::size_t c = 0; c < 6; ++c) {
+            EXPECT_EQ(a[i].raw[c], b[i].raw[c]) << "channel " << c;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
