@@ -1,6 +1,7 @@
 // `sitfly reduce CAMPAIGN_DIR -o OUT_DIR`: reduce a tunnel campaign to coefficients
 // (reduction/reduce.hpp). Writes OUT_DIR/coefficients.csv and OUT_DIR/reduction.json;
-// rejections are summarised on stderr. Exit 0 when points were reduced, 1 otherwise.
+// rejections and notices are summarised on stderr. Exit 0 when points were reduced, 1
+// otherwise.
 #include <iostream>
 #include <map>
 
@@ -25,7 +26,8 @@ int run_reduce(const Args& args) {
                      "campaign directory (holds campaign.toml)")(
       "output,o", po::value(&out_dir)->required(), "output directory")(
       "max-listed", checked(&max_listed, integer_at_least(0))->default_value(20),
-      "number of rejections printed on stderr (all are in reduction.json)")(
+      "number of diagnostics (rejections, notices) printed on stderr (all are in "
+      "reduction.json)")(
       "newton-max-iterations",
       checked(&options.newton.max_iterations, integer_at_least(1))->default_value(50),
       "iterative calibration: Newton steps before a sample fails");
@@ -46,11 +48,18 @@ int run_reduce(const Args& args) {
     for (const auto& d : result.diagnostics) {
       ++by_rule[d.rule];
     }
-    std::string summary;
+    std::string rejections;  // samples, points or runs dropped
+    std::string notices;     // nothing dropped
     for (const auto& [rule, n] : by_rule) {
+      std::string& summary = reduction::is_notice_rule(rule) ? notices : rejections;
       summary += fmt::format("{}{} {}", summary.empty() ? "" : ", ", n, rule);
     }
-    std::cerr << "sitfly reduce: diagnostics: " << summary << "\n";
+    for (const auto& [label, summary] :
+         {std::pair{"rejections", &rejections}, std::pair{"notices", &notices}}) {
+      if (!summary->empty()) {
+        std::cerr << "sitfly reduce: " << label << ": " << *summary << "\n";
+      }
+    }
     for (std::size_t i = 0; i < result.diagnostics.size() && i < max_listed; ++i) {
       std::cerr << "  " << to_string(result.diagnostics[i]) << "\n";
     }

@@ -249,6 +249,10 @@ class Reducer {
 
 }  // namespace
 
+bool is_notice_rule(std::string_view rule) {
+  return rule == "no_end_zero" || rule == "zero_lines_unused";
+}
+
 Result reduce_campaign(const Campaign& campaign, const Options& options) {
   Result result;
   Reducer(campaign, options, result).run_all();

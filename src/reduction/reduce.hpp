@@ -21,7 +21,9 @@
 //
 // Tare and support runs are reduced first (to tables), then wind runs, each in manifest
 // order. Fatal problems were already thrown by read_campaign(); everything else becomes
-// a Diagnostic in the Result: a rejected sample (line), point (run/point) or run.
+// a Diagnostic in the Result: a rejection (a sample (line), point (run/point) or run
+// dropped) or a notice (nothing dropped, the message states the consequence:
+// is_notice_rule).
 //
 // Usage:
 //   const auto campaign = campaign::read_campaign(dir);
@@ -30,6 +32,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "campaign/campaign.hpp"
@@ -118,6 +121,12 @@ struct Result {
   std::vector<Diagnostic> diagnostics;
   Counts counts;
 };
+
+/// True for the rules of notices, diagnostics that drop nothing: `no_end_zero` (the run
+/// is reduced, the zero drift after its last zero is not corrected) and
+/// `zero_lines_unused` (a run that takes its zero from another run leaves its own zero
+/// lines unused). Every other rule is a rejection: a sample, point or run dropped.
+bool is_notice_rule(std::string_view rule);
 
 /// Reduce every run of a campaign (see the header comment).
 Result reduce_campaign(const campaign::Campaign& campaign, const Options& options = {});

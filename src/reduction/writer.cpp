@@ -115,9 +115,10 @@ std::string coefficients_csv(const Result& result) {
   return out;
 }
 
-Json reduction_json(const campaign::Campaign& c, const Result& result, const Options& options) {
-  Json j = Json::object();
-  // Contract 2: the campaign block identify passes on.
+namespace {
+
+// Contract 2: the campaign block identify passes on.
+Json campaign_block(const campaign::Campaign& c) {
   Json model = Json::object();
   model["name"] = c.model.name;
   model["reference_area_m2"] = c.model.reference_area_m2;
@@ -130,15 +131,16 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
   for (const auto& cfg : c.configurations) {
     configs.push_back({{"id", cfg.id}, {"description", cfg.description}, {"pose", cfg.pose}});
   }
-  j["campaign"] = {{"name", c.name},
-                   {"description", c.description},
-                   {"model", model},
-                   {"configurations", configs}};
+  return {{"name", c.name},
+          {"description", c.description},
+          {"model", model},
+          {"configurations", configs}};
+}
 
-  // Provenance: every input file by digest, and the settings in force.
+// Every input file by digest: run files read to their end were hashed as they were parsed
+// (RunReport::file_sha256); the others, and the manifest and calibration, are hashed here.
+Json input_digests(const campaign::Campaign& c, const Result& result) {
   Json inputs = Json::object();
-  // Run files read to their end were hashed as they were parsed (RunReport::file_sha256);
-  // the others, and the manifest and calibration, are hashed here.
   std::map<std::string, std::string> digest_of;
   for (const RunReport& r : result.runs) {
     if (!r.file_sha256.empty()) {
@@ -156,7 +158,10 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
       inputs[f] = it != digest_of.end() ? it->second : sha256_hex_of_file(c.directory / f);
     }
   }
-  const auto& fac = c.facility;
+  return inputs;
+}
+
+Json facility_settings(const campaign::Facility& fac) {
   Json facility = {{"name", fac.name},
                    {"test_section", std::string(campaign::to_string(fac.test_section))},
                    {"section_area_m2", fac.section_area_m2()},
@@ -175,102 +180,130 @@ Json reduction_json(const campaign::Campaign& c, const Result& result, const Opt
     facility["width_m"] = fac.width_m.value_or(0.0);
     facility["height_m"] = fac.height_m.value_or(0.0);
   }
+  return facility;
+}
+
+// The settings in force: facility, balance, Newton solve, weight tare, uncertainty methods.
+Json settings_block(const campaign::Campaign& c, const Options& options) {
   Json analytic = nullptr;
   if (c.model.mass_kg && c.model.cg_from_bmc_m) {
     analytic = {{"mass_kg", *c.model.mass_kg}, {"cg_from_bmc_m", vec3(*c.model.cg_from_bmc_m)}};
   }
-  j["provenance"] = {{"tool", std::string(kToolName)},
-                     {"version", std::string(kToolVersion)},
-                     {"command", "reduce"},
-                     {"spec", std::string(campaign::kCampaignFormat)},
-                     {"inputs", inputs},
-                     {"settings",
-                      {{"facility", facility},
-                       {"balance",
-                        {{"file", c.balance_file},
-                         {"name", c.balance.name},
-                         {"axes", std::string(campaign::to_string(c.balance.axes))},
-                         {"form", std::string(campaign::to_string(c.balance.form))},
-                         {"channels", c.balance.channels},
-                         {"capacity", to_json_array(c.balance.capacity)},
-                         {"load_uncertainty", to_json_array(c.balance.load_uncertainty)}}},
-                       {"newton",
-                        {{"max_iterations", options.newton.max_iterations},
-                         {"relative_tolerance", options.newton.relative_tolerance}}},
-                       {"analytic_weight_tare", analytic},
-                       {"type_a",
-                        "mean of per-sample coefficients; u_A = s sqrt(tau/n), tau from Geyer's "
-                        "initial monotone sequence estimator, tau >= 1; where the campaign "
-                        "repeats a set condition (same configuration, alpha and beta within "
-                        "tare_angle_tolerance_deg, q within 5 %), u_A is the configuration's "
-                        "pooled standard deviation of the repeated points (GUM 4.2.8), flag "
-                        "'repeatability'"},
-                       {"type_b",
-                        "first-order propagation (central differences, one standard uncertainty) "
-                        "of load_uncertainty, q_uncertainty_rel and alpha_uncertainty_deg (alpha "
-                        "and beta)"}}}};
+  return {{"facility", facility_settings(c.facility)},
+          {"balance",
+           {{"file", c.balance_file},
+            {"name", c.balance.name},
+            {"axes", std::string(campaign::to_string(c.balance.axes))},
+            {"form", std::string(campaign::to_string(c.balance.form))},
+            {"channels", c.balance.channels},
+            {"capacity", to_json_array(c.balance.capacity)},
+            {"load_uncertainty", to_json_array(c.balance.load_uncertainty)}}},
+          {"newton",
+           {{"max_iterations", options.newton.max_iterations},
+            {"relative_tolerance", options.newton.relative_tolerance}}},
+          {"analytic_weight_tare", analytic},
+          {"type_a",
+           "mean of per-sample coefficients; u_A = s sqrt(tau/n), tau from Geyer's "
+           "initial monotone sequence estimator, tau >= 1; where the campaign "
+           "repeats a set condition (same configuration, alpha and beta within "
+           "tare_angle_tolerance_deg, q within 5 %), u_A is the configuration's "
+           "pooled standard deviation of the repeated points (GUM 4.2.8), flag "
+           "'repeatability'"},
+          {"type_b",
+           "first-order propagation (central differences, one standard uncertainty) "
+           "of load_uncertainty, q_uncertainty_rel and alpha_uncertainty_deg (alpha "
+           "and beta)"}};
+}
 
+Json counts_block(const Result& result) {
   const Counts& n = result.counts;
-  j["counts"] = {{"runs", n.runs},
-                 {"runs_reduced", n.runs_reduced},
-                 {"runs_rejected", n.runs_rejected},
-                 {"samples_read", n.samples_read},
-                 {"samples_rejected", n.samples_rejected},
-                 {"points_reduced", n.points_reduced},
-                 {"points_rejected", n.points_rejected},
-                 {"diagnostics", result.diagnostics.size()}};
-  j["status"] = result.ok ? "reduced" : "failed";
-  j["message"] = result.message;
+  return {{"runs", n.runs},
+          {"runs_reduced", n.runs_reduced},
+          {"runs_rejected", n.runs_rejected},
+          {"samples_read", n.samples_read},
+          {"samples_rejected", n.samples_rejected},
+          {"points_reduced", n.points_reduced},
+          {"points_rejected", n.points_rejected},
+          {"diagnostics", result.diagnostics.size()}};
+}
 
-  Json runs = Json::array();
-  for (const RunReport& r : result.runs) {
-    Json zero_points = Json::array();
-    for (const ZeroPoint& z : r.zeros) {
-      zero_points.push_back({{"point", z.point},
-                             {"first_line", z.first_line},
-                             {"samples", z.samples},
-                             {"time_s", z.time_s},
-                             {"reading", channels_object(c, z.reading)}});
-    }
-    Json drift = nullptr;
-    Json drift_rate = nullptr;
-    if (r.zeros.size() >= 2) {
-      const Vector6d d = r.zeros.back().reading - r.zeros.front().reading;
-      drift = channels_object(c, d);
-      const double dt = r.zeros.back().time_s - r.zeros.front().time_s;
-      if (dt > 0.0) {
-        drift_rate = channels_object(c, d / dt);
-      }
-    }
-    Json run = {{"id", r.id},
-                {"kind", std::string(campaign::to_string(r.kind))},
-                {"configuration", r.configuration},
-                {"file", r.file},
-                {"status", r.status == RunStatus::kReduced ? "reduced" : "rejected"}};
-    if (r.status == RunStatus::kRejected) {
-      run["reason"] = r.reason;
-    }
-    run["samples_read"] = r.samples_read;
-    run["samples_rejected"] = r.samples_rejected;
-    run["points_reduced"] = r.points_reduced;
-    run["points_rejected"] = r.points_rejected;
-    run["zero"] = {{"points", zero_points}, {"drift", drift}, {"drift_per_s", drift_rate}};
-    runs.push_back(run);
+// One run's report: counts and its zero points, with the drift between first and last.
+Json run_block(const campaign::Campaign& c, const RunReport& r) {
+  Json zero_points = Json::array();
+  for (const ZeroPoint& z : r.zeros) {
+    zero_points.push_back({{"point", z.point},
+                           {"first_line", z.first_line},
+                           {"samples", z.samples},
+                           {"time_s", z.time_s},
+                           {"reading", channels_object(c, z.reading)}});
   }
-  j["runs"] = runs;
+  Json drift = nullptr;
+  Json drift_rate = nullptr;
+  if (r.zeros.size() >= 2) {
+    const Vector6d d = r.zeros.back().reading - r.zeros.front().reading;
+    drift = channels_object(c, d);
+    const double dt = r.zeros.back().time_s - r.zeros.front().time_s;
+    if (dt > 0.0) {
+      drift_rate = channels_object(c, d / dt);
+    }
+  }
+  Json run = {{"id", r.id},
+              {"kind", std::string(campaign::to_string(r.kind))},
+              {"configuration", r.configuration},
+              {"file", r.file},
+              {"status", r.status == RunStatus::kReduced ? "reduced" : "rejected"}};
+  if (r.status == RunStatus::kRejected) {
+    run["reason"] = r.reason;
+  }
+  run["samples_read"] = r.samples_read;
+  run["samples_rejected"] = r.samples_rejected;
+  run["points_reduced"] = r.points_reduced;
+  run["points_rejected"] = r.points_rejected;
+  run["zero"] = {{"points", zero_points}, {"drift", drift}, {"drift_per_s", drift_rate}};
+  return run;
+}
 
+// {rule: count} of the rejections and of the notices, apart (a rejection count is of
+// samples, points or runs dropped; a notice drops nothing).
+void rule_counts(const Result& result, Json& j) {
   std::map<std::string, std::size_t> by_rule;
   for (const auto& d : result.diagnostics) {
     ++by_rule[d.rule];
   }
-  Json rules = Json::object();
+  Json rejections = Json::object();
+  Json notices = Json::object();
   for (const auto& [rule, count] : by_rule) {
-    rules[rule] = count;
+    (is_notice_rule(rule) ? notices : rejections)[rule] = count;
   }
-  j["rejections_by_rule"] = rules;
+  j["rejections_by_rule"] = rejections;
+  j["notices_by_rule"] = notices;
+}
+
+}  // namespace
+
+Json reduction_json(const campaign::Campaign& c, const Result& result, const Options& options) {
+  Json j = Json::object();
+  j["campaign"] = campaign_block(c);
+  j["provenance"] = {{"tool", std::string(kToolName)},
+                     {"version", std::string(kToolVersion)},
+                     {"command", "reduce"},
+                     {"spec", std::string(campaign::kCampaignFormat)},
+                     {"inputs", input_digests(c, result)},
+                     {"settings", settings_block(c, options)}};
+  j["counts"] = counts_block(result);
+  j["status"] = result.ok ? "reduced" : "failed";
+  j["message"] = result.message;
+  Json runs = Json::array();
+  for (const RunReport& r : result.runs) {
+    runs.push_back(run_block(c, r));
+  }
+  j["runs"] = runs;
+  rule_counts(result, j);
   Json diags = Json::array();
   for (const auto& d : result.diagnostics) {
-    diags.push_back(diagnostic_json(d));
+    Json entry = diagnostic_json(d);
+    entry["kind"] = is_notice_rule(d.rule) ? "notice" : "rejection";
+    diags.push_back(entry);
   }
   j["diagnostics"] = diags;
   return j;

@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 
 #include "../campaign/tiny_campaign.hpp"
 #include "common/csv_table.hpp"
+#include "common/json.hpp"
 
 namespace sitfly::reduction {
 namespace {
@@ -51,11 +53,22 @@ TEST_F(ReduceCli, ReducesAndSummarisesRejections) {
   const CliRun r = run_reduce(t);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("2 points reduced from 2 of 2 runs"), std::string::npos) << r.out;
-  // Neither run of the tiny campaign closes with a zero point: two no_end_zero.
-  EXPECT_NE(r.err.find("diagnostics: 2 no_end_zero, 1 wind_off"), std::string::npos) << r.err;
+  // The point without wind is a rejection (a point dropped). Neither run of the tiny
+  // campaign closes with a zero point: two no_end_zero, notices (both runs reduced).
+  EXPECT_NE(r.err.find("sitfly reduce: rejections: 1 wind_off\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sitfly reduce: notices: 2 no_end_zero\n"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("runs/A_1.csv:16 [A-1/3]: mean q 2 Pa"), std::string::npos) << r.err;
   EXPECT_EQ(read_csv_file(t.dir / "out" / "coefficients.csv").rows.size(), 2U);
-  EXPECT_TRUE(std::filesystem::exists(t.dir / "out" / "reduction.json"));
+  const Json log = parse_json(read_text_file(t.dir / "out" / "reduction.json"), "reduction.json");
+  EXPECT_EQ(log["rejections_by_rule"], Json({{"wind_off", 1}}));
+  EXPECT_EQ(log["notices_by_rule"], Json({{"no_end_zero", 2}}));
+  EXPECT_EQ(log["counts"]["points_rejected"], 1);  // a rejection count is of points dropped
+  std::map<std::string, std::string> kind_of;
+  for (const Json& d : log["diagnostics"]) {
+    kind_of[d["rule"].get<std::string>()] = d["kind"].get<std::string>();
+  }
+  EXPECT_EQ(kind_of["wind_off"], "rejection");
+  EXPECT_EQ(kind_of["no_end_zero"], "notice");
 }
 
 TEST_F(ReduceCli, RunWithoutAnEndZeroIsNamedOnStderr) {

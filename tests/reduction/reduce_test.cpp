@@ -67,6 +67,19 @@ std::array<double, 6> arr(const Vector6d& v) {
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
+// Notices drop nothing (the run or point is reduced); every other rule drops a sample,
+// point or run. The rules the reduction and the readers give, each on its side.
+TEST(Reduce, NoticesAreTheRulesThatDropNothing) {
+  for (const char* rule : {"no_end_zero", "zero_lines_unused"}) {
+    EXPECT_TRUE(is_notice_rule(rule)) << rule;
+  }
+  for (const char* rule : {"duplicate_point", "no_valid_samples", "wind_off", "time_not_increasing",
+                           "calibration_failed", "over_capacity", "field_count", "non_numeric",
+                           "not_finite", "bad_phase", "truncated_line", "no_tare", ""}) {
+    EXPECT_FALSE(is_notice_rule(rule)) << rule;
+  }
+}
+
 // The default wind points: X = -49 N, Z = -24.5 N, M = 6.125 N m at q = 980 Pa, S = 0.25.
 TEST(Reduce, HandComputedCoefficients) {
   TinyCampaign t("hand");
