@@ -11,6 +11,7 @@
 #include "campaign/run_reader.hpp"
 #include "campaign/run_source.hpp"
 #include "common/error.hpp"
+#include "common/find_by_id.hpp"
 #include "common/toml_read.hpp"
 #include "common/units.hpp"
 
@@ -543,30 +544,15 @@ double Facility::section_area_m2() const {
 }
 
 const RunSpec* Campaign::find_run(std::string_view id) const {
-  for (const auto& r : runs) {
-    if (r.id == id) {
-      return &r;
-    }
-  }
-  return nullptr;
+  return find_by_id(runs, id);
 }
 
 const Configuration* Campaign::find_configuration(std::string_view id) const {
-  for (const auto& c : configurations) {
-    if (c.id == id) {
-      return &c;
-    }
-  }
-  return nullptr;
+  return find_by_id(configurations, id);
 }
 
 const Layout* Campaign::find_layout(std::string_view id) const {
-  for (const auto& l : layouts) {
-    if (l.id == id) {
-      return &l;
-    }
-  }
-  return nullptr;
+  return find_by_id(layouts, id);
 }
 
 std::string_view to_string(TestSection s) {
@@ -675,30 +661,14 @@ BalanceCalibration read_balance_calibration(const std::filesystem::path& path) {
   return read_balance_calibration(path, path.filename().string());
 }
 
-Campaign read_campaign(const std::filesystem::path& dir) {
-  const std::filesystem::path manifest = dir / "campaign.toml";
-  if (!std::filesystem::is_directory(dir)) {
-    throw Error(fmt::format("{}: not a campaign directory", dir.string()));
-  }
-  if (!std::filesystem::exists(manifest)) {
-    throw Error(fmt::format("{}: no manifest (campaign.toml) in the campaign directory",
-                            manifest.string()));
-  }
-  const toml::table tbl = parse_toml_file(manifest, "campaign.toml");
-  const Section root{&tbl, "campaign.toml", ""};
-  root.allow({"format", "name", "description", "facility", "model", "balance", "configuration",
-              "run", "layout"});
-  check_format(root, kCampaignFormat);
-  Campaign c;
-  c.directory = dir;
-  c.name = root.req_string("name");
-  c.description = root.opt_string("description").value_or("");
-  c.facility = read_facility(root.sub("facility", true));
-  c.model = read_model(root.sub("model", true), c.facility.test_section);
+namespace {
+
+// [balance]: the calibration file, and the mount rotation when the balance is turned.
+void read_balance_section(const Section& root, Campaign& c) {
   const Section balance = root.sub("balance", true);
   balance.allow({"calibration", "mount_rotation"});
   c.balance_file = balance.req_string("calibration");
-  c.balance = read_balance_calibration(dir / c.balance_file, c.balance_file);
+  c.balance = read_balance_calibration(c.directory / c.balance_file, c.balance_file);
   if (const auto R = balance.opt_matrix<3, 3>("mount_rotation")) {
     // A proper rotation: R^T R = I and det R = +1 (to rounding of the written entries).
     const double orthogonality =
@@ -712,18 +682,22 @@ Campaign read_campaign(const std::filesystem::path& dir) {
     c.mount_rotation = *R;
     c.has_mount_rotation = !R->isIdentity(0.0);
   }
+}
 
-  auto array_of_tables = [&](std::string_view key) -> const toml::array* {
-    const toml::node* n = root.node(key);
-    if (n == nullptr) {
-      return nullptr;
-    }
-    if (!n->is_array_of_tables()) {
-      root.fail(key, fmt::format("must be an array of tables ([[{}]])", key));
-    }
-    return n->as_array();
-  };
-  if (const toml::array* configs = array_of_tables("configuration")) {
+// The array of tables [[key]] of the manifest; nullptr when absent.
+const toml::array* array_of_tables(const Section& root, std::string_view key) {
+  const toml::node* n = root.node(key);
+  if (n == nullptr) {
+    return nullptr;
+  }
+  if (!n->is_array_of_tables()) {
+    root.fail(key, fmt::format("must be an array of tables ([[{}]])", key));
+  }
+  return n->as_array();
+}
+
+void read_configurations(const Section& root, Campaign& c) {
+  if (const toml::array* configs = array_of_tables(root, "configuration")) {
     std::size_t i = 0;
     for (const auto& node : *configs) {
       const Section s{node.as_table(), "campaign.toml", fmt::format("configuration[{}].", i++)};
@@ -744,7 +718,10 @@ Campaign read_campaign(const std::filesystem::path& dir) {
   if (c.configurations.empty()) {
     root.fail("configuration", "no [[configuration]] given");
   }
-  if (const toml::array* layouts = array_of_tables("layout")) {
+}
+
+void read_layouts(const Section& root, Campaign& c) {
+  if (const toml::array* layouts = array_of_tables(root, "layout")) {
     std::size_t k = 0;
     for (const auto& node : *layouts) {
       const Section s{node.as_table(), "campaign.toml", fmt::format("layout[{}].", k)};
@@ -756,106 +733,141 @@ Campaign read_campaign(const std::filesystem::path& dir) {
       c.layouts.push_back(std::move(l));
     }
   }
-  const toml::array* runs = array_of_tables("run");
+}
+
+// One [[run]] table, its own keys only (references to other runs: check_run).
+RunSpec read_run(const Section& s, std::size_t index, const Campaign& c) {
+  s.allow({"id", "file", "configuration", "kind", "tare", "support", "layout", "zero", "set"});
+  RunSpec r;
+  r.key = fmt::format("run[{}]", index);
+  r.id = s.req_string("id");
+  if (r.id.empty()) {
+    s.fail("id", "must not be empty");
+  }
+  if (c.find_run(r.id) != nullptr) {
+    s.fail("id", fmt::format("run '{}' is defined twice", r.id));
+  }
+  r.file = s.req_string("file");
+  const std::string kind = s.req_string("kind");
+  if (kind == "wind") {
+    r.kind = RunKind::kWind;
+  } else if (kind == "tare") {
+    r.kind = RunKind::kTare;
+  } else if (kind == "support") {
+    r.kind = RunKind::kSupport;
+  } else {
+    s.fail("kind", fmt::format("must be \"wind\", \"tare\" or \"support\", found \"{}\"", kind));
+  }
+  r.configuration = s.opt_string("configuration").value_or("");
+  r.tare = s.opt_string("tare").value_or("");
+  r.support = s.opt_string("support").value_or("");
+  r.layout = s.opt_string("layout").value_or("");
+  if (const Section z = s.sub("zero", false); z.table != nullptr) {
+    z.allow({"run", "alpha_deg"});
+    r.zero = RunSpec::ZeroFrom{z.req_string("run"), z.opt_double("alpha_deg")};
+  }
+  if (const Section set = s.sub("set", false); set.table != nullptr) {
+    set.allow(kSetQuantities);
+    for (std::size_t q = 0; q < kSetQuantities.size(); ++q) {
+      r.set[q] = set.opt_double(kSetQuantities[q]);
+    }
+  }
+  return r;
+}
+
+// A run's configuration, its tare and support runs (which must exist and be of their
+// kind), its layout, and its file, whose header is read here (a bad one throws).
+void check_run(const Campaign& c, const RunSpec& r, const Section& s) {
+  if (r.kind != RunKind::kSupport || !r.configuration.empty()) {
+    if (r.configuration.empty()) {
+      s.fail("configuration",
+             fmt::format("run '{}': missing (required for {} runs)", r.id, to_string(r.kind)));
+    }
+    if (c.find_configuration(r.configuration) == nullptr) {
+      s.fail("configuration",
+             fmt::format("run '{}' references unknown configuration '{}'", r.id, r.configuration));
+    }
+  }
+  if (r.kind != RunKind::kWind && (!r.tare.empty() || !r.support.empty())) {
+    s.fail(r.tare.empty() ? "support" : "tare",
+           fmt::format("run '{}': only wind runs may reference tare or support runs", r.id));
+  }
+  if (!r.tare.empty()) {
+    const RunSpec* t = c.find_run(r.tare);
+    if (t == nullptr) {
+      s.fail("tare", fmt::format("run '{}' references unknown tare run '{}'", r.id, r.tare));
+    }
+    if (t->kind != RunKind::kTare) {
+      s.fail("tare", fmt::format("run '{}' references run '{}', which is a {} run, not a tare",
+                                 r.id, r.tare, to_string(t->kind)));
+    }
+    if (t->configuration != r.configuration) {
+      s.fail("tare", fmt::format("run '{}' (configuration '{}') references tare run '{}' of "
+                                 "configuration '{}'",
+                                 r.id, r.configuration, r.tare, t->configuration));
+    }
+  } else if (r.kind == RunKind::kWind && (!c.model.mass_kg || !c.model.cg_from_bmc_m)) {
+    s.fail("tare", fmt::format("wind run '{}' has no tare run and model.mass_kg and "
+                               "model.cg_from_bmc_m are not both given (analytic tare)",
+                               r.id));
+  }
+  if (!r.support.empty()) {
+    const RunSpec* t = c.find_run(r.support);
+    if (t == nullptr) {
+      s.fail("support",
+             fmt::format("run '{}' references unknown support run '{}'", r.id, r.support));
+    }
+    if (t->kind != RunKind::kSupport) {
+      s.fail("support", fmt::format("run '{}' references run '{}', which is a {} run, not a "
+                                    "support run",
+                                    r.id, r.support, to_string(t->kind)));
+    }
+  }
+  check_layout_run(c, r, s);
+  const std::filesystem::path file = c.run_path(r);
+  if (!std::filesystem::is_regular_file(file)) {
+    s.fail("file", fmt::format("run '{}': file '{}' not found", r.id, r.file));
+  }
+  const RunSource header_check(c, r);  // throws on a bad header, names or units line
+}
+
+}  // namespace
+
+Campaign read_campaign(const std::filesystem::path& dir) {
+  const std::filesystem::path manifest = dir / "campaign.toml";
+  if (!std::filesystem::is_directory(dir)) {
+    throw Error(fmt::format("{}: not a campaign directory", dir.string()));
+  }
+  if (!std::filesystem::exists(manifest)) {
+    throw Error(fmt::format("{}: no manifest (campaign.toml) in the campaign directory",
+                            manifest.string()));
+  }
+  const toml::table tbl = parse_toml_file(manifest, "campaign.toml");
+  const Section root{&tbl, "campaign.toml", ""};
+  root.allow({"format", "name", "description", "facility", "model", "balance", "configuration",
+              "run", "layout"});
+  check_format(root, kCampaignFormat);
+  Campaign c;
+  c.directory = dir;
+  c.name = root.req_string("name");
+  c.description = root.opt_string("description").value_or("");
+  c.facility = read_facility(root.sub("facility", true));
+  c.model = read_model(root.sub("model", true), c.facility.test_section);
+  read_balance_section(root, c);
+  read_configurations(root, c);
+  read_layouts(root, c);
+  const toml::array* runs = array_of_tables(root, "run");
   if (runs == nullptr || runs->empty()) {
     root.fail("run", "no [[run]] given");
   }
   std::size_t i = 0;
   for (const auto& node : *runs) {
     const Section s{node.as_table(), "campaign.toml", fmt::format("run[{}].", i)};
-    s.allow({"id", "file", "configuration", "kind", "tare", "support", "layout", "zero", "set"});
-    RunSpec r;
-    r.key = fmt::format("run[{}]", i++);
-    r.id = s.req_string("id");
-    if (r.id.empty()) {
-      s.fail("id", "must not be empty");
-    }
-    if (c.find_run(r.id) != nullptr) {
-      s.fail("id", fmt::format("run '{}' is defined twice", r.id));
-    }
-    r.file = s.req_string("file");
-    const std::string kind = s.req_string("kind");
-    if (kind == "wind") {
-      r.kind = RunKind::kWind;
-    } else if (kind == "tare") {
-      r.kind = RunKind::kTare;
-    } else if (kind == "support") {
-      r.kind = RunKind::kSupport;
-    } else {
-      s.fail("kind", fmt::format("must be \"wind\", \"tare\" or \"support\", found \"{}\"", kind));
-    }
-    r.configuration = s.opt_string("configuration").value_or("");
-    r.tare = s.opt_string("tare").value_or("");
-    r.support = s.opt_string("support").value_or("");
-    r.layout = s.opt_string("layout").value_or("");
-    if (const Section z = s.sub("zero", false); z.table != nullptr) {
-      z.allow({"run", "alpha_deg"});
-      r.zero = RunSpec::ZeroFrom{z.req_string("run"), z.opt_double("alpha_deg")};
-    }
-    if (const Section set = s.sub("set", false); set.table != nullptr) {
-      set.allow(kSetQuantities);
-      for (std::size_t q = 0; q < kSetQuantities.size(); ++q) {
-        r.set[q] = set.opt_double(kSetQuantities[q]);
-      }
-    }
-    c.runs.push_back(r);
+    c.runs.push_back(read_run(s, i++, c));
   }
-
   // References between runs, and the run files' headers.
   for (std::size_t k = 0; k < c.runs.size(); ++k) {
-    const RunSpec& r = c.runs[k];
-    const Section s{nullptr, "campaign.toml", fmt::format("run[{}].", k)};
-    if (r.kind != RunKind::kSupport || !r.configuration.empty()) {
-      if (r.configuration.empty()) {
-        s.fail("configuration",
-               fmt::format("run '{}': missing (required for {} runs)", r.id, to_string(r.kind)));
-      }
-      if (c.find_configuration(r.configuration) == nullptr) {
-        s.fail("configuration", fmt::format("run '{}' references unknown configuration '{}'", r.id,
-                                            r.configuration));
-      }
-    }
-    if (r.kind != RunKind::kWind && (!r.tare.empty() || !r.support.empty())) {
-      s.fail(r.tare.empty() ? "support" : "tare",
-             fmt::format("run '{}': only wind runs may reference tare or support runs", r.id));
-    }
-    if (!r.tare.empty()) {
-      const RunSpec* t = c.find_run(r.tare);
-      if (t == nullptr) {
-        s.fail("tare", fmt::format("run '{}' references unknown tare run '{}'", r.id, r.tare));
-      }
-      if (t->kind != RunKind::kTare) {
-        s.fail("tare", fmt::format("run '{}' references run '{}', which is a {} run, not a tare",
-                                   r.id, r.tare, to_string(t->kind)));
-      }
-      if (t->configuration != r.configuration) {
-        s.fail("tare", fmt::format("run '{}' (configuration '{}') references tare run '{}' of "
-                                   "configuration '{}'",
-                                   r.id, r.configuration, r.tare, t->configuration));
-      }
-    } else if (r.kind == RunKind::kWind && (!c.model.mass_kg || !c.model.cg_from_bmc_m)) {
-      s.fail("tare", fmt::format("wind run '{}' has no tare run and model.mass_kg and "
-                                 "model.cg_from_bmc_m are not both given (analytic tare)",
-                                 r.id));
-    }
-    if (!r.support.empty()) {
-      const RunSpec* t = c.find_run(r.support);
-      if (t == nullptr) {
-        s.fail("support",
-               fmt::format("run '{}' references unknown support run '{}'", r.id, r.support));
-      }
-      if (t->kind != RunKind::kSupport) {
-        s.fail("support", fmt::format("run '{}' references run '{}', which is a {} run, not a "
-                                      "support run",
-                                      r.id, r.support, to_string(t->kind)));
-      }
-    }
-    check_layout_run(c, r, s);
-    const std::filesystem::path file = c.run_path(r);
-    if (!std::filesystem::is_regular_file(file)) {
-      s.fail("file", fmt::format("run '{}': file '{}' not found", r.id, r.file));
-    }
-    const RunSource header_check(c, r);  // throws on a bad header, names or units line
+    check_run(c, c.runs[k], Section{nullptr, "campaign.toml", fmt::format("run[{}].", k)});
   }
   return c;
 }

@@ -35,6 +35,10 @@ void RunStream::reject_run(const RunSpec& run, RunReport& rep, const std::string
 
 bool RunStream::read(const RunSpec& run, RunReport& rep,
                      const std::function<void(PointBlock&)>& on_point) {
+  return read_zeros(run, rep) && read_data(run, rep, on_point);
+}
+
+bool RunStream::read_zeros(const RunSpec& run, RunReport& rep) {
   campaign::RunSample s;
   Diagnostic d;
   {
@@ -93,7 +97,45 @@ bool RunStream::read(const RunSpec& run, RunReport& rep,
     }
     rep.zeros = {borrowed_zero(run)};
   }
+  return true;
+}
 
+bool RunStream::calibrate(const RunSpec& run, RunReport& rep, PointBlock& block,
+                          const campaign::RunSample& s, NewtonWarmStart& warm, Vector6d& loads) {
+  // Step 1: zero-referenced readings; step 2: loads; capacity check.
+  const Vector6d r = Eigen::Map<const Vector6d>(s.raw.data()) - zero_at(rep.zeros, s.time_s);
+  // Direct calibrations take the check-free hot path (the same loads, without a
+  // result struct and its message string per sample).
+  if (c_.balance.form == campaign::CalibrationForm::kDirect) {
+    loads = calibrator_.direct(r);
+  } else {
+    const CalibrationResult cal = calibrator_.loads(r, &warm);
+    if (!cal.ok) {
+      ++rep.samples_rejected;
+      ++block.rejected;
+      diag(run, s.line, point_id(run, s.point), "calibration_failed", cal.message);
+      return false;
+    }
+    loads = cal.loads;
+  }
+  if (const auto k = over_capacity(loads, c_.balance.capacity)) {
+    ++rep.samples_rejected;
+    ++block.rejected;
+    diag(run, s.line, point_id(run, s.point), "over_capacity",
+         fmt::format("load {} = {} exceeds the balance capacity {}", load_name(*k), loads[*k],
+                     c_.balance.capacity[*k]));
+    return false;
+  }
+  if (c_.has_mount_rotation) {
+    loads = rotate_loads(c_.mount_rotation, loads);  // balance -> campaign axes, after step 2
+  }
+  return true;
+}
+
+bool RunStream::read_data(const RunSpec& run, RunReport& rep,
+                          const std::function<void(PointBlock&)>& on_point) {
+  campaign::RunSample s;
+  Diagnostic d;
   campaign::RunSource data_pass(c_, run, /*hash_content=*/true);
   PointBlock block;
   bool in_point = false;
@@ -101,8 +143,7 @@ bool RunStream::read(const RunSpec& run, RunReport& rep,
   double previous_time = -std::numeric_limits<double>::infinity();
   std::unordered_set<long long> seen;
   long other_phase_at_last = 0;  // zero lines skipped when the block's last sample was read
-  const bool direct = c_.balance.form == campaign::CalibrationForm::kDirect;
-  NewtonWarmStart warm;  // iterative form: the last solve's Jacobian serves the next sample
+  NewtonWarmStart warm;          // iterative form: the last solve's Jacobian serves the next sample
   auto finish = [&] {
     if (in_point) {
       on_point(block);
@@ -160,33 +201,9 @@ bool RunStream::read(const RunSpec& run, RunReport& rep,
       continue;
     }
     previous_time = s.time_s;
-    // Step 1: zero-referenced readings; step 2: loads; capacity check.
-    const Vector6d r = Eigen::Map<const Vector6d>(s.raw.data()) - zero_at(rep.zeros, s.time_s);
-    // Direct calibrations take the check-free hot path (the same loads, without a
-    // result struct and its message string per sample).
     Vector6d loads;
-    if (direct) {
-      loads = calibrator_.direct(r);
-    } else {
-      const CalibrationResult cal = calibrator_.loads(r, &warm);
-      if (!cal.ok) {
-        ++rep.samples_rejected;
-        ++block.rejected;
-        diag(run, s.line, point_id(run, s.point), "calibration_failed", cal.message);
-        continue;
-      }
-      loads = cal.loads;
-    }
-    if (const auto k = over_capacity(loads, c_.balance.capacity)) {
-      ++rep.samples_rejected;
-      ++block.rejected;
-      diag(run, s.line, point_id(run, s.point), "over_capacity",
-           fmt::format("load {} = {} exceeds the balance capacity {}", load_name(*k), loads[*k],
-                       c_.balance.capacity[*k]));
+    if (!calibrate(run, rep, block, s, warm, loads)) {
       continue;
-    }
-    if (c_.has_mount_rotation) {
-      loads = rotate_loads(c_.mount_rotation, loads);  // balance -> campaign axes, after step 2
     }
     block.samples.push_back(
         SampleRecord{s.line, s.time_s, s.alpha_deg, s.beta_deg, s.q_Pa, s.p_Pa, s.T_K, loads});

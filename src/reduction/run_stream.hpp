@@ -70,6 +70,17 @@ class RunStream {
                   const std::string& message);
 
  private:
+  /// Pass 1: the run's zero points into rep.zeros (or the borrowed zero of `run.zero`);
+  /// false when the run was rejected (no header).
+  bool read_zeros(const campaign::RunSpec& run, RunReport& rep);
+  /// Pass 2: the data points, each handed to `on_point`; false when the run was rejected.
+  bool read_data(const campaign::RunSpec& run, RunReport& rep,
+                 const std::function<void(PointBlock&)>& on_point);
+  /// Steps 1 and 2 of one data sample, the capacity check and the mount rotation: false
+  /// (the sample rejected, with its Diagnostic) when the calibration fails or a load is
+  /// over capacity.
+  bool calibrate(const campaign::RunSpec& run, RunReport& rep, PointBlock& block,
+                 const campaign::RunSample& s, NewtonWarmStart& warm, Vector6d& loads);
   /// The zero `run.zero` names: the mean readings of the first data point of that run at
   /// alpha_deg (beta 0, both within tare_angle_tolerance_deg), or of all its data lines.
   /// Throws sitfly::Error when there is no such point (a fatal manifest problem).
