@@ -35,6 +35,7 @@
 #include <fmt/format.h>
 
 #include "campaign/campaign.hpp"
+#include "common/csv_table.hpp"
 #include "campaign/run_reader.hpp"
 #include "campaign/run_source.hpp"
 #include "reduction/reduce.hpp"
@@ -190,14 +191,8 @@ void write_export(const std::filesystem::path& run_file, const std::filesystem::
     }
     text.pop_back();
     std::vector<std::string> fields;
-    std::size_t at = 0;
-    while (true) {
-      const auto comma = text.find(',', at);
-      fields.push_back(text.substr(at, comma - at));
-      if (comma == std::string::npos) {
-        break;
-      }
-      at = comma + 1;
+    for (const std::string_view f : sitfly::split_fields(text)) {
+      fields.emplace_back(f);
     }
     const long long ms =
         std::llround(std::stod(fields[0]) * 1000.0) + (23 * 3600 + 59 * 60) * 1000LL;
@@ -218,8 +213,13 @@ void write_export(const std::filesystem::path& run_file, const std::filesystem::
   std::fclose(in);
 }
 
-// The campaign of make_campaign(1, P) with its runs as facility exports.
-std::filesystem::path make_export_campaign(int points_per_run) {
+// The campaign of make_campaign(1, P) with its runs rewritten by `write` as
+// runs/<run>.<extension>, read through the layout `layout_toml` (its id `layout_id`).
+std::filesystem::path make_layout_campaign(int points_per_run, const char* extension,
+                                           const char* layout_id,
+                                           void (*write)(const std::filesystem::path&,
+                                                         const std::filesystem::path&),
+                                           const char* layout_toml) {
   const auto dir = make_campaign(1, points_per_run);
   std::string manifest;
   {
@@ -232,12 +232,22 @@ std::filesystem::path make_export_campaign(int points_per_run) {
     std::fclose(f);
   }
   for (const char* run : {"tare", "wind_1"}) {
-    write_export(dir / fmt::format("runs/{}.csv", run), dir / fmt::format("runs/{}.txt", run));
+    write(dir / fmt::format("runs/{}.csv", run), dir / fmt::format("runs/{}.{}", run, extension));
     const std::string from = fmt::format("file = \"runs/{}.csv\"", run);
-    manifest.replace(manifest.find(from), from.size(),
-                     fmt::format("file = \"runs/{}.txt\"\nlayout = \"export\"", run));
+    manifest.replace(
+        manifest.find(from), from.size(),
+        fmt::format("file = \"runs/{}.{}\"\nlayout = \"{}\"", run, extension, layout_id));
   }
-  manifest += R"(
+  manifest += layout_toml;
+  std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "wb");
+  std::fputs(manifest.c_str(), f);
+  std::fclose(f);
+  return dir;
+}
+
+// The campaign of make_campaign(1, P) with its runs as facility exports.
+std::filesystem::path make_export_campaign(int points_per_run) {
+  return make_layout_campaign(points_per_run, "txt", "export", write_export, R"(
 [[layout]]
 id = "export"
 format = "delimited"
@@ -265,11 +275,7 @@ RM = "RM"
 [layout.phase_values]
 zero = ["Z"]
 data = ["D"]
-)";
-  std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "wb");
-  std::fputs(manifest.c_str(), f);
-  std::fclose(f);
-  return dir;
+)");
 }
 
 // A run file as LabVIEW LVM: tab-separated, one segment per point (a header block with
@@ -294,14 +300,8 @@ void write_lvm(const std::filesystem::path& run_file, const std::filesystem::pat
     }
     text.pop_back();
     std::vector<std::string> fields;
-    std::size_t at = 0;
-    while (true) {
-      const auto comma = text.find(',', at);
-      fields.push_back(text.substr(at, comma - at));
-      if (comma == std::string::npos) {
-        break;
-      }
-      at = comma + 1;
+    for (const std::string_view f : sitfly::split_fields(text)) {
+      fields.emplace_back(f);
     }
     const long long ms = std::llround(std::stod(fields[0]) * 1000.0);
     if (fields[1] + fields[2] != segment) {
@@ -328,24 +328,7 @@ void write_lvm(const std::filesystem::path& run_file, const std::filesystem::pat
 
 // The campaign of make_campaign(1, P) with its runs as LVM files.
 std::filesystem::path make_lvm_campaign(int points_per_run) {
-  const auto dir = make_campaign(1, points_per_run);
-  std::string manifest;
-  {
-    std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "rb");
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
-      manifest.append(buffer, n);
-    }
-    std::fclose(f);
-  }
-  for (const char* run : {"tare", "wind_1"}) {
-    write_lvm(dir / fmt::format("runs/{}.csv", run), dir / fmt::format("runs/{}.lvm", run));
-    const std::string from = fmt::format("file = \"runs/{}.csv\"", run);
-    manifest.replace(manifest.find(from), from.size(),
-                     fmt::format("file = \"runs/{}.lvm\"\nlayout = \"lvm\"", run));
-  }
-  manifest += R"(
+  return make_layout_campaign(points_per_run, "lvm", "lvm", write_lvm, R"(
 [[layout]]
 id = "lvm"
 format = "labview-lvm"
@@ -368,11 +351,7 @@ RM = "RM"
 [layout.phase_values]
 zero = ["0"]
 data = ["1"]
-)";
-  std::FILE* f = std::fopen((dir / "campaign.toml").c_str(), "wb");
-  std::fputs(manifest.c_str(), f);
-  std::fclose(f);
-  return dir;
+)");
 }
 
 void remove_campaign(const std::filesystem::path& dir) {

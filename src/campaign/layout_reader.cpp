@@ -899,15 +899,10 @@ bool LayoutReader::parse_fields(std::string_view line, PhaseFilter filter, RunSa
       if (p == nullptr) {
         return false;
       }
-      const Conversion& k = conversion_[role < kQuantityCount ? role : std::size_t{kTimeQ}];
       if (role == kXValueRole) {
         if (!x_value_seconds(mantissa, fraction, x_value)) {
           return false;
         }
-      } else if (!k.exact && mantissa <= kTwoPow53 && mantissa >= -kTwoPow53) {
-        // Clinger's fast path, as short_value() (at most 18 digits: fraction <= 18).
-        const double x = static_cast<double>(mantissa) / kPow10[fraction];
-        *target[role] = k.linear ? k.scale * x + k.offset : x;
       } else if (!short_value(role, mantissa, fraction, *target[role])) {
         return false;
       }

@@ -184,20 +184,27 @@ inline const char* end_of_field(const char* p, const char* end) {
   return (p == end || *p == ',') ? p : nullptr;
 }
 
+// [blanks][+|-] before a number's digits: the position of its first digit, its sign.
+template <bool kTerminated>
+inline const char* skip_blanks_and_sign(const char* p, const char* end, bool& negative) {
+  while ((kTerminated || p != end) && is_blank(*p)) {
+    ++p;
+  }
+  negative = p != end && *p == '-';
+  if (p != end && (*p == '-' || *p == '+')) {
+    ++p;
+  }
+  return p;
+}
+
 // [blanks][+|-]digits[.digits][blanks] with at most 19 digits in all, at most 22 after the
 // point and a mantissa <= 2^53: the same Clinger fast path as parse_simple_decimal(), so
 // the same correctly rounded double. Returns the position of the ',' (or the end), or
 // nullptr when the field is of another form.
 template <bool kTerminated>
 inline const char* scan_simple_number(const char* p, const char* end, double& value) {
-  while ((kTerminated || p != end) && is_blank(*p)) {
-    ++p;
-  }
   bool negative = false;
-  if (p != end && (*p == '-' || *p == '+')) {
-    negative = *p == '-';
-    ++p;
-  }
+  p = skip_blanks_and_sign<kTerminated>(p, end, negative);
   std::uint64_t mantissa = 0;  // wraps past 19 digits, but is then not used
   const char* const first = p;
   while ((kTerminated || p != end) && digit(*p) < 10) {
@@ -234,14 +241,8 @@ inline const char* scan_simple_number(const char* p, const char* end, double& va
 // [blanks][+|-]digits (at most 18)[blanks]: the point number.
 template <bool kTerminated>
 inline const char* scan_simple_integer(const char* p, const char* end, long long& value) {
-  while ((kTerminated || p != end) && is_blank(*p)) {
-    ++p;
-  }
   bool negative = false;
-  if (p != end && (*p == '-' || *p == '+')) {
-    negative = *p == '-';
-    ++p;
-  }
+  p = skip_blanks_and_sign<kTerminated>(p, end, negative);
   long long v = 0;
   const char* const first = p;
   while ((kTerminated || p != end) && digit(*p) < 10 && p - first < 18) {

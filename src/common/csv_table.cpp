@@ -10,16 +10,14 @@
 #include "common/text.hpp"
 
 namespace sitfly {
-namespace {
 
-std::vector<std::string> split_fields(std::string_view line) {
-  std::vector<std::string> out;
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> out;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const auto piece =
-        line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
-    out.emplace_back(trim_blanks(piece));
+    out.push_back(trim_blanks(
+        line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start)));
     if (comma == std::string_view::npos) {
       break;
     }
@@ -27,8 +25,6 @@ std::vector<std::string> split_fields(std::string_view line) {
   }
   return out;
 }
-
-}  // namespace
 
 std::optional<std::size_t> CsvTable::column(std::string_view name) const {
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -70,15 +66,17 @@ CsvTable parse_csv(std::string_view text, std::string source) {
         }
         continue;
       }
-      table.header = split_fields(line);
+      for (const std::string_view f : split_fields(line)) {
+        table.header.emplace_back(f);
+      }
       continue;
     }
-    auto fields = split_fields(line);
+    const auto fields = split_fields(line);
     if (fields.size() != table.header.size()) {
       throw Error(fmt::format("{}:{}: expected {} fields as in the header, found {}", table.source,
                               line_no, table.header.size(), fields.size()));
     }
-    table.rows.push_back({line_no, std::move(fields)});
+    table.rows.push_back({line_no, std::vector<std::string>(fields.begin(), fields.end())});
   }
   if (table.header.empty()) {
     throw Error(fmt::format("{}: no header line", table.source));

@@ -32,6 +32,11 @@ struct CsvTable {
   std::size_t require_column(std::string_view name) const;
 };
 
+/// The comma-separated fields of one line, each trimmed of blanks (trim_blanks), as
+/// views into `line`: "a, b,,c" gives "a", "b", "", "c" (no quoting: the tables sitfly
+/// reads hold no commas in a field).
+std::vector<std::string_view> split_fields(std::string_view line);
+
 /// Parse CSV text. Throws sitfly::Error when there is no header or a row has a
 /// different number of fields than the header (naming the line).
 CsvTable parse_csv(std::string_view text, std::string source);

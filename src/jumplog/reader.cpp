@@ -63,20 +63,11 @@ std::vector<Line> split_lines(std::string_view text) {
 /// (a quoted field holds no comma in a FlySight log), trailing empty fields dropped
 /// (a spreadsheet's trailing commas).
 std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', pos);
-    std::string_view f = trim_blanks(
-        comma == std::string_view::npos ? line.substr(pos) : line.substr(pos, comma - pos));
+  std::vector<std::string_view> out = sitfly::split_fields(line);  // common/csv_table.hpp
+  for (std::string_view& f : out) {
     if (f.size() >= 2 && f.front() == '"' && f.back() == '"') {
       f = trim_blanks(f.substr(1, f.size() - 2));
     }
-    out.push_back(f);
-    if (comma == std::string_view::npos) {
-      break;
-    }
-    pos = comma + 1;
   }
   while (!out.empty() && out.back().empty()) {
     out.pop_back();

@@ -11,6 +11,7 @@
 
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
+#include "common/find_by_id.hpp"
 #include "common/sha256.hpp"
 #include "common/toml_read.hpp"
 #include "synth/spec.hpp"
@@ -25,12 +26,7 @@ double FacilitySpec::section_area_m2() const {
 }
 
 const ConfigurationSpec* Spec::find_configuration(std::string_view id) const {
-  for (const auto& c : configurations) {
-    if (c.id == id) {
-      return &c;
-    }
-  }
-  return nullptr;
+  return find_by_id(configurations, id);
 }
 
 const ConfigurationSpec& Spec::configuration(std::string_view id) const {
