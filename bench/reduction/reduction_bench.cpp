@@ -35,9 +35,9 @@
 #include <fmt/format.h>
 
 #include "campaign/campaign.hpp"
-#include "common/csv_table.hpp"
 #include "campaign/run_reader.hpp"
 #include "campaign/run_source.hpp"
+#include "common/csv_table.hpp"
 #include "reduction/reduce.hpp"
 #include "reduction/statistics.hpp"
 #include "reduction/writer.hpp"
