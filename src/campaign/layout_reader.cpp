@@ -167,10 +167,15 @@ std::pair<std::string_view, std::string_view> header_entry(std::string_view line
 //
 // As the run-file reader's fast path: each field is read where it starts, with no split
 // and no copy; anything unusual gives up (nullptr) and the general path parses the line
-// again with the same values and the diagnostics.
+// again with the same values and the diagnostics. The line handed to them is followed by
+// its line end ('\n' or '\r': LineReader keeps it after the view), a sentinel that ends
+// the digit loops without a test of the line's end.
 
 inline bool is_blank_char(char c) {
   return c == ' ' || c == '\t';
+}
+inline unsigned digit_of(char c) {
+  return static_cast<unsigned>(static_cast<unsigned char>(c)) - unsigned{'0'};
 }
 
 // The end of a field starting at p: its separator (or, with runs of blanks, its first
@@ -188,13 +193,16 @@ inline const char* field_end(const char* p, const char* end, char separator, boo
   return p;
 }
 
-// After a field's last character: trailing blanks (delimited fields), then the field must
-// end. nullptr otherwise.
+// After a field's last character: trailing blanks that are not the separator (a tab
+// separates LVM fields), then the field must end. nullptr otherwise.
 inline const char* close_field(const char* p, const char* end, char separator, bool whitespace) {
-  if (whitespace) {
-    return (p == end || is_blank_char(*p)) ? p : nullptr;
+  if (p == end || *p == separator) {
+    return p;  // the common case first
   }
-  while (p != end && (is_blank_char(*p) || *p == '\r')) {
+  if (whitespace) {
+    return is_blank_char(*p) ? p : nullptr;
+  }
+  while (p != end && *p != separator && (is_blank_char(*p) || *p == '\r')) {
     ++p;
   }
   return (p == end || *p == separator) ? p : nullptr;
@@ -203,26 +211,23 @@ inline const char* close_field(const char* p, const char* end, char separator, b
 // [blanks][+|-]digits[(.|decimal)digits] of at most 18 digits, then the field's end.
 inline const char* scan_decimal(const char* p, const char* end, char separator, bool whitespace,
                                 char decimal, std::int64_t& mantissa, int& fraction) {
-  while (!whitespace && p != end && is_blank_char(*p)) {
+  while (!whitespace && *p != separator && is_blank_char(*p)) {  // the line end stops it
     ++p;
   }
-  bool negative = false;
-  if (p != end && (*p == '-' || *p == '+')) {
-    negative = *p == '-';
-    ++p;
-  }
-  std::int64_t m = 0;
+  const bool negative = *p == '-';
+  p += (negative || *p == '+') ? 1 : 0;
+  std::uint64_t m = 0;  // wraps past 19 digits, but is then not used
   const char* const first = p;
-  while (p != end && static_cast<unsigned>(*p - '0') < 10U) {
-    m = m * 10 + (*p - '0');
+  while (digit_of(*p) < 10) {  // the line end after the line stops it
+    m = m * 10 + digit_of(*p);
     ++p;
   }
   long digits = p - first;
   fraction = 0;
-  if (p != end && (*p == decimal || *p == '.')) {
+  if (*p == decimal || *p == '.') {  // the line end is neither
     const char* const point = ++p;
-    while (p != end && static_cast<unsigned>(*p - '0') < 10U) {
-      m = m * 10 + (*p - '0');
+    while (digit_of(*p) < 10) {
+      m = m * 10 + digit_of(*p);
       ++p;
     }
     fraction = static_cast<int>(p - point);
@@ -231,7 +236,72 @@ inline const char* scan_decimal(const char* p, const char* end, char separator, 
   if (digits == 0 || digits > 18 || (negative && m == 0)) {
     return nullptr;
   }
-  mantissa = negative ? -m : m;
+  mantissa = negative ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
+  return close_field(p, end, separator, whitespace);
+}
+
+// [blanks][-]digits (at most 18)[blanks], then the field's end: the point number, as
+// std::from_chars of the trimmed field.
+inline const char* scan_integer(const char* p, const char* end, char separator, bool whitespace,
+                                long long& value) {
+  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
+    ++p;
+  }
+  const bool negative = p != end && *p == '-';
+  p += negative ? 1 : 0;
+  long long v = 0;
+  const char* const first = p;
+  while (digit_of(*p) < 10 && p - first < 18) {
+    v = v * 10 + static_cast<long long>(digit_of(*p));
+    ++p;
+  }
+  if (p == first || digit_of(*p) < 10) {
+    return nullptr;
+  }
+  value = negative ? -v : v;
+  return close_field(p, end, separator, whitespace);
+}
+
+// [blanks]H:M:S[(.|decimal)f][blanks] (1 or 2 digits per part, fraction digits past the
+// ninth dropped), then the field's end: as parse_clock_ns() of the trimmed field.
+inline const char* scan_clock(const char* p, const char* end, char separator, bool whitespace,
+                              char decimal, long long& clock_ns) {
+  while (!whitespace && p != end && *p != separator && is_blank_char(*p)) {
+    ++p;
+  }
+  long long part[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    if (digit_of(*p) >= 10) {
+      return nullptr;
+    }
+    part[k] = digit_of(*p++);
+    if (digit_of(*p) < 10) {
+      part[k] = part[k] * 10 + digit_of(*p++);
+    }
+    if (k < 2) {
+      if (p == end || *p != ':') {
+        return nullptr;
+      }
+      ++p;
+    }
+  }
+  if (part[0] > 23 || part[1] > 59 || part[2] > 59) {
+    return nullptr;
+  }
+  long long ns = ((part[0] * 60 + part[1]) * 60 + part[2]) * kNsPerSecond;
+  if (p != end && (*p == '.' || *p == decimal)) {
+    const char* const first = ++p;
+    long long scale = kNsPerSecond / 10;
+    while (digit_of(*p) < 10) {
+      ns += digit_of(*p) * scale;  // past the ninth digit scale is 0: dropped
+      scale /= 10;
+      ++p;
+    }
+    if (p == first) {
+      return nullptr;
+    }
+  }
+  clock_ns = ns;
   return close_field(p, end, separator, whitespace);
 }
 
@@ -402,6 +472,7 @@ void LayoutReader::resolve_columns(std::string_view names_line, long line) {
                   (!layout_.maps(kPointQ) && layout_.rows == RowForm::kPoint);
   // What each field is, for the one-pass parser; a field in two roles: general path only.
   clock_ = layout_.maps(kTimeQ) && layout_.columns[kTimeQ]->clock;
+  single_phase_values_ = layout_.zero_values.size() == 1 && layout_.data_values.size() == 1;
   role_.assign(needed_fields_, kIgnoreRole);
   fast_ = true;
   auto assign = [&](std::size_t field, std::uint8_t role) {
@@ -415,6 +486,12 @@ void LayoutReader::resolve_columns(std::string_view names_line, long line) {
   }
   if (x_value_ != kNone) {
     assign(x_value_, kXValueRole);
+  }
+  plain_.assign(needed_fields_, 0);
+  for (std::size_t i = 0; i < needed_fields_; ++i) {
+    const std::uint8_t q = role_[i];
+    plain_[i] = q < kQuantityCount && q != kPointQ && q != kPhaseQ && !(q == kTimeQ && clock_) &&
+                !conversion_[q].exact && !conversion_[q].linear;
   }
 }
 
@@ -671,53 +748,108 @@ bool LayoutReader::time_of(RunSample& s) {
   return true;
 }
 
-bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSample& s,
-                              LineKind& kind) {
+inline bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSample& s,
+                                     LineKind& kind) {
+  if (filter == PhaseFilter::kZeroOnly && layout_.maps(kPhaseQ) && !uses_ordinal_ &&
+      skip_data_line(line, kind)) {
+    return true;
+  }
+  return whitespace_ ? parse_fields<true>(line, filter, s, kind)
+                     : parse_fields<false>(line, filter, s, kind);
+}
+
+bool LayoutReader::phase_of(std::string_view text, Phase& phase) const {
+  if (single_phase_values_) {  // the common case: one value each, compared directly
+    if (text == layout_.zero_values.front()) {
+      phase = Phase::kZero;
+      return true;
+    }
+    return text == layout_.data_values.front();
+  }
+  if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
+      layout_.zero_values.end()) {
+    phase = Phase::kZero;
+    return true;
+  }
+  return std::find(layout_.data_values.begin(), layout_.data_values.end(), text) !=
+         layout_.data_values.end();
+}
+
+// Zero pass: a data line is skipped after its phase (and clock) only; its other fields,
+// and any problem in them, are the data pass's.
+bool LayoutReader::skip_data_line(std::string_view line, LineKind& kind) {
+  const char* const end = line.data() + line.size();
+  const char separator = separator_;
+  const bool whitespace = whitespace_;
+  std::string_view phase_text;
+  long long clock_ns = 0;
+  bool clock_read = !clock_;
+  const std::size_t last =
+      clock_ ? std::max(position_[kPhaseQ], position_[kTimeQ]) : position_[kPhaseQ];
+  const char* q = line.data();
+  for (std::size_t i = 0; i <= last; ++i) {
+    if (whitespace) {
+      while (q != end && is_blank_char(*q)) {
+        ++q;
+      }
+    }
+    const char* e = nullptr;
+    if (clock_ && i == position_[kTimeQ]) {  // read where it starts, its end found on the way
+      e = scan_clock(q, end, separator, whitespace, decimal_, clock_ns);
+      clock_read = e != nullptr;
+    }
+    if (e == nullptr) {
+      e = field_end(q, end, separator, whitespace);
+    }
+    if (i == position_[kPhaseQ]) {
+      phase_text = trim_blanks({q, static_cast<std::size_t>(e - q)});
+    }
+    if (e == end) {
+      break;
+    }
+    q = whitespace ? e : e + 1;
+  }
+  const bool data = single_phase_values_
+                        ? phase_text == layout_.data_values.front()
+                        : std::find(layout_.data_values.begin(), layout_.data_values.end(),
+                                    phase_text) != layout_.data_values.end();
+  if (data) {
+    if (!clock_read) {
+      kind = LineKind::kSkipped;
+      return true;
+    }
+    if (clock_) {
+      clock_seconds(clock_ns);
+    }
+    kind = LineKind::kOtherPhase;
+    return true;
+  }
+  return false;
+}
+
+template <bool kWhitespace>
+bool LayoutReader::parse_fields(std::string_view line, PhaseFilter filter, RunSample& s,
+                                LineKind& kind) {
   const char* p = line.data();
   const char* const end = p + line.size();
   const char separator = separator_;
-  const bool whitespace = whitespace_;
-  if (filter == PhaseFilter::kZeroOnly && layout_.maps(kPhaseQ) && !uses_ordinal_) {
-    // Zero pass: a data line is skipped after its phase (and clock) only; its other
-    // fields, and any problem in them, are the data pass's.
-    const auto field = [&](std::size_t index) {
-      const char* q = p;
-      for (std::size_t i = 0;; ++i) {
-        if (whitespace) {
-          while (q != end && is_blank_char(*q)) {
-            ++q;
-          }
-        }
-        const char* const e = field_end(q, end, separator, whitespace);
-        if (i == index) {
-          return trim_blanks({q, static_cast<std::size_t>(e - q)});
-        }
-        if (e == end) {
-          return std::string_view();
-        }
-        q = whitespace ? e : e + 1;
-      }
-    };
-    if (std::find(layout_.data_values.begin(), layout_.data_values.end(),
-                  field(position_[kPhaseQ])) != layout_.data_values.end()) {
-      if (clock_) {
-        const auto ns = parse_clock_ns(field(position_[kTimeQ]), decimal_);
-        if (!ns) {
-          kind = LineKind::kSkipped;
-          return true;
-        }
-        clock_seconds(*ns);
-      }
-      kind = LineKind::kOtherPhase;
-      return true;
-    }
-  }
-  std::array<double, kQuantityCount> value{};
+  constexpr bool whitespace = kWhitespace;
+  // The members the loop reads, as locals: the stores into the sample could alias them.
+  const char decimal = decimal_;
+  const bool clock = clock_;
+  const std::uint8_t* const roles = role_.data();
+  const std::uint8_t* const plain = plain_.data();
+  const std::size_t fields = needed_fields_;
+  // Each quantity's value is read straight into the sample (a line the general path
+  // parses again is overwritten there; set conditions have no field).
+  double* const target[kQuantityCount] = {
+      &s.time_s, nullptr,   nullptr,   &s.alpha_deg, &s.beta_deg, &s.q_Pa,   &s.p_Pa,
+      &s.T_K,    &s.raw[0], &s.raw[1], &s.raw[2],    &s.raw[3],   &s.raw[4], &s.raw[5]};
   long long clock_ns = 0;
   double x_value = 0.0;
   long long point = 0;
   Phase phase = Phase::kData;
-  for (std::size_t i = 0; i < needed_fields_; ++i) {
+  for (std::size_t i = 0; i < fields; ++i) {
     if (whitespace) {
       while (p != end && is_blank_char(*p)) {
         ++p;
@@ -731,48 +863,51 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
       }
       ++p;  // the separator
     }
-    const std::uint8_t role = role_[i];
+    const std::uint8_t role = roles[i];
+    if (plain[i] != 0) {  // the common field: a short decimal in the campaign's unit
+      std::int64_t mantissa = 0;
+      int fraction = 0;
+      p = scan_decimal(p, end, separator, whitespace, decimal, mantissa, fraction);
+      if (p == nullptr || mantissa > kTwoPow53 || mantissa < -kTwoPow53) {
+        return false;
+      }
+      // Clinger's fast path, as short_value() (at most 18 digits: fraction <= 18).
+      *target[role] = static_cast<double>(mantissa) / kPow10[fraction];
+      continue;
+    }
     if (role == kIgnoreRole) {
       p = field_end(p, end, separator, whitespace);
       continue;
     }
-    if (role == kPhaseQ || role == kPointQ || (role == kTimeQ && clock_)) {
+    if (role == kPhaseQ) {
       const char* const e = field_end(p, end, separator, whitespace);
       const std::string_view text = trim_blanks({p, static_cast<std::size_t>(e - p)});
       p = e;
-      if (role == kPhaseQ) {
-        if (std::find(layout_.zero_values.begin(), layout_.zero_values.end(), text) !=
-            layout_.zero_values.end()) {
-          phase = Phase::kZero;
-        } else if (std::find(layout_.data_values.begin(), layout_.data_values.end(), text) ==
-                   layout_.data_values.end()) {
-          return false;
-        }
-      } else if (role == kPointQ) {
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), point);
-        if (text.empty() || r.ec != std::errc{} || r.ptr != text.data() + text.size()) {
-          return false;
-        }
-      } else {
-        const auto ns = parse_clock_ns(text, decimal_);
-        if (!ns) {
-          return false;
-        }
-        clock_ns = *ns;
+      if (!phase_of(text, phase)) {
+        return false;
       }
       continue;
     }
-    std::int64_t mantissa = 0;
-    int fraction = 0;
-    p = scan_decimal(p, end, separator, whitespace, decimal_, mantissa, fraction);
-    if (p == nullptr) {
-      return false;
-    }
-    if (role == kXValueRole) {
-      if (!x_value_seconds(mantissa, fraction, x_value)) {
+    if (role == kPointQ) {
+      p = scan_integer(p, end, separator, whitespace, point);
+    } else if (role == kTimeQ && clock) {
+      p = scan_clock(p, end, separator, whitespace, decimal, clock_ns);
+    } else {
+      std::int64_t mantissa = 0;
+      int fraction = 0;
+      p = scan_decimal(p, end, separator, whitespace, decimal, mantissa, fraction);
+      if (p == nullptr) {
         return false;
       }
-    } else if (!short_value(role, mantissa, fraction, value[role])) {
+      if (role == kXValueRole) {
+        if (!x_value_seconds(mantissa, fraction, x_value)) {
+          return false;
+        }
+      } else if (!short_value(role, mantissa, fraction, *target[role])) {
+        return false;
+      }
+    }
+    if (p == nullptr) {
       return false;
     }
   }
@@ -788,20 +923,16 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
     kind = LineKind::kOtherPhase;
     return true;
   }
-  if (!clock_) {
-    s.time_s = layout_.maps(kTimeQ) ? value[kTimeQ]
-               : x_value_ != kNone  ? x_value
-                                    : static_cast<double>(ordinal);
+  if (!clock_ && !layout_.maps(kTimeQ)) {
+    s.time_s = x_value_ != kNone ? x_value : static_cast<double>(ordinal);
   }
   s.point = layout_.maps(kPointQ)             ? point
             : layout_.rows == RowForm::kPoint ? ordinal
                                               : std::max(segment_, 0LL);
-  double* const set_target[5] = {&s.alpha_deg, &s.beta_deg, &s.q_Pa, &s.p_Pa, &s.T_K};
   for (std::size_t k = 0; k < 5; ++k) {
-    *set_target[k] = set_[k] ? *set_[k] : value[kAlphaQ + k];
-  }
-  for (std::size_t c = 0; c < 6; ++c) {
-    s.raw[c] = value[kChannel0Q + c];
+    if (set_[k]) {
+      *target[kAlphaQ + k] = *set_[k];
+    }
   }
   kind = LineKind::kSample;
   return true;
@@ -809,10 +940,6 @@ bool LayoutReader::parse_fast(std::string_view line, PhaseFilter filter, RunSamp
 
 LayoutReader::LineKind LayoutReader::parse(std::string_view line, PhaseFilter filter,
                                            RunSample& s) {
-  LineKind fast = LineKind::kSample;
-  if (fast_ && parse_fast(line, filter, s, fast)) {
-    return fast;
-  }
   const bool zero_pass = filter == PhaseFilter::kZeroOnly;
   if (split(line, needed_fields_) < needed_fields_) {
     if (zero_pass) {
@@ -907,7 +1034,8 @@ RunFileReader::Status LayoutReader::next(RunSample& sample, Diagnostic& diagnost
         t.substr(0, layout_.comment_prefix.size()) == layout_.comment_prefix) {
       continue;
     }
-    if (layout_.format == LayoutFormat::kLabviewLvm && header_entry(t).first == "Channels") {
+    if (layout_.format == LayoutFormat::kLabviewLvm && t.front() == 'C' &&
+        header_entry(t).first == "Channels") {
       read_lvm_segment_header(t);
       continue;
     }
@@ -917,7 +1045,10 @@ RunFileReader::Status LayoutReader::next(RunSample& sample, Diagnostic& diagnost
       }
       return cut_line(line, sample, diagnostic);
     }
-    const LineKind kind = parse(line, filter, sample);
+    LineKind kind = LineKind::kSample;
+    if (!fast_ || !parse_fast(line, filter, sample, kind)) {
+      kind = parse(line, filter, sample);
+    }
     if (kind == LineKind::kSkipped) {
       continue;
     }
