@@ -1,5 +1,6 @@
 #include "export/jsbsim_aircraft.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -84,12 +85,19 @@ std::string default_aircraft_name(const aero::Model& model) {
   return n;
 }
 
-JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jumper,
-                               const body::Pose& pose, const JsbsimAircraftOptions& o) {
-  JsbsimAircraft a;
-  a.name = o.name.empty() ? default_aircraft_name(model) : o.name;
-  if (!valid_name(a.name)) {
-    throw Error(fmt::format("--name '{}': use letters, digits, '-' and '_' only", a.name));
+namespace {
+
+/// Where the contact points and the eyepoint are: the segments' centres of mass.
+using Placements = std::array<body::SegmentPlacement, body::kSegmentCount>;
+
+Eigen::Vector3d at(const Placements& placed, body::Segment s) {
+  return placed[static_cast<std::size_t>(s)].p_RoScm_B_m;
+}
+
+void check_request(const aero::Model& model, const JsbsimAircraftOptions& o,
+                   const std::string& name) {
+  if (!valid_name(name)) {
+    throw Error(fmt::format("--name '{}': use letters, digits, '-' and '_' only", name));
   }
   if (!model.has(Coefficient::Cx) || !model.has(Coefficient::Cz) || !model.has(Coefficient::Cm)) {
     throw Error(fmt::format("configuration {}: a JSBSim aircraft needs identified Cx, Cz and Cm",
@@ -104,34 +112,12 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
     throw Error(fmt::format("--altitude {} m must be above the ground altitude {} m",
                             fd(o.drop_altitude_m), fd(o.ground_altitude_m)));
   }
+}
 
-  // Full scale (aero/full_scale.hpp): lengths scale by L/h, S_full = S (L/h)^2.
-  const double L = jumper.stature_m;
-  const aero::FullScale full = aero::full_scale(ref, L);
-  const double S_full_m2 = full.area_m2;
-  const Eigen::Vector3d& p_RoMrc_B_m = full.p_RoMrc_B_m;
-
-  // Mass balance from the body model (paper eqs. 2-4).
-  a.mass = body::mass_properties(jumper, pose);
-  const JsbsimInertia I = jsbsim_inertia(a.mass.inertia_about_com_kgm2);
-  const auto placed = body::place_segments(jumper, pose.angles_rad);
-  const auto at = [&](body::Segment s) { return placed[static_cast<std::size_t>(s)].p_RoScm_B_m; };
-  const std::vector<Contact> contacts = {
-      {"head", body::Segment::kHead},          {"right_hand", body::Segment::kRightHand},
-      {"left_hand", body::Segment::kLeftHand}, {"right_foot", body::Segment::kRightFoot},
-      {"left_foot", body::Segment::kLeftFoot}, {"back", body::Segment::kRig}};
-  // Spring: the weight on two points deflects them by the static deflection; damping
-  // c = 2 zeta sqrt(k m/2) (one point, half the mass; a linear oscillator).
-  const double k_N_per_m =
-      a.mass.mass_kg * kStandardGravity_mps2 / (2.0 * o.contact_static_deflection_m);
-  const double c_Ns_per_m =
-      2.0 * o.contact_damping_ratio * std::sqrt(k_N_per_m * 0.5 * a.mass.mass_kg);
-
-  const double theta_rad = std::isnan(o.theta_rad) ? -0.5 * kPi : o.theta_rad;
+/// The aircraft file's opening comment: what it is, its frames, what it leaves out.
+std::string aircraft_comment(const aero::Model& model, const body::Pose& pose,
+                             const JsbsimAircraft& a, double L) {
   const auto [lo, hi] = model.alpha_range_rad();
-  const std::string aircraft_dir = "aircraft/" + a.name;
-
-  // ---- the aircraft file ------------------------------------------------------------
   std::string x = "<?xml version=\"1.0\"?>\n<!--\n";
   x += comment_safe(fmt::format(
       "  {name}: JSBSim aircraft of the identified sit-fly jumper, written by {tool} {ver}\n"
@@ -161,8 +147,12 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
       fmt::arg("lo", format_double(rad_to_deg(lo), 6)),
       fmt::arg("hi", format_double(rad_to_deg(hi), 6))));
   x += "-->\n";
-  x += fmt::format("<fdm_config name=\"{}\" version=\"2.0\" release=\"BETA\">\n", a.name);
-  x += "  <fileheader>\n";
+  return x;
+}
+
+std::string fileheader(const aero::Model& model, const body::Jumper& jumper, const body::Pose& pose,
+                       const JsbsimAircraftOptions& o, const JsbsimAircraft& a) {
+  std::string x = "  <fileheader>\n";
   x += fmt::format("    <author>{} {} (generated)</author>\n", kToolName, kToolVersion);
   x += fmt::format(
       "    <description>Sit-fly skydiver, configuration {} of campaign {}, identified in the "
@@ -180,12 +170,22 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   x += "    <note>No engine, no controls: a falling body</note>\n";
   x += "  </fileheader>\n\n";
 
-  x += "  <metrics>\n";
+  return x;
+}
+
+std::string metrics_and_mass_balance(const aero::Model& model, const JsbsimAircraft& a,
+                                     const Placements& placed, double L) {
+  // Full scale (aero/full_scale.hpp): lengths scale by L/h, S_full = S (L/h)^2.
+  const aero::FullScale full = aero::full_scale(model.reference, L);
+  const double S_full_m2 = full.area_m2;
+  const Eigen::Vector3d& p_RoMrc_B_m = full.p_RoMrc_B_m;
+  const JsbsimInertia I = jsbsim_inertia(a.mass.inertia_about_com_kgm2);
+  std::string x = "  <metrics>\n";
   x += fmt::format("    <wingarea unit=\"M2\"> {} </wingarea>\n", fd(S_full_m2));
   x += fmt::format("    <wingspan unit=\"M\"> {} </wingspan>\n", fd(L));
   x += fmt::format("    <chord unit=\"M\"> {} </chord>\n", fd(L));
   x += location("    ", "AERORP", structural_from_body(p_RoMrc_B_m));
-  x += location("    ", "EYEPOINT", structural_from_body(at(body::Segment::kHead)));
+  x += location("    ", "EYEPOINT", structural_from_body(at(placed, body::Segment::kHead)));
   x += location("    ", "VRP", Eigen::Vector3d::Zero());
   x += "  </metrics>\n\n";
 
@@ -200,10 +200,25 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   x += location("    ", "CG", structural_from_body(a.mass.com_m));
   x += "  </mass_balance>\n\n";
 
-  x += "  <ground_reactions>\n";
+  return x;
+}
+
+std::string ground_reactions(const JsbsimAircraft& a, const Placements& placed,
+                             const JsbsimAircraftOptions& o) {
+  const std::vector<Contact> contacts = {
+      {"head", body::Segment::kHead},          {"right_hand", body::Segment::kRightHand},
+      {"left_hand", body::Segment::kLeftHand}, {"right_foot", body::Segment::kRightFoot},
+      {"left_foot", body::Segment::kLeftFoot}, {"back", body::Segment::kRig}};
+  // Spring: the weight on two points deflects them by the static deflection; damping
+  // c = 2 zeta sqrt(k m/2) (one point, half the mass; a linear oscillator).
+  const double k_N_per_m =
+      a.mass.mass_kg * kStandardGravity_mps2 / (2.0 * o.contact_static_deflection_m);
+  const double c_Ns_per_m =
+      2.0 * o.contact_damping_ratio * std::sqrt(k_N_per_m * 0.5 * a.mass.mass_kg);
+  std::string x = "  <ground_reactions>\n";
   for (const auto& c : contacts) {
     x += fmt::format("    <contact type=\"STRUCTURE\" name=\"{}\">\n", c.name);
-    const Eigen::Vector3d p = structural_from_body(at(c.segment));
+    const Eigen::Vector3d p = structural_from_body(at(placed, c.segment));
     x += "      <location unit=\"M\">\n";
     x += fmt::format("        <x> {} </x>\n        <y> {} </y>\n        <z> {} </z>\n", fd(p.x()),
                      fd(p.y()), fd(p.z()));
@@ -216,13 +231,11 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
     x += "    </contact>\n";
   }
   x += "  </ground_reactions>\n\n";
-  x += "  <propulsion/>\n\n";
-  x += "  <flight_control name=\"FGFCS\"/>\n\n";  // no controls, as JSBSim's own ball
-  x += jsbsim_aerodynamics_element(model, o.tables, o.aero, "  ");
-  x += "</fdm_config>\n";
-  a.files.push_back({fs::path(aircraft_dir) / (a.name + ".xml"), std::move(x)});
+  return x;
+}
 
-  // ---- reset00: the paper's drop ------------------------------------------------------
+/// reset00: the paper's drop.
+std::string reset_file(const JsbsimAircraftOptions& o, double theta_rad) {
   std::string r = "<?xml version=\"1.0\"?>\n<!--\n";
   r += comment_safe(fmt::format(
       "  The paper's case: dropped at rest from {} m above sea level over ground at {} m,\n"
@@ -240,27 +253,32 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   r += "  <wbody unit=\"FT/SEC\"> 0 </wbody>\n";
   r += "  <phi unit=\"DEG\"> 0 </phi>\n";
   r += fmt::format("  <theta unit=\"DEG\"> {} </theta>\n", fd(rad_to_deg(theta_rad)));
-  r += fmt::format("  <psi unit=\"DEG\"> {} </psi>\n", fd(o.heading_deg));
+  // 12 digits: a heading in degrees through radians and back reads as given.
+  r += fmt::format("  <psi unit=\"DEG\"> {} </psi>\n", format_double(o.heading_deg, 12));
   r += "</initialize>\n";
-  a.files.push_back({fs::path(aircraft_dir) / "reset00.xml", std::move(r)});
+  return r;
+}
 
-  // ---- FlightGear's entry ---------------------------------------------------------------
+/// FlightGear's entry.
+std::string set_file(const std::string& name) {
   std::string g = "<?xml version=\"1.0\"?>\n<!--\n";
   g += comment_safe(
       fmt::format("  FlightGear entry of {0}: flight model jsb, aircraft directory\n"
                   "  <DIR>/aircraft/{0} (the fgfs command line is in sitfly's docs/jsbsim.md).\n"
                   "  No 3D model is exported (sitfly has none): FlightGear shows no body.\n",
-                  a.name));
+                  name));
   g += "-->\n<PropertyList>\n  <sim>\n";
-  g += fmt::format("    <description>{} (sit-fly skydiver, sitfly)</description>\n", a.name);
+  g += fmt::format("    <description>{} (sit-fly skydiver, sitfly)</description>\n", name);
   g += fmt::format("    <author>{} {}</author>\n", kToolName, kToolVersion);
   g += "    <status>alpha</status>\n";
   g += "    <flight-model>jsb</flight-model>\n";
-  g += fmt::format("    <aero>{}</aero>\n", a.name);
+  g += fmt::format("    <aero>{}</aero>\n", name);
   g += "  </sim>\n</PropertyList>\n";
-  a.files.push_back({fs::path(aircraft_dir) / (a.name + "-set.xml"), std::move(g)});
+  return g;
+}
 
-  // ---- the drop script --------------------------------------------------------------------
+/// The drop script.
+std::string script_file(const std::string& name, const JsbsimAircraftOptions& o) {
   const double stop_ft = o.stop_height_agl_m / 0.3048;  // international foot
   std::string s = "<?xml version=\"1.0\"?>\n<!--\n";
   s += comment_safe(fmt::format(
@@ -269,11 +287,11 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
       "  Output {0}_drop.csv every {2} s: altitude of the CG above sea level (m), true\n"
       "  airspeed and NED velocities (ft/s; x 0.3048 for m/s), horizontal drift from the\n"
       "  drop point (m), angle of attack and Euler angles (deg).\n",
-      a.name, fd(o.stop_height_agl_m), fd(1.0 / o.output_rate_hz)));
-  s += fmt::format("-->\n<runscript name=\"{} drop from {} m at rest\">\n", a.name,
+      name, fd(o.stop_height_agl_m), fd(1.0 / o.output_rate_hz)));
+  s += fmt::format("-->\n<runscript name=\"{} drop from {} m at rest\">\n", name,
                    fd(o.drop_altitude_m));
-  s += fmt::format("  <use aircraft=\"{}\" initialize=\"reset00\"/>\n", a.name);
-  s += fmt::format("  <output name=\"{}_drop.csv\" type=\"CSV\" rate=\"{}\">\n", a.name,
+  s += fmt::format("  <use aircraft=\"{}\" initialize=\"reset00\"/>\n", name);
+  s += fmt::format("  <output name=\"{}_drop.csv\" type=\"CSV\" rate=\"{}\">\n", name,
                    fd(o.output_rate_hz));
   for (const char* p : {"position/h-sl-meters", "position/h-agl-ft", "velocities/vt-fps",
                         "velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps",
@@ -294,7 +312,35 @@ JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jum
   s += "      </notify>\n";
   s += "    </event>\n";
   s += "  </run>\n</runscript>\n";
-  a.files.push_back({fs::path("scripts") / (a.name + "_drop.xml"), std::move(s)});
+  return s;
+}
+
+}  // namespace
+
+JsbsimAircraft jsbsim_aircraft(const aero::Model& model, const body::Jumper& jumper,
+                               const body::Pose& pose, const JsbsimAircraftOptions& o) {
+  JsbsimAircraft a;
+  a.name = o.name.empty() ? default_aircraft_name(model) : o.name;
+  check_request(model, o, a.name);
+  const double L = jumper.stature_m;
+  a.mass = body::mass_properties(jumper, pose);  // paper eqs. 2-4
+  const Placements placed = body::place_segments(jumper, pose.angles_rad);
+  const std::string aircraft_dir = "aircraft/" + a.name;
+  a.theta_rad = std::isnan(o.theta_rad) ? -0.5 * kPi : o.theta_rad;
+
+  std::string x = aircraft_comment(model, pose, a, L);
+  x += fmt::format("<fdm_config name=\"{}\" version=\"2.0\" release=\"BETA\">\n", a.name);
+  x += fileheader(model, jumper, pose, o, a);
+  x += metrics_and_mass_balance(model, a, placed, L);
+  x += ground_reactions(a, placed, o);
+  x += "  <propulsion/>\n\n";
+  x += "  <flight_control name=\"FGFCS\"/>\n\n";  // no controls, as JSBSim's own ball
+  x += jsbsim_aerodynamics_element(model, o.tables, o.aero, "  ");
+  x += "</fdm_config>\n";
+  a.files.push_back({fs::path(aircraft_dir) / (a.name + ".xml"), std::move(x)});
+  a.files.push_back({fs::path(aircraft_dir) / "reset00.xml", reset_file(o, a.theta_rad)});
+  a.files.push_back({fs::path(aircraft_dir) / (a.name + "-set.xml"), set_file(a.name)});
+  a.files.push_back({fs::path("scripts") / (a.name + "_drop.xml"), script_file(a.name, o)});
   return a;
 }
 

@@ -66,8 +66,9 @@ struct JsbsimAircraftOptions {
   /// The drop (paper's case): altitude above sea level, terrain elevation, at rest.
   double drop_altitude_m = 2000.0;
   double ground_altitude_m = 0.0;
-  /// Initial pitch (ZYX theta), rad. NaN: -90 deg (x_B straight down). `sitfly export`
-  /// gives the simulator's default, alpha_trim - 90 deg (simulation/simulate.hpp).
+  /// Initial pitch (ZYX theta), rad. NaN: -90 deg (x_B straight down).
+  /// jsbsim_aircraft_of_flight gives the simulator's default, alpha_trim - 90 deg
+  /// (simulation/simulate.hpp).
   double theta_rad = std::numeric_limits<double>::quiet_NaN();
   double heading_deg = 0.0;
   /// Where WGS-84 normal gravity at sea level is the standard 9.80665 m/s^2 (Somigliana's
@@ -98,6 +99,7 @@ struct JsbsimAircraft {
   std::string name;
   std::vector<JsbsimFile> files;  ///< aircraft file, reset00, -set file, drop script
   body::MassProperties mass;      ///< what mass_balance holds (about the CoM, in B)
+  double theta_rad = 0.0;         ///< the initial pitch reset00 holds
 };
 
 /// JSBSim's six mass_balance numbers (negated_crossproduct_inertia="true", S frame).

@@ -16,6 +16,7 @@
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 #include "export/jsbsim_aircraft.hpp"
+#include "export/jsbsim_flight.hpp"
 #include "test_models.hpp"
 #include "xml_reader.hpp"
 
@@ -323,6 +324,33 @@ TEST(JsbsimAircraft, BadInputsAreRefused) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "configuration A: a JSBSim aircraft needs identified Cx, Cz and Cm");
   }
+}
+
+// The aircraft of a flight request: the flight's drop and trim pitch, and one pose only.
+TEST(JsbsimAircraftOfFlight, CarriesTheFlightsDropAndRefusesAPoseSchedule) {
+  simulation::FlightRequest request;
+  request.aero.models = {model()};
+  request.jumper.pose = "sitfly-a";
+  request.jumper.pose_directory = fs::path(SITFLY_SOURCE_DIR) / "data" / "poses";
+  request.initial.altitude_m = 3000.0;
+  request.ground_altitude_m = 400.0;
+  request.initial.theta_rad = deg_to_rad(-80.0);
+  const JsbsimAircraft a = jsbsim_aircraft_of_flight(request, {});
+  EXPECT_DOUBLE_EQ(a.theta_rad, deg_to_rad(-80.0));
+  ASSERT_EQ(a.files.size(), 4U);
+  EXPECT_NE(a.files[1].text.find("<altitudeAGL unit=\"M\"> 2600 </altitudeAGL>"), std::string::npos)
+      << a.files[1].text;
+  request.jumper.pose_schedule = "limbs.toml";
+  try {
+    (void)jsbsim_aircraft_of_flight(request, {});
+    FAIL() << "accepted a pose schedule";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "limbs.toml: a JSBSim aircraft flies one pose (its mass balance is frozen), not "
+                 "a pose schedule");
+  }
+  request.aero.models.clear();
+  EXPECT_THROW((void)jsbsim_aircraft_of_flight(request, {}), Error);
 }
 
 }  // namespace
