@@ -199,9 +199,26 @@ IdentifyInputs read_identify_inputs(const std::filesystem::path& given) {
   }
   in.csv = csv;
   in.coefficients = read_csv_file(csv);
+  in.coefficients_sha256 = sha256_hex_of_file(csv);
   const auto reduction = csv.parent_path() / "reduction.json";
   if (std::filesystem::exists(reduction)) {
     in.reduction = read_reduction_json(reduction);
+    in.reduction_sha256 = sha256_hex_of_file(reduction);
+  }
+  return in;
+}
+
+IdentifyInputs identify_inputs_of_text(std::string_view coefficients_csv,
+                                       const std::optional<std::string>& reduction_json,
+                                       const std::filesystem::path& csv) {
+  IdentifyInputs in;
+  in.csv = csv;
+  in.coefficients = parse_csv(coefficients_csv, csv.string());
+  in.coefficients_sha256 = sha256_hex(coefficients_csv);
+  if (reduction_json) {
+    const auto reduction = csv.parent_path() / "reduction.json";
+    in.reduction = parse_json(*reduction_json, reduction.string());
+    in.reduction_sha256 = sha256_hex(*reduction_json);
   }
   return in;
 }
@@ -252,29 +269,16 @@ IdentifyFilesResult identify_files(const std::filesystem::path& csv,
   return identify_files(read_identify_inputs(csv), out_dir, options);
 }
 
-IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesystem::path& out_dir,
-                                   const IdentifyFilesOptions& options) {
-  IdentifyFilesResult res;
-  check_options(options);
+namespace {
+
+/// The campaign block the models are identified with: reduction.json's (the options'
+/// references must agree with it), or the options' references without it.
+CampaignInfo campaign_of(const IdentifyInputs& in, const IdentifyFilesOptions& options) {
   const std::filesystem::path& csv = in.csv;
-  const PointTable table = coefficients_from_csv(in.coefficients);
-  res.diagnostics = table.diagnostics;
-  Json inputs = Json::object();
-  // Inputs are named relative to the output folder, so that a reader of the outputs
-  // (sitfly report) finds them again from there.
-  const auto input_name = [&](const std::filesystem::path& file) {
-    return std::filesystem::relative(file, out_dir).generic_string();
-  };
-  inputs[input_name(csv)] = sha256_hex_of_file(csv);
   const auto reduction = csv.parent_path() / "reduction.json";
   CampaignInfo campaign;
-  Json reduction_provenance;
   if (in.reduction) {
     campaign = campaign_block_from_json(*in.reduction, reduction);
-    inputs[input_name(reduction)] = sha256_hex_of_file(reduction);
-    if (in.reduction->contains("provenance")) {
-      reduction_provenance = in.reduction->at("provenance");
-    }
     for (const auto& [given, held, option, key] :
          {std::tuple{options.reference_area_m2, campaign.reference.area_m2, "--reference-area",
                      "reference_area_m2"},
@@ -306,29 +310,69 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
   if (campaign.name.empty()) {
     campaign.name = csv.parent_path().filename().string();
   }
+  return campaign;
+}
+
+}  // namespace
+
+Json identify_provenance(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                         const std::string& reference_source, const IdentifyFilesOptions& options) {
+  Json inputs = Json::object();
+  // Inputs are named relative to the output folder, so that a reader of the outputs
+  // (sitfly report) finds them again from there.
+  // An empty out_dir (nothing written): the names as given.
+  const auto input_name = [&](const std::filesystem::path& file) {
+    return (out_dir.empty() ? file : std::filesystem::relative(file, out_dir)).generic_string();
+  };
+  inputs[input_name(in.csv)] = in.coefficients_sha256;
+  if (in.reduction) {
+    inputs[input_name(in.csv.parent_path() / "reduction.json")] = in.reduction_sha256;
+  }
   Json provenance;
   provenance["tool"] = kToolName;
   provenance["version"] = kToolVersion;
   provenance["command"] = "identify";
   provenance["inputs"] = inputs;
-  provenance["reference_source"] = campaign.reference_source;
+  provenance["reference_source"] = reference_source;
   provenance["options"] = options_to_json(options.identify);
   provenance["options"]["grid_step_deg"] = options.grid_step_deg;
-  if (!reduction_provenance.is_null()) {
-    provenance["reduction"] = reduction_provenance;
+  if (in.reduction && in.reduction->contains("provenance")) {
+    provenance["reduction"] = in.reduction->at("provenance");
   }
+  return provenance;
+}
 
-  IdentifyFilesResult identified = identify_table(table, campaign, options.identify, provenance);
-  res.diagnostics.insert(res.diagnostics.end(), identified.diagnostics.begin(),
-                         identified.diagnostics.end());
-  res.not_identified = std::move(identified.not_identified);
+IdentifyFilesResult identify_inputs(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                                    const IdentifyFilesOptions& options) {
+  check_options(options);
+  const PointTable table = coefficients_from_csv(in.coefficients);
+  const CampaignInfo campaign = campaign_of(in, options);
+  const Json provenance = identify_provenance(in, out_dir, campaign.reference_source, options);
+  IdentifyFilesResult res = identify_table(table, campaign, options.identify, provenance);
+  res.diagnostics.insert(res.diagnostics.begin(), table.diagnostics.begin(),
+                         table.diagnostics.end());
+  res.campaign = campaign.name;
+  res.provenance = provenance;
+  if (res.configurations.empty()) {
+    std::string why;
+    for (const auto& f : res.not_identified) {
+      why += (why.empty() ? "" : "; ") + f.reason;
+    }
+    throw Error(fmt::format("{}: no configuration could be identified: {}", table.source, why));
+  }
+  return res;
+}
+
+IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                                   const IdentifyFilesOptions& options) {
+  IdentifyFilesResult res = identify_inputs(in, out_dir, options);
   OutputSet out(out_dir, "identify");
   Json summary = Json::array();
   Json not_identified = Json::array();
   for (const NotIdentified& f : res.not_identified) {
     not_identified.push_back({{"configuration", f.configuration}, {"reason", f.reason}});
   }
-  for (ConfigurationResult& r : identified.configurations) {
+  for (const ConfigurationResult& r : res.configurations) {
     const std::string& conf = r.model.configuration;
     const auto json_path = out_dir / (conf + ".json");
     const auto csv_path = out_dir / (conf + ".csv");
@@ -348,12 +392,11 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
     s["structures"] = coefs;
     s["trim"] = r.model.trim.statement;
     summary.push_back(s);
-    res.configurations.push_back(std::move(r));
   }
   Json log;
   log["format"] = "sitfly-identification-log/1";
-  log["campaign"] = campaign.name;
-  log["provenance"] = provenance;
+  log["campaign"] = res.campaign;
+  log["provenance"] = res.provenance;
   log["configurations"] = summary;
   log["not_identified"] = not_identified;
   Json diags = Json::array();
@@ -361,13 +404,6 @@ IdentifyFilesResult identify_files(const IdentifyInputs& in, const std::filesyst
     diags.push_back(diagnostic_json(d));
   }
   log["diagnostics"] = diags;
-  if (res.configurations.empty()) {
-    std::string why;
-    for (const auto& f : res.not_identified) {
-      why += (why.empty() ? "" : "; ") + f.reason;
-    }
-    throw Error(fmt::format("{}: no configuration could be identified: {}", table.source, why));
-  }
   const auto log_path = out_dir / "identification.json";
   out.stage(log_path, dump_json(log));
   res.written.push_back(log_path);

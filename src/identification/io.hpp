@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/csv_table.hpp"
@@ -46,13 +47,21 @@ CampaignInfo read_campaign_block(const std::filesystem::path& reduction_json);
 /// present, reduction.json beside it. The pipeline passes the same parsed values on to
 /// the report (report/report.hpp ReportInputs).
 struct IdentifyInputs {
-  std::filesystem::path csv;      ///< coefficients.csv: named and hashed in the provenance
-  CsvTable coefficients;          ///< its table
-  std::optional<Json> reduction;  ///< reduction.json beside it; nullopt when there is none
+  std::filesystem::path csv;        ///< coefficients.csv: named in the provenance
+  CsvTable coefficients;            ///< its table
+  std::string coefficients_sha256;  ///< of its bytes
+  std::optional<Json> reduction;    ///< reduction.json beside it; nullopt when there is none
+  std::string reduction_sha256;     ///< of its bytes (with `reduction`)
 };
 /// Read `csv` (or, given reduce's output directory, its coefficients.csv) and the
 /// reduction.json beside it (when present).
 IdentifyInputs read_identify_inputs(const std::filesystem::path& csv);
+/// The same from the text of the two files (the text `sitfly reduce` writes, held in
+/// memory: the Python module's identify() of a Reduction), as if they were at `csv` and
+/// beside it. Throws as read_identify_inputs for text that does not parse.
+IdentifyInputs identify_inputs_of_text(std::string_view coefficients_csv,
+                                       const std::optional<std::string>& reduction_json,
+                                       const std::filesystem::path& csv);
 
 struct IdentifyFilesOptions {
   IdentifyOptions identify;
@@ -77,6 +86,8 @@ struct IdentifyFilesResult {
   std::vector<NotIdentified> not_identified;        ///< the others (none identified: Error)
   std::vector<Diagnostic> diagnostics;              ///< reading + identification, in order
   std::vector<std::filesystem::path> written;
+  std::string campaign;  ///< the campaign's name (identify_inputs, identify_files)
+  Json provenance;       ///< what every model carries (identify_inputs, identify_files)
 };
 
 /// Identify every configuration of `table` (in order of first appearance), each model
@@ -86,6 +97,22 @@ struct IdentifyFilesResult {
 IdentifyFilesResult identify_table(const PointTable& table, const CampaignInfo& campaign,
                                    const IdentifyOptions& options, const Json& provenance);
 
+/// The provenance every model identified from `in` carries (the one home of it: the CLI,
+/// the pipeline and the Python module): tool, version, command "identify", the inputs
+/// (coefficients.csv and reduction.json named relative to `out_dir`, or as given when
+/// it is empty, with the SHA-256 of
+/// their bytes), where the references came from, the options and reduction.json's own
+/// provenance.
+Json identify_provenance(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                         const std::string& reference_source, const IdentifyFilesOptions& options);
+
+/// What identify_files identifies from `in`, without writing: the campaign block
+/// (reduction.json's, the options' references checked against it, or the options'
+/// without it), identify_table with identify_provenance. Throws sitfly::Error when no
+/// configuration can be identified.
+IdentifyFilesResult identify_inputs(const IdentifyInputs& in, const std::filesystem::path& out_dir,
+                                    const IdentifyFilesOptions& options);
+
 /// The whole `sitfly identify`: reads `csv` (and reduction.json beside it when present),
 /// identifies every configuration, writes the outputs into `out_dir` atomically. A
 /// configuration that cannot be identified is left out (IdentifyFilesResult::
@@ -93,7 +120,8 @@ IdentifyFilesResult identify_table(const PointTable& table, const CampaignInfo& 
 IdentifyFilesResult identify_files(const std::filesystem::path& csv,
                                    const std::filesystem::path& out_dir,
                                    const IdentifyFilesOptions& options);
-/// The same from inputs already read (read_identify_inputs).
+/// The same from inputs already read (read_identify_inputs): identify_inputs, then the
+/// files written as one set.
 IdentifyFilesResult identify_files(const IdentifyInputs& inputs,
                                    const std::filesystem::path& out_dir,
                                    const IdentifyFilesOptions& options);

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "common/version.hpp"
+#include "common/json.hpp"
 #include "identification/io.hpp"
 #include "python/bindings.hpp"
 #include "python/convert.hpp"
@@ -41,8 +41,8 @@ struct IdentifyArgs {
   double loss_scale = 2.0;
   std::map<std::string, std::string> structures;
   double grid_step_deg = 1.0;
-  double reference_area_m2 = 0.25;
-  double reference_length_m = 0.5;
+  std::optional<double> reference_area_m2;   ///< nullopt: reduction.json's (or 0.25 m^2)
+  std::optional<double> reference_length_m;  ///< nullopt: reduction.json's (or 0.5 m)
   std::string campaign_name;
 };
 
@@ -85,35 +85,28 @@ identification::IdentifyFilesOptions files_options(const IdentifyArgs& a) {
     o.identify.fixed[*c] = *s;
   }
   o.grid_step_deg = positive(a.grid_step_deg, "grid_step_deg");
-  o.reference_area_m2 = positive(a.reference_area_m2, "reference_area_m2");
-  o.reference_length_m = positive(a.reference_length_m, "reference_length_m");
+  if (a.reference_area_m2) {
+    o.reference_area_m2 = positive(*a.reference_area_m2, "reference_area_m2");
+  }
+  if (a.reference_length_m) {
+    o.reference_length_m = positive(*a.reference_length_m, "reference_length_m");
+  }
   o.campaign_name = a.campaign_name;
   return o;
 }
 
-/// Identify a reduction in memory: the points and the campaign block exactly as
-/// `sitfly identify` reads them from the files `sitfly reduce` writes.
+/// Identify a reduction in memory: the points, the campaign block and the provenance
+/// exactly as `sitfly identify` reads and writes them for the files `sitfly reduce` writes,
+/// identified into the reduction's own folder (as `sitfly pipeline` does): the inputs
+/// named coefficients.csv and reduction.json with the SHA-256 of that text.
 Identification identify_reduction(const Reduction& r,
                                   const identification::IdentifyFilesOptions& o) {
-  const auto table = identification::parse_coefficients_csv(reduction::coefficients_csv(r.result),
-                                                            "coefficients.csv");
-  const Json reduction_json = reduction::reduction_json(*r.campaign, r.result, r.options);
-  identification::CampaignInfo campaign =
-      identification::campaign_block_from_json(reduction_json, "reduction.json");
-  if (!o.campaign_name.empty()) {
-    campaign.name = o.campaign_name;
-  }
-  Json provenance{{"tool", std::string(kToolName)},
-                  {"version", std::string(kToolVersion)},
-                  {"command", "identify (Python, from a reduction in memory)"},
-                  {"campaign_directory", r.campaign->directory.string()},
-                  {"reference_source", campaign.reference_source},
-                  {"options", identification::options_to_json(o.identify)},
-                  {"reduction", reduction_json.at("provenance")}};
-  auto res = identification::identify_table(table, campaign, o.identify, provenance);
+  const auto in = identification::identify_inputs_of_text(
+      reduction::coefficients_csv(r.result),
+      dump_json(reduction::reduction_json(*r.campaign, r.result, r.options)), "coefficients.csv");
+  auto res = identification::identify_inputs(in, "", o);
   Identification out;
-  out.diagnostics = table.diagnostics;
-  out.diagnostics.insert(out.diagnostics.end(), res.diagnostics.begin(), res.diagnostics.end());
+  out.diagnostics = std::move(res.diagnostics);
   for (auto& c : res.configurations) {
     out.models.push_back(std::move(c.model));
   }
@@ -165,7 +158,8 @@ void bind_identification(py::module_& m) {
          std::string criterion, double parsimony, std::string averaging, double min_weight,
          bool zero, bool joint_crossflow, std::string loss, double loss_scale,
          std::map<std::string, std::string> structures, double grid_step_deg,
-         double reference_area_m2, double reference_length_m, std::string campaign_name) {
+         std::optional<double> reference_area_m2, std::optional<double> reference_length_m,
+         std::string campaign_name) {
         const auto o = files_options(
             {std::move(candidates), max_fourier_order, max_polynomial_order, std::move(criterion),
              parsimony, std::move(averaging), min_weight, zero, joint_crossflow, std::move(loss),
@@ -204,7 +198,8 @@ void bind_identification(py::module_& m) {
       "parsimony"_a = 1.0, "averaging"_a = "bic", "min_weight"_a = 1e-3, "zero"_a = true,
       "joint_crossflow"_a = true, "loss"_a = "none", "loss_scale"_a = 2.0,
       "structures"_a = std::map<std::string, std::string>{}, "grid_step_deg"_a = 1.0,
-      "reference_area_m2"_a = 0.25, "reference_length_m"_a = 0.5, "campaign_name"_a = "",
+      "reference_area_m2"_a = py::none(), "reference_length_m"_a = py::none(),
+      "campaign_name"_a = "",
       R"(Identify every configuration as `sitfly identify` does (docs/identification.md).
 
 source: a sitfly.Reduction (identified in memory, from the same coefficients.csv and
@@ -216,7 +211,8 @@ max_polynomial_order, criterion ('bic', 'aicc', 'cv', 'pse'), parsimony, averagi
 ('bic', 'aicc', 'none'), min_weight, zero (offer the zero structure), joint_crossflow,
 loss ('none', 'huber', 'cauchy'), loss_scale (in units of each point's u), structures
 (fixed, e.g. {'Cm': 'fourier-2'}), grid_step_deg (deg, of the written tables),
-reference_area_m2 and reference_length_m (m^2, m: only without reduction.json),
+reference_area_m2 and reference_length_m (m^2, m; default reduction.json's, without it
+0.25 and 0.5; given with it, they must equal its values),
 campaign_name. Returns a sitfly.Identification; sitfly.Error when a coefficient cannot be
 identified.)");
 }

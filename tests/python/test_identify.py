@@ -1,11 +1,12 @@
 """identify(): the models of `sitfly identify`, number for number."""
 
+import hashlib
 import json
 
 import pytest
 
 import sitfly
-from conftest import without
+from conftest import CAMPAIGN, IDENTIFIED, without
 
 
 @pytest.fixture(scope="module")
@@ -13,14 +14,27 @@ def identified(reduction):
     return sitfly.identify(reduction)
 
 
-def test_models_in_memory_equal_the_clis_number_for_number(identified, cli_identified):
+def test_models_in_memory_equal_the_clis_byte_for_byte(identified, cli, tmp_path):
+    # `sitfly identify` writing into the folder of `sitfly reduce` (as `sitfly pipeline`
+    # does): the same model JSON, provenance (inputs, hashes, versions) included.
+    out = tmp_path / "reduced"
+    cli.run("reduce", CAMPAIGN, "-o", out)
+    cli.run("identify", out / "coefficients.csv", "-o", out)
     assert list(identified.models) == ["A", "B", "C"]
     for conf, model in identified.models.items():
-        theirs = json.loads((cli_identified / f"{conf}.json").read_text())
-        ours = model.to_json()
-        # Everything but the provenance (which names the files the CLI read).
-        assert without(ours, "provenance") == without(theirs, "provenance"), conf
-        assert ours["provenance"]["reduction"] == theirs["provenance"]["reduction"]
+        theirs = (out / f"{conf}.json").read_text()
+        assert json.dumps(model.to_json(), sort_keys=True) == json.dumps(
+            json.loads(theirs), sort_keys=True), conf
+        assert model.to_json()["provenance"]["inputs"] == {
+            "coefficients.csv": hashlib.sha256((out / "coefficients.csv").read_bytes()).hexdigest(),
+            "reduction.json": hashlib.sha256((out / "reduction.json").read_bytes()).hexdigest(),
+        }
+
+
+def test_models_in_memory_equal_the_committed_pipeline_models(identified):
+    for conf, model in identified.models.items():
+        committed = json.loads((IDENTIFIED / f"{conf}.json").read_text())
+        assert model.to_json() == committed, conf
 
 
 def test_identify_of_a_file_writes_what_the_cli_writes(cli_reduced, cli_identified, tmp_path):
