@@ -16,11 +16,11 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
-#include "common/sha256.hpp"
 #include "common/version.hpp"
 #include "jumplog/jumplog.hpp"
 #include "jumplog/wind_comparison.hpp"
 #include "validation/log_comparison.hpp"
+#include "validation/log_files.hpp"
 
 namespace sitfly::cli {
 
@@ -133,29 +133,17 @@ int run_log(const Args& args) {
     const std::string& log = logs[k];
     const std::filesystem::path dir = logs.size() == 1 ? top : top / fmt::format("jump-{}", k + 1);
     jumplog::Analysis& a = analyses.emplace_back(jumplog::analyse(jumplog::read_track(log), o));
-    std::optional<validation::LogComparison> comparison;
-    if (model && a.fit && a.fit->ok) {
-      validation::LogComparisonSetup setup;
-      setup.flight.aero.model_source = model_file;
-      setup.flight.jumper.stature_m = height_m;
-      setup.calm_air = comparison_wind == "calm";
-      comparison = validation::compare_with_log(*model, a, setup);
-      for (const auto& f : {std::filesystem::path(model_file), comparison->pose_file}) {
-        a.track.inputs.push_back({f.string(), sha256_hex_of_file(f)});
-      }
-    } else if (model) {
-      a.diagnostics.push_back({log, 0, "", "no_comparison",
-                               a.events.jump ? "--model: no identified flight to compare with"
-                                             : "--model: no jump in the log to compare with"});
-    }
-    Json jump = jumplog::jump_json(a, provenance);
-    if (model) {
-      jump["comparison"] = comparison ? validation::comparison_json(*comparison) : Json(nullptr);
-    }
-    out.stage(dir / "jump.csv", jumplog::jump_csv(a));
-    out.stage(dir / "jump.json", dump_json(jump));
-    if (comparison) {
-      out.stage(dir / "comparison.csv", validation::comparison_csv(*comparison));
+    validation::LogComparisonSetup setup;
+    setup.flight.aero.model_source = model_file;
+    setup.flight.jumper.stature_m = height_m;
+    setup.calm_air = comparison_wind == "calm";
+    const validation::LoggedJump files =
+        validation::logged_jump(a, model ? &*model : nullptr, setup, provenance);
+    const std::optional<validation::LogComparison>& comparison = files.comparison;
+    out.stage(dir / "jump.csv", files.jump_csv);
+    out.stage(dir / "jump.json", dump_json(files.jump_json));
+    if (files.comparison_csv) {
+      out.stage(dir / "comparison.csv", *files.comparison_csv);
     }
     for (const auto& d : a.diagnostics) {
       std::cerr << to_string(d) << "\n";

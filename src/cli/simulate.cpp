@@ -1,19 +1,19 @@
 // `sitfly simulate`: fly an identified jumper in the 6-DOF simulator, over the flat or the
 // round rotating Earth, or a rigid-body scenario file (--scenario). Parses options, builds
-// the Scenario through the simulation stage's builders (jumper_flight.hpp,
-// check_case.hpp) and writes DIR/trajectory.csv and DIR/summary.json. No physics here.
+// the flight through the simulation stage (flight_request.hpp, check_case.hpp), which
+// also says what the summary's scenario block holds (flight_scenario.hpp), and writes
+// DIR/trajectory.csv and DIR/summary.json (and the FlySight session of
+// validation/log_files.hpp with --flysight). No physics here.
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "aero/model.hpp"
-#include "atmosphere/wind.hpp"
-#include "body/body.hpp"
 #include "cli/commands.hpp"
 #include "cli/flight_options.hpp"
 #include "cli/options.hpp"
@@ -21,16 +21,13 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/sha256.hpp"
-#include "common/units.hpp"
 #include "common/version.hpp"
-#include "jumplog/jumplog.hpp"
 #include "simulation/check_case.hpp"
-#include "simulation/compressibility.hpp"
 #include "simulation/flight_request.hpp"
-#include "simulation/identified_aero.hpp"
+#include "simulation/flight_scenario.hpp"
 #include "simulation/output.hpp"
 #include "simulation/simulate.hpp"
-#include "validation/log_comparison.hpp"
+#include "validation/log_files.hpp"
 
 namespace sitfly::cli {
 namespace {
@@ -106,72 +103,32 @@ int run_simulate(const Args& args) {
   }
   const FlightArguments arguments = flight_arguments(vm, kAllFlightOptions);
   const simulation::FlightRequest& request = arguments.request;
-  Json inputs = Json::object();
-  for (const auto& f : arguments.model_files) {
-    inputs[f] = sha256_hex_of_file(f);
-  }
   const simulation::JumperFlight flight = simulation::build_flight(request);
-  inputs[flight.mass_input_file.string()] = sha256_hex_of_file(flight.mass_input_file);
-  if (!arguments.wind_file.empty()) {
-    inputs[arguments.wind_file] = sha256_hex_of_file(arguments.wind_file);
-  }
-  Json scenario_json;
-  if (flight.pose) {
-    scenario_json["pose"] = flight.pose->name;
-  } else {
-    scenario_json["pose_schedule"] = request.jumper.pose_schedule.string();
-  }
-  const simulation::Scenario& scenario = flight.scenario;
-
-  simulation::Result result = simulation::simulate(scenario, sim);
+  simulation::Result result = simulation::simulate(flight.scenario, sim);
   result.diagnostics.insert(result.diagnostics.begin(), flight.diagnostics.begin(),
                             flight.diagnostics.end());
-
-  const simulation::EnvironmentRequest& env = request.environment;
-  scenario_json["models"] = arguments.model_files;
-  scenario_json["mass_kg"] = request.jumper.mass_kg;
-  scenario_json["stature_m"] = flight.stature_m;
-  scenario_json["rig_mass_kg"] = request.jumper.body.rig_mass_kg;
-  scenario_json["segment_table"] = std::string(body::name(request.jumper.body.table));
-  scenario_json["drop_altitude_m"] = request.initial.altitude_m;
-  scenario_json["open_altitude_m"] = request.open_altitude_m;
-  scenario_json["ground_altitude_m"] = request.ground_altitude_m;
-  scenario_json["initial_speed_mps"] = vm["initial-speed"].as<double>();
-  scenario_json["heading_deg"] = vm["heading"].as<double>();
-  scenario_json["wind"] = arguments.wind_file.empty() ? Json(nullptr) : Json(arguments.wind_file);
-  if (env.earth != simulation::EarthModel::kFlat || !vm["latitude"].defaulted() ||
-      !vm["longitude"].defaulted()) {
-    scenario_json["earth"] = std::string(simulation::name(env.earth));
-    scenario_json["gravity"] =
-        std::string(simulation::name(scenario.dynamics->environment().gravity));
-    scenario_json["latitude_deg"] = vm["latitude"].as<double>();
-    scenario_json["longitude_deg"] = vm["longitude"].as<double>();
-  }
-  // The mass geometry flown (the longitudinal mode flies it symmetrised).
-  const body::MassProperties mp0 = scenario.dynamics->mass_state(0.0).properties;
-  scenario_json["mass_properties_t0"] =
-      Json{{"mass_kg", mp0.mass_kg},
-           {"com_m", to_json_array(mp0.com_m)},
-           {"inertia_about_ref_kgm2", to_json_array(mp0.inertia_about_ref_kgm2)}};
-  Json provenance{{"tool", std::string(kToolName)},
-                  {"version", std::string(kToolVersion)},
-                  {"inputs", inputs},
-                  {"arguments", args}};
-  simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
+  simulation::FlightSources sources;
+  sources.model_files = arguments.model_files;
+  sources.wind_file = arguments.wind_file;
+  sources.initial_speed_mps = vm["initial-speed"].as<double>();
+  sources.heading_deg = vm["heading"].as<double>();
+  sources.latitude_deg = vm["latitude"].as<double>();
+  sources.longitude_deg = vm["longitude"].as<double>();
+  sources.drop_point_given = !vm["latitude"].defaulted() || !vm["longitude"].defaulted();
+  const Json provenance{{"tool", std::string(kToolName)},
+                        {"version", std::string(kToolVersion)},
+                        {"inputs", simulation::flight_inputs_json(flight, sources)},
+                        {"arguments", args}};
+  simulation::write_outputs(output_arg, result, flight.scenario, sim,
+                            simulation::flight_scenario_json(request, flight, sources), provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
-    std::vector<jumplog::TrackPoint> track = validation::flysight_track(result);
-    std::vector<jumplog::SensorPoint> sensor =
-        validation::flysight_sensor(result, request.jumper.mass_kg);
-    if (vm.count("gnss-noise-seed") != 0U) {
-      track = jumplog::add_gnss_noise(std::move(track), {}, gnss_seed);
-      sensor = jumplog::add_sensor_noise(std::move(sensor), {}, gnss_seed + 1);
-    }
+    const validation::FlysightSession session = validation::flysight_session(
+        result, request.jumper.mass_kg,
+        vm.count("gnss-noise-seed") != 0U ? std::optional(gnss_seed) : std::nullopt);
     // the two files of one unit's session, published together
     OutputSet out(flysight_arg, "flysight");
-    out.stage(std::filesystem::path(flysight_arg) / "TRACK.CSV",
-              jumplog::flysight2_track_csv(track));
-    out.stage(std::filesystem::path(flysight_arg) / "SENSOR.CSV",
-              jumplog::flysight2_sensor_csv(sensor));
+    out.stage(std::filesystem::path(flysight_arg) / "TRACK.CSV", session.track_csv);
+    out.stage(std::filesystem::path(flysight_arg) / "SENSOR.CSV", session.sensor_csv);
     out.commit();
   }
 

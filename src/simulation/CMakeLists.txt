@@ -8,7 +8,8 @@ set(_sim_sources aero_loads.cpp check_case.cpp check_case_io.cpp compressibility
                  earth.cpp simulate.cpp output.cpp)
 set(_sim_deps sitfly_atmosphere sitfly_common)
 if(TARGET sitfly_aero AND TARGET sitfly_body)
-  list(APPEND _sim_sources identified_aero.cpp body_crossflow.cpp flight_request.cpp)
+  list(APPEND _sim_sources identified_aero.cpp body_crossflow.cpp flight_request.cpp
+                           flight_scenario.cpp)
   list(APPEND _sim_deps sitfly_aero sitfly_body)
 endif()
 sitfly_add_stage(simulation SOURCES ${_sim_sources} DEPS ${_sim_deps})

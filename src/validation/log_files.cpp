@@ -1,0 +1,47 @@
+#include "validation/log_files.hpp"
+
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include "common/sha256.hpp"
+
+namespace sitfly::validation {
+
+LoggedJump logged_jump(jumplog::Analysis& a, const aero::Model* model,
+                       const LogComparisonSetup& setup, const Json& provenance) {
+  LoggedJump out;
+  if (model != nullptr && a.fit && a.fit->ok) {
+    out.comparison = compare_with_log(*model, a, setup);
+    for (const auto& f :
+         {std::filesystem::path(setup.flight.aero.model_source), out.comparison->pose_file}) {
+      a.track.inputs.push_back({f.string(), sha256_hex_of_file(f)});
+    }
+  } else if (model != nullptr) {
+    a.diagnostics.push_back({a.track.source, 0, "", "no_comparison",
+                             a.events.jump ? "--model: no identified flight to compare with"
+                                           : "--model: no jump in the log to compare with"});
+  }
+  out.jump_json = jumplog::jump_json(a, provenance);
+  if (model != nullptr) {
+    out.jump_json["comparison"] = out.comparison ? comparison_json(*out.comparison) : Json(nullptr);
+  }
+  out.jump_csv = jumplog::jump_csv(a);
+  if (out.comparison) {
+    out.comparison_csv = comparison_csv(*out.comparison);
+  }
+  return out;
+}
+
+FlysightSession flysight_session(const simulation::Result& flight, double mass_kg,
+                                 std::optional<std::uint64_t> noise_seed) {
+  std::vector<jumplog::TrackPoint> track = flysight_track(flight);
+  std::vector<jumplog::SensorPoint> sensor = flysight_sensor(flight, mass_kg);
+  if (noise_seed) {
+    track = jumplog::add_gnss_noise(std::move(track), {}, *noise_seed);
+    sensor = jumplog::add_sensor_noise(std::move(sensor), {}, *noise_seed + 1);
+  }
+  return {jumplog::flysight2_track_csv(track), jumplog::flysight2_sensor_csv(sensor)};
+}
+
+}  // namespace sitfly::validation
