@@ -16,14 +16,6 @@ namespace sitfly::cli {
 
 namespace {
 
-/// A pose argument is a file when it looks like a path, else a name in the pose directory.
-body::Pose load_pose(const std::string& arg, const std::filesystem::path& pose_dir) {
-  if (arg.find('/') != std::string::npos || std::filesystem::path(arg).extension() == ".toml") {
-    return body::read_pose(arg);
-  }
-  return body::find_pose(arg, pose_dir);
-}
-
 std::string row(const Eigen::Vector3d& v) {
   return fmt::format("{:>12} {:>12} {:>12}", format_double(v.x(), 6), format_double(v.y(), 6),
                      format_double(v.z(), 6));
@@ -120,7 +112,7 @@ int run_body(const Args& args) {
     pose.angles_rad = schedule.angles_rad(time_s);
     ms = body::mass_state(jumper, schedule, time_s);
   } else {
-    pose = load_pose(pose_arg, pose_dir);
+    pose = body::resolve_pose(pose_arg, pose_dir);
     ms.properties = body::mass_properties(jumper, pose);
   }
   Json j = body::to_json(jumper, pose, ms.properties);

@@ -235,8 +235,7 @@ FlightArguments flight_arguments(const po::variables_map& vm, unsigned groups) {
   if ((groups & kThrow) != 0U) {
     r.open_altitude_m = get<double>(vm, "open-altitude").value_or(0.0);
     const double speed_mps = get<double>(vm, "initial-speed").value_or(0.0);
-    const double psi = r.initial.psi_rad;
-    r.initial.v_WRo_W_mps = {speed_mps * std::cos(psi), speed_mps * std::sin(psi), 0.0};
+    r.initial.v_WRo_W_mps = simulation::throw_velocity_W_mps(speed_mps, r.initial.psi_rad);
     r.initial.phi_rad = deg_to_rad(get<double>(vm, "roll").value_or(0.0));
   }
   if ((groups & kMode) != 0U) {

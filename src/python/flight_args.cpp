@@ -122,7 +122,7 @@ simulation::FlightRequest flight_request(std::vector<aero::Model> models, Keywor
   r.ground_altitude_m = finite(kw.number("ground_altitude_m", 0.0), "ground_altitude_m");
   const double speed_mps = non_negative(kw.number("initial_speed_mps", 0.0), "initial_speed_mps");
   const double psi = deg_to_rad(finite(kw.number("heading_deg", 0.0), "heading_deg"));
-  r.initial.v_WRo_W_mps = {speed_mps * std::cos(psi), speed_mps * std::sin(psi), 0.0};
+  r.initial.v_WRo_W_mps = simulation::throw_velocity_W_mps(speed_mps, psi);
   r.initial.psi_rad = psi;
   r.initial.phi_rad = deg_to_rad(finite(kw.number("roll_deg", 0.0), "roll_deg"));
   const auto pitch = kw.take<double>("pitch_deg");

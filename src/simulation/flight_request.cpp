@@ -358,4 +358,9 @@ JumperFlight build_flight(const FlightRequest& request) {
   return f;
 }
 
+Eigen::Vector3d throw_velocity_W_mps(double speed_mps, double heading_rad) {
+  // North along psi = 0, east along psi = 90 deg (docs/NOTATION.md, NED).
+  return {speed_mps * std::cos(heading_rad), speed_mps * std::sin(heading_rad), 0.0};
+}
+
 }  // namespace sitfly::simulation

@@ -120,6 +120,10 @@ struct FlightRequest {
   Mode mode = Mode::kFull6Dof;
 };
 
+/// The initial velocity of Ro over the ground of a throw (NED, m/s): `speed_mps`
+/// horizontal along the heading `heading_rad` (the ZYX psi of the initial attitude).
+Eigen::Vector3d throw_velocity_W_mps(double speed_mps, double heading_rad);
+
 /// The stature flown: the request's, or the first model's full_scale_length_m. Throws
 /// sitfly::Error when the request has no model.
 double stature_m(const FlightRequest& request);
