@@ -1,5 +1,9 @@
 #include "pipeline/pipeline.hpp"
 
+#include <algorithm>
+#include <functional>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "campaign/campaign.hpp"
@@ -14,6 +18,56 @@
 namespace sitfly::pipeline {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// The Monte Carlo runs of one validated configuration into `out`: the jumper-level run
+/// (montecarlo.json) and the fit alone beside it (montecarlo-fit.json), same seed,
+/// default numerics, the flight's air (calm by default).
+void run_montecarlos(const aero::Model& model, const fs::path& out, const Json& provenance,
+                     const PipelineOptions& o, const std::function<void(const std::string&)>& say) {
+  const validation::MonteCarloNumerics mc_numerics;
+  const simulation::FlightRequest& request = o.flight.request;
+  Json mc_provenance = provenance;
+  mc_provenance["montecarlo"] = validation::montecarlo_flight_json(request, mc_numerics);
+  const struct {
+    long draws;
+    long sobol;
+    validation::InputSet inputs;
+    const char* stem;
+  } runs[] = {{o.montecarlo_draws, std::min(o.sobol_base, o.montecarlo_draws),
+               validation::drawable_inputs(validation::InputSet::all(), request.environment.wind),
+               "montecarlo"},
+              {o.fit_draws, 0, validation::InputSet::fit_only(), "montecarlo-fit"}};
+  for (const auto& run : runs) {
+    if (run.draws <= 0) {
+      OutputSet(out, run.stem).commit();  // an earlier run's draws go
+      continue;
+    }
+    validation::MonteCarloOptions mc;
+    mc.draws = run.draws;
+    mc.sobol_base = run.sobol;
+    mc.inputs = run.inputs;
+    mc.seed = o.seed;
+    mc.threads = o.threads;
+    mc.progress = o.montecarlo_progress;
+    const auto draws = validation::run_montecarlo(model, o.flight, mc, mc_numerics);
+    validation::write_montecarlo(out, draws, mc, mc_provenance, run.stem);
+    // The draws asked for, and the flights of the variance-share design beside them
+    // (docs/validation.md: base x (inputs + 1) more), so the counts add up.
+    const long flights = static_cast<long>(draws.size());
+    say(fmt::format("monte carlo ({}): configuration {}: {}{} -> {}",
+                    validation::to_string(mc.inputs), model.configuration,
+                    counted(run.draws, "draw"),
+                    flights == run.draws
+                        ? std::string()
+                        : fmt::format(" (with the variance-share design of base {}: {} in all)",
+                                      run.sobol, counted(flights, "flight")),
+                    (out / (std::string(run.stem) + ".json")).string()));
+  }
+}
+
+}  // namespace
 
 PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions& o) {
   const auto say = [&](const std::string& line) {
@@ -82,48 +136,7 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
                     v.stability.statement));
     res.verdicts.push_back({model.configuration, v.pass, v.stability.statement});
     res.pass = res.pass && v.pass;
-    // Monte Carlo: the jumper-level run (montecarlo.json) and the fit alone beside it
-    // (montecarlo-fit.json), same seed, default numerics, the flight's air (calm by
-    // default).
-    const validation::MonteCarloNumerics mc_numerics;
-    const simulation::FlightRequest& request = o.flight.request;
-    Json mc_provenance = provenance;
-    mc_provenance["montecarlo"] = validation::montecarlo_flight_json(request, mc_numerics);
-    const struct {
-      long draws;
-      long sobol;
-      validation::InputSet inputs;
-      const char* stem;
-    } runs[] = {{o.montecarlo_draws, std::min(o.sobol_base, o.montecarlo_draws),
-                 validation::drawable_inputs(validation::InputSet::all(), request.environment.wind),
-                 "montecarlo"},
-                {o.fit_draws, 0, validation::InputSet::fit_only(), "montecarlo-fit"}};
-    for (const auto& run : runs) {
-      if (run.draws <= 0) {
-        OutputSet(out, run.stem).commit();  // an earlier run's draws go
-        continue;
-      }
-      validation::MonteCarloOptions mc;
-      mc.draws = run.draws;
-      mc.sobol_base = run.sobol;
-      mc.inputs = run.inputs;
-      mc.seed = o.seed;
-      mc.threads = o.threads;
-      mc.progress = o.montecarlo_progress;
-      const auto draws = validation::run_montecarlo(model, o.flight, mc, mc_numerics);
-      validation::write_montecarlo(out, draws, mc, mc_provenance, run.stem);
-      // The draws asked for, and the flights of the variance-share design beside them
-      // (docs/validation.md: base x (inputs + 1) more), so the counts add up.
-      const long flights = static_cast<long>(draws.size());
-      say(fmt::format("monte carlo ({}): configuration {}: {}{} -> {}",
-                      validation::to_string(mc.inputs), model.configuration,
-                      counted(run.draws, "draw"),
-                      flights == run.draws
-                          ? std::string()
-                          : fmt::format(" (with the variance-share design of base {}: {} in all)",
-                                        run.sobol, counted(flights, "flight")),
-                      (out / (std::string(run.stem) + ".json")).string()));
-    }
+    run_montecarlos(model, out, provenance, o, say);
   }
 
   // 4. report

@@ -72,9 +72,7 @@ std::string repr(const Model& model) {
                      num(rad_to_deg(hi), 4), model.trim.statement);
 }
 
-}  // namespace
-
-void bind_aero(py::module_& m) {
+void bind_trim(py::module_& m) {
   py::class_<aero::Trim>(m, "Trim", "Trim of a configuration: Cm(alpha) = 0, dCm/dalpha < 0.")
       .def_readonly("found", &aero::Trim::found)
       .def_property_readonly("alpha_deg",
@@ -85,11 +83,11 @@ void bind_aero(py::module_& m) {
       .def_readonly("dCm_dalpha_per_rad", &aero::Trim::dCm_dalpha_per_rad)
       .def_readonly("statement", &aero::Trim::statement)
       .def("__repr__", [](const aero::Trim& t) { return "Trim(" + t.statement + ")"; });
+}
 
-  py::class_<Model>(m, "Model",
-                    "An identified model of one configuration (`<configuration>.json`, "
-                    "docs/formats.md): coefficients, 1-sigma bands and trim at any alpha.")
-      .def_readonly("campaign", &Model::campaign)
+/// What the model is: its names, references, coefficients and structures, range.
+void bind_model_attributes(py::class_<Model>& model) {
+  model.def_readonly("campaign", &Model::campaign)
       .def_readonly("configuration", &Model::configuration)
       .def_readonly("pose", &Model::pose, "body pose of the configuration (may be empty)")
       .def_readonly("trim", &Model::trim)
@@ -129,7 +127,12 @@ void bind_aero(py::module_& m) {
             const auto [lo, hi] = mo.alpha_range_rad();
             return py::make_tuple(rad_to_deg(lo), rad_to_deg(hi));
           },
-          "intersection of the identified alpha ranges, deg")
+          "intersection of the identified alpha ranges, deg");
+}
+
+/// The model at any alpha: values, bands, parameters, tables, its JSON.
+void bind_model_evaluation(py::class_<Model>& model) {
+  model
       .def(
           "value",
           [](const Model& mo, const std::string& coefficient, const py::object& alpha_deg) {
@@ -195,6 +198,17 @@ void bind_aero(py::module_& m) {
           },
           "path"_a, "Write `<configuration>.json` (atomically).")
       .def("__repr__", &repr);
+}
+
+}  // namespace
+
+void bind_aero(py::module_& m) {
+  bind_trim(m);
+  py::class_<Model> model(m, "Model",
+                          "An identified model of one configuration (`<configuration>.json`, "
+                          "docs/formats.md): coefficients, 1-sigma bands and trim at any alpha.");
+  bind_model_attributes(model);
+  bind_model_evaluation(model);
 
   m.def(
       "load_model", [](const std::filesystem::path& path) { return aero::read_model_json(path); },

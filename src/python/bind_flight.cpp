@@ -186,9 +186,8 @@ validation::MonteCarloNumerics montecarlo_numerics(Keywords& kw, double step_s) 
   return n;
 }
 
-}  // namespace
-
-void bind_flight(py::module_& m) {
+/// One flight: sitfly.Flight and simulate().
+void bind_simulate(py::module_& m) {
   py::class_<Flight>(m, "Flight",
                      "One flight of the 6-DOF simulator: what `sitfly simulate` writes.")
       .def_property_readonly(
@@ -246,7 +245,10 @@ void bind_flight(py::module_& m) {
         return fly(std::move(request), options);
       },
       "models"_a, kSimulateDoc.c_str());
+}
 
+/// sitfly.Validation and validate().
+void bind_validate(py::module_& m) {
   py::class_<Validation>(m, "Validation",
                          "`sitfly validate`: the model's consistency, the agreement of the 6-DOF "
                          "with the quasi-steady prediction, stability (docs/validation.md).")
@@ -301,7 +303,10 @@ void bind_flight(py::module_& m) {
         return v;
       },
       "model"_a, kValidateDoc.c_str());
+}
 
+/// sitfly.MonteCarlo and montecarlo().
+void bind_montecarlo(py::module_& m) {
   py::class_<MonteCarlo>(m, "MonteCarlo", "The runs of a Monte Carlo (docs/validation.md).")
       .def_property_readonly("draws", [](const MonteCarlo& mc) { return mc.options.draws; })
       .def(
@@ -374,7 +379,10 @@ void bind_flight(py::module_& m) {
         return mc;
       },
       "model"_a, kMonteCarloDoc.c_str());
+}
 
+/// sweep(): the columns of sweep.csv.
+void bind_sweep(py::module_& m) {
   static const std::string kSweepDoc =
       std::string(
           "A grid of jumpers flown as `sitfly sweep`: masses_kg, statures_m (lists), "
@@ -423,7 +431,10 @@ void bind_flight(py::module_& m) {
             validation::sweep_csv(points, validation::sweep_key(so, provenance_json)), "sweep");
       },
       "model"_a, "masses_kg"_a, "statures_m"_a, kSweepDoc.c_str());
+}
 
+/// compare_log(): the tunnel model against an analysed log.
+void bind_compare_log(py::module_& m) {
   static const std::string kCompareDoc =
       std::string(
           "Fly a sitfly.Model from an analysed log's exit and hold it against the log, "
@@ -455,6 +466,16 @@ void bind_flight(py::module_& m) {
         return out;
       },
       "model"_a, "log"_a, kCompareDoc.c_str());
+}
+
+}  // namespace
+
+void bind_flight(py::module_& m) {
+  bind_simulate(m);
+  bind_validate(m);
+  bind_montecarlo(m);
+  bind_sweep(m);
+  bind_compare_log(m);
 }
 
 }  // namespace sitfly::python
