@@ -39,13 +39,12 @@ int run_export(const Args& args) {
     ("dt", checked(&ac.dt_s, positive())->default_value(ac.dt_s), "jsbsim-aircraft: JSBSim script step, s");
   // clang-format on
   add_flight_options(opts, kGroups);
-  po::positional_options_description pos;
-  pos.add("model", 1);
   po::variables_map vm;
-  if (!parse_options(args,
-                     "sitfly export MODEL_JSON --format csv|json|jsbsim|jsbsim-aircraft -o "
-                     "PATH (jsbsim-aircraft: a directory; flight options as sitfly simulate)",
-                     opts, pos, vm)) {
+  if (!parse_options_with_positional(
+          args,
+          "sitfly export MODEL_JSON --format csv|json|jsbsim|jsbsim-aircraft -o "
+          "PATH (jsbsim-aircraft: a directory; flight options as sitfly simulate)",
+          opts, "model", vm)) {
     return 0;
   }
   const auto f = exporting::format_from_name(format);

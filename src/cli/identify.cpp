@@ -88,10 +88,9 @@ int run_identify(const Args& args) {
       "S, m^2, without reduction.json (with it: must equal its value)")(
       "reference-length", checked(&reference_length_m, positive())->default_value(0.5),
       "h, m, without reduction.json (with it: must equal its value)");
-  po::positional_options_description pos;
-  pos.add("coefficients", 1);
   po::variables_map vm;
-  if (!parse_options(args, "sitfly identify COEFFICIENTS_CSV -o DIR [options]", opts, pos, vm)) {
+  if (!parse_options_with_positional(args, "sitfly identify COEFFICIENTS_CSV -o DIR [options]",
+                                     opts, "coefficients", vm)) {
     return 0;
   }
   o.campaign_name = campaign;

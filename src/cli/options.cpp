@@ -70,4 +70,12 @@ bool parse_options(const Args& args, const std::string& usage, po::options_descr
   return true;
 }
 
+bool parse_options_with_positional(const Args& args, const std::string& usage,
+                                   po::options_description& options, const char* positional,
+                                   po::variables_map& vm) {
+  po::positional_options_description pos;
+  pos.add(positional, 1);
+  return parse_options(args, usage, options, pos, vm);
+}
+
 }  // namespace sitfly::cli

@@ -20,5 +20,10 @@ namespace po = boost::program_options;
 /// value is refused even with --help).
 bool parse_options(const Args& args, const std::string& usage, po::options_description& options,
                    const po::positional_options_description& positional, po::variables_map& vm);
+/// parse_options with one positional argument, the option named `positional` (e.g.
+/// "model" for `sitfly export MODEL_JSON ...`).
+bool parse_options_with_positional(const Args& args, const std::string& usage,
+                                   po::options_description& options, const char* positional,
+                                   po::variables_map& vm);
 
 }  // namespace sitfly::cli

@@ -37,10 +37,9 @@ int run_pipeline(const Args& args) {
   // The flight of every validation: simulate's options but the models (the pipeline's).
   constexpr unsigned kGroups = kAllFlightOptions & ~kModels;
   add_flight_options(od, kGroups);
-  po::positional_options_description pos;
-  pos.add("campaign", 1);
   po::variables_map vm;
-  if (!parse_options(args, "sitfly pipeline CAMPAIGN_DIR [options]", od, pos, vm)) {
+  if (!parse_options_with_positional(args, "sitfly pipeline CAMPAIGN_DIR [options]", od, "campaign",
+                                     vm)) {
     return 0;
   }
   o.flight.request = flight_arguments(vm, kGroups).request;

@@ -29,10 +29,9 @@ int run_reduce(const Args& args) {
       "newton-max-iterations",
       checked(&options.newton.max_iterations, integer_at_least(1))->default_value(50),
       "iterative calibration: Newton steps before a sample fails");
-  po::positional_options_description positional;
-  positional.add("campaign", 1);
   po::variables_map vm;
-  if (!parse_options(args, "sitfly reduce CAMPAIGN_DIR -o OUT_DIR", desc, positional, vm)) {
+  if (!parse_options_with_positional(args, "sitfly reduce CAMPAIGN_DIR -o OUT_DIR", desc,
+                                     "campaign", vm)) {
     return 0;
   }
   const campaign::Campaign campaign = campaign::read_campaign(campaign_dir);

@@ -30,13 +30,12 @@ int run_report(const Args& args) {
       ("log", po::value(&logs)->composing(),
        "`sitfly log` output directory (jump.json, jump.csv, comparison.csv): its page; repeat")  //
       ("output,o", po::value(&out)->required(), "output directory (report.html, figures/)");
-  po::positional_options_description pos;
-  pos.add("identification", 1);
   po::variables_map vm;
-  if (!parse_options(args,
-                     "sitfly report IDENTIFICATION_DIR [--reduction DIR] [--validation DIR ...] "
-                     "[--log DIR ...] -o DIR",
-                     od, pos, vm)) {
+  if (!parse_options_with_positional(
+          args,
+          "sitfly report IDENTIFICATION_DIR [--reduction DIR] [--validation DIR ...] "
+          "[--log DIR ...] -o DIR",
+          od, "identification", vm)) {
     return 0;
   }
   // A mistyped directory would otherwise give an empty page and exit 0; an existing but

@@ -23,11 +23,9 @@ int run_synth(const Args& args) {
       "layout", po::value<std::string>(),
       "write the run files in a facility's form, described by a [[layout]]: export "
       "(semicolon, decimal comma, units line, clock times) or lvm (LabVIEW measurement files)");
-  po::positional_options_description positional;
-  positional.add("spec", 1);
   po::variables_map vm;
-  if (!parse_options(args, "sitfly synth SPEC -o CAMPAIGN_DIR [--seed N]", options, positional,
-                     vm)) {
+  if (!parse_options_with_positional(args, "sitfly synth SPEC -o CAMPAIGN_DIR [--seed N]", options,
+                                     "spec", vm)) {
     return 0;
   }
   const synth::Spec spec = synth::read_spec(spec_path);
