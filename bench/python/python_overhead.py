@@ -1,7 +1,7 @@
 """The Python module's call overhead against the C++ time of the same work: one model
 value at each of 1000 angles of attack (Model.value over a numpy array vs a C++ loop of
 aero::Model::value), and one flight of the paper's case (sitfly.simulate, with its
-trajectory as numpy arrays, vs simulation::build_jumper_flight + simulate). The C++ side is
+trajectory as numpy arrays, vs simulation::build_flight + simulate). The C++ side is
 bench_python_overhead (Google Benchmark, bench/python/python_overhead_bench.cpp); both
 fly the same request.
 
@@ -63,7 +63,8 @@ def main():
     print(f"{'work':<28} {'Python':>12} {'C++':>12} {'overhead':>10}")
     for name, p, c in rows:
         print(f"{name:<28} {p * 1e3:>9.3f} ms {c * 1e3:>9.3f} ms {100 * (p - c) / c:>9.1f} %")
-    print(f"({os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}: a shared machine)")
+    print(f"({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {os.cpu_count()} CPUs, "
+          f"load average {os.getloadavg()[0]:.1f}: a shared machine)")
 
 
 if __name__ == "__main__":
