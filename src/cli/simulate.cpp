@@ -1,7 +1,9 @@
 // `sitfly simulate`: fly an identified jumper in the 6-DOF simulator, over the flat or the
 // round rotating Earth, or a rigid-body scenario file (--scenario). Parses options, builds
-// the Scenario through the simulation stage's builders (jumper_flight.hpp,
-// check_case.hpp) and writes DIR/trajectory.csv and DIR/summary.json. No physics here.
+// the flight through the simulation stage (flight_request.hpp, check_case.hpp), which
+// also says what the summary's scenario block holds (flight_scenario.hpp), and writes
+// DIR/trajectory.csv and DIR/summary.json (and the FlySight session of
+// validation/log_files.hpp with --flysight). No physics here.
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -13,9 +15,6 @@
 
 #include <fmt/format.h>
 
-#include "aero/model.hpp"
-#include "atmosphere/wind.hpp"
-#include "body/body.hpp"
 #include "cli/commands.hpp"
 #include "cli/flight_options.hpp"
 #include "cli/options.hpp"
@@ -23,17 +22,13 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/sha256.hpp"
-#include "common/units.hpp"
 #include "common/version.hpp"
-#include "jumplog/climb_and_canopy.hpp"
-#include "jumplog/jumplog.hpp"
 #include "simulation/check_case.hpp"
-#include "simulation/compressibility.hpp"
 #include "simulation/flight_request.hpp"
-#include "simulation/identified_aero.hpp"
+#include "simulation/flight_scenario.hpp"
 #include "simulation/output.hpp"
 #include "simulation/simulate.hpp"
-#include "validation/log_comparison.hpp"
+#include "validation/log_files.hpp"
 
 namespace sitfly::cli {
 namespace {
@@ -58,43 +53,6 @@ int run_scenario(const std::string& file, const simulation::Options& numerics,
       format_double(result.trajectory.empty() ? 0.0 : result.trajectory.back().altitude_m, 8));
   std::cout << fmt::format("wrote {}/trajectory.csv and {}/summary.json\n", output_dir, output_dir);
   return result.status == simulation::Status::kFailed ? 1 : 0;
-}
-
-// `--flysight DIR`: the flight as one FlySight 2 session, TRACK.CSV and SENSOR.CSV (the
-// round trip of `sitfly log`, docs/jumplog.md): the aircraft's climb in turns to the
-// exit and the canopy's descent in turns from the opening to the ground
-// (jumplog/climb_and_canopy.hpp) through the wind the flight flew (its horizontal part),
-// around the simulated freefall, so that `sitfly log` finds its circling winds; the
-// sensors cover the freefall, on the same clock. Noise seeded when `seed` is given.
-void write_flysight(const std::string& dir, const simulation::Result& result,
-                    const simulation::FlightRequest& request, std::optional<std::uint64_t> seed) {
-  const simulation::EnvironmentRequest& env = request.environment;
-  const atmosphere::WindProfile flown =
-      atmosphere::transformed_wind(env.wind, env.wind_scale, env.wind_direction_rad);
-  jumplog::WindKnots wind;
-  for (const atmosphere::WindKnot& k : flown.knots()) {
-    wind.altitude_m.push_back(k.altitude_m);
-    wind.wind_NE_mps.emplace_back(k.wind_W_mps.x(), k.wind_W_mps.y());
-  }
-  jumplog::ClimbAndCanopy flights;
-  flights.ground_altitude_m = request.ground_altitude_m;
-  double shift_s = 0.0;
-  std::vector<jumplog::TrackPoint> track =
-      jumplog::with_climb_and_canopy(validation::flysight_track(result), wind, flights, &shift_s);
-  std::vector<jumplog::SensorPoint> sensor =
-      validation::flysight_sensor(result, request.jumper.mass_kg);
-  for (jumplog::SensorPoint& p : sensor) {
-    p.t_s += shift_s;
-  }
-  if (seed) {
-    track = jumplog::add_gnss_noise(std::move(track), {}, *seed);
-    sensor = jumplog::add_sensor_noise(std::move(sensor), {}, *seed + 1);
-  }
-  // the two files of one unit's session, published together
-  OutputSet out(dir, "flysight");
-  out.stage(std::filesystem::path(dir) / "TRACK.CSV", jumplog::flysight2_track_csv(track));
-  out.stage(std::filesystem::path(dir) / "SENSOR.CSV", jumplog::flysight2_sensor_csv(sensor));
-  out.commit();
 }
 
 }  // namespace
@@ -146,62 +104,33 @@ int run_simulate(const Args& args) {
   }
   const FlightArguments arguments = flight_arguments(vm, kAllFlightOptions);
   const simulation::FlightRequest& request = arguments.request;
-  Json inputs = Json::object();
-  for (const auto& f : arguments.model_files) {
-    inputs[f] = sha256_hex_of_file(f);
-  }
   const simulation::JumperFlight flight = simulation::build_flight(request);
-  inputs[flight.mass_input_file.string()] = sha256_hex_of_file(flight.mass_input_file);
-  if (!arguments.wind_file.empty()) {
-    inputs[arguments.wind_file] = sha256_hex_of_file(arguments.wind_file);
-  }
-  Json scenario_json;
-  if (flight.pose) {
-    scenario_json["pose"] = flight.pose->name;
-  } else {
-    scenario_json["pose_schedule"] = request.jumper.pose_schedule.string();
-  }
-  const simulation::Scenario& scenario = flight.scenario;
-
-  simulation::Result result = simulation::simulate(scenario, sim);
+  simulation::Result result = simulation::simulate(flight.scenario, sim);
   result.diagnostics.insert(result.diagnostics.begin(), flight.diagnostics.begin(),
                             flight.diagnostics.end());
-
-  const simulation::EnvironmentRequest& env = request.environment;
-  scenario_json["models"] = arguments.model_files;
-  scenario_json["mass_kg"] = request.jumper.mass_kg;
-  scenario_json["stature_m"] = flight.stature_m;
-  scenario_json["rig_mass_kg"] = request.jumper.body.rig_mass_kg;
-  scenario_json["segment_table"] = std::string(body::name(request.jumper.body.table));
-  scenario_json["drop_altitude_m"] = request.initial.altitude_m;
-  scenario_json["open_altitude_m"] = request.open_altitude_m;
-  scenario_json["ground_altitude_m"] = request.ground_altitude_m;
-  scenario_json["initial_speed_mps"] = vm["initial-speed"].as<double>();
-  scenario_json["heading_deg"] = vm["heading"].as<double>();
-  scenario_json["wind"] = arguments.wind_file.empty() ? Json(nullptr) : Json(arguments.wind_file);
-  if (env.earth != simulation::EarthModel::kFlat || !vm["latitude"].defaulted() ||
-      !vm["longitude"].defaulted()) {
-    scenario_json["earth"] = std::string(simulation::name(env.earth));
-    scenario_json["gravity"] =
-        std::string(simulation::name(scenario.dynamics->environment().gravity));
-    scenario_json["latitude_deg"] = vm["latitude"].as<double>();
-    scenario_json["longitude_deg"] = vm["longitude"].as<double>();
-  }
-  // The mass geometry flown (the longitudinal mode flies it symmetrised).
-  const body::MassProperties mp0 = scenario.dynamics->mass_state(0.0).properties;
-  scenario_json["mass_properties_t0"] =
-      Json{{"mass_kg", mp0.mass_kg},
-           {"com_m", to_json_array(mp0.com_m)},
-           {"inertia_about_ref_kgm2", to_json_array(mp0.inertia_about_ref_kgm2)}};
-  Json provenance{{"tool", std::string(kToolName)},
-                  {"version", std::string(kToolVersion)},
-                  {"inputs", inputs},
-                  {"arguments", args}};
-  simulation::write_outputs(output_arg, result, scenario, sim, scenario_json, provenance);
+  simulation::FlightSources sources;
+  sources.model_files = arguments.model_files;
+  sources.wind_file = arguments.wind_file;
+  sources.initial_speed_mps = vm["initial-speed"].as<double>();
+  sources.heading_deg = vm["heading"].as<double>();
+  sources.latitude_deg = vm["latitude"].as<double>();
+  sources.longitude_deg = vm["longitude"].as<double>();
+  sources.drop_point_given = !vm["latitude"].defaulted() || !vm["longitude"].defaulted();
+  const Json provenance{{"tool", std::string(kToolName)},
+                        {"version", std::string(kToolVersion)},
+                        {"inputs", simulation::flight_inputs_json(flight, sources)},
+                        {"arguments", args}};
+  simulation::write_outputs(output_arg, result, flight.scenario, sim,
+                            simulation::flight_scenario_json(request, flight, sources), provenance);
   if (!flysight_arg.empty()) {  // the round trip of `sitfly log` (docs/jumplog.md)
-    write_flysight(
-        flysight_arg, result, request,
-        vm.count("gnss-noise-seed") != 0U ? std::optional<std::uint64_t>(gnss_seed) : std::nullopt);
+    const validation::FlysightSession session = validation::flysight_session(
+        result, request,
+        vm.count("gnss-noise-seed") != 0U ? std::optional(gnss_seed) : std::nullopt);
+    // the two files of one unit's session, published together
+    OutputSet out(flysight_arg, "flysight");
+    out.stage(std::filesystem::path(flysight_arg) / "TRACK.CSV", session.track_csv);
+    out.stage(std::filesystem::path(flysight_arg) / "SENSOR.CSV", session.sensor_csv);
+    out.commit();
   }
 
   const auto& s = result.summary;
