@@ -13,6 +13,7 @@ set(SITFLY_STAGES
   simulation
   export
   validation
+  uncertainty
   report
   pipeline)
 foreach(stage IN LISTS SITFLY_STAGES)

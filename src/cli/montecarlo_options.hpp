@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "cli/options.hpp"
-#include "validation/montecarlo.hpp"
-#include "validation/montecarlo_flight.hpp"
+#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
 
 namespace sitfly::cli {
 

@@ -12,7 +12,7 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "report/sweep_figure.hpp"
-#include "validation/sweep.hpp"
+#include "uncertainty/sweep.hpp"
 #include "validation/validate.hpp"
 
 namespace sitfly::cli {

@@ -20,11 +20,11 @@
 #include "python/log_analysis.hpp"
 #include "python/options.hpp"
 #include "simulation/output.hpp"
+#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
+#include "uncertainty/sobol.hpp"
+#include "uncertainty/sweep.hpp"
 #include "validation/log_comparison.hpp"
-#include "validation/montecarlo.hpp"
-#include "validation/montecarlo_flight.hpp"
-#include "validation/sobol.hpp"
-#include "validation/sweep.hpp"
 #include "validation/validate.hpp"
 
 namespace sitfly::python {

@@ -47,8 +47,8 @@
 #include "common/json.hpp"
 #include "simulation/flight_request.hpp"
 #include "simulation/simulate.hpp"
-#include "validation/montecarlo.hpp"
-#include "validation/montecarlo_flight.hpp"
+#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
 #include "validation/quasi_steady.hpp"
 #include "validation/stability.hpp"
 

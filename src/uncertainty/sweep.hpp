@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "validation/montecarlo.hpp"
-#include "validation/montecarlo_flight.hpp"
+#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
 
 namespace sitfly::validation {
 

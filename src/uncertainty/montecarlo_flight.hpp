@@ -22,8 +22,8 @@
 #include "atmosphere/wind.hpp"
 #include "simulation/flight_request.hpp"
 #include "simulation/simulate.hpp"
-#include "validation/jumper_inputs.hpp"
-#include "validation/montecarlo.hpp"
+#include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::validation {
 

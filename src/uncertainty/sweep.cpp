@@ -1,4 +1,4 @@
-#include "validation/sweep.hpp"
+#include "uncertainty/sweep.hpp"
 
 #include <algorithm>
 #include <atomic>

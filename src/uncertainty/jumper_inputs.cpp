@@ -1,4 +1,4 @@
-#include "validation/jumper_inputs.hpp"
+#include "uncertainty/jumper_inputs.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -9,7 +9,7 @@
 #include "common/number_format.hpp"
 #include "common/sutherland.hpp"
 #include "common/units.hpp"
-#include "validation/montecarlo.hpp"
+#include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::validation {
 namespace {

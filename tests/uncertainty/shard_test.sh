@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A sharded Monte Carlo and a sharded sweep run through GNU parallel by scripts/shard and
 # merged must equal the unsharded runs byte for byte (run by CTest: ShardThroughGnuParallel).
-#   tests/validation/shard_test.sh SITFLY SOURCE_DIR
+#   tests/uncertainty/shard_test.sh SITFLY SOURCE_DIR
 set -euo pipefail
 sitfly="$1"
 source_dir="$2"

@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "validation/jumper_inputs.hpp"
+#include "uncertainty/jumper_inputs.hpp"
 
 namespace sitfly::validation {
 

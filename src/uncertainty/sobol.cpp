@@ -1,11 +1,11 @@
-#include "validation/sobol.hpp"
+#include "uncertainty/sobol.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "common/error.hpp"
-#include "validation/montecarlo.hpp"
+#include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::validation {
 

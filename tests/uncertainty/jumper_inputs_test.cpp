@@ -6,15 +6,15 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../validation/scoped_temp_dir.hpp"
 #include "atmosphere/atmosphere.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/sutherland.hpp"
 #include "common/units.hpp"
-#include "scoped_temp_dir.hpp"
-#include "validation/jumper_inputs.hpp"
-#include "validation/montecarlo.hpp"
-#include "validation/sobol.hpp"
+#include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/sobol.hpp"
 
 namespace sitfly::validation {
 namespace {

@@ -1,4 +1,4 @@
-#include "validation/montecarlo.hpp"
+#include "uncertainty/montecarlo.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +12,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
-#include "validation/sobol.hpp"
+#include "uncertainty/sobol.hpp"
 
 namespace sitfly::validation {
 namespace {

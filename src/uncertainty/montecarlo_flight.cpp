@@ -1,4 +1,4 @@
-#include "validation/montecarlo_flight.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
 
 #include <cmath>
 #include <limits>

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../validation/scoped_temp_dir.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
-#include "scoped_temp_dir.hpp"
-#include "validation/montecarlo.hpp"
+#include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::validation {
 namespace {

@@ -38,8 +38,8 @@
 #include "aero/model.hpp"
 #include "common/csv_table.hpp"
 #include "common/json.hpp"
-#include "validation/jumper_inputs.hpp"
-#include "validation/sobol.hpp"
+#include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/sobol.hpp"
 
 namespace sitfly::validation {
 
