@@ -8,7 +8,6 @@
 
 #include "aero/model.hpp"
 #include "common/atomic_write.hpp"
-#include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
 
@@ -355,7 +354,7 @@ Model read_model_json(const std::filesystem::path& path) {
     throw Error(fmt::format("{}: a directory, not a model: give one <configuration>.json of it{}",
                             path.string(), models.empty() ? "" : " (" + models + ")"));
   }
-  const Json j = parse_json(read_text_file(path), path.string());
+  const Json j = read_json_file(path);
   try {
     return model_from_json(j, path.string());
   } catch (const Json::exception& e) {

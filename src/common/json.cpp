@@ -1,9 +1,11 @@
-// JSON text in: parse_json (json.hpp).
+// JSON text in: parse_json and read_json_file (json.hpp).
 #include "common/json.hpp"
 
 #include <algorithm>
 
 #include <fmt/format.h>
+
+#include "common/csv_table.hpp"
 
 namespace sitfly {
 
@@ -30,6 +32,10 @@ Json parse_json(std::string_view text, const std::string& source) {
   } catch (const Json::out_of_range&) {
     throw Error(fmt::format("{}: not valid JSON: a number beyond the range of a double", source));
   }
+}
+
+Json read_json_file(const std::filesystem::path& path) {
+  return parse_json(read_text_file(path), path.string());
 }
 
 }  // namespace sitfly

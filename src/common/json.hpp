@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -60,6 +61,10 @@ inline Json diagnostic_json(const Diagnostic& d) {
 /// double) throws sitfly::Error "<source>: not valid JSON at line L, column C: <what>",
 /// one line without the parser's internals (json.cpp).
 Json parse_json(std::string_view text, const std::string& source);
+/// The JSON file at `path`, parsed: the one reader of every JSON input. Throws
+/// sitfly::Error "<path>: cannot open file" (read_text_file) or parse_json's "<path>: not
+/// valid JSON at line L, column C: <what>".
+Json read_json_file(const std::filesystem::path& path);
 
 /// 2-space indented text with a trailing newline.
 inline std::string dump_json(const Json& j) {

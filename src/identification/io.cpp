@@ -118,7 +118,7 @@ PointTable read_coefficients_csv(const std::filesystem::path& path) {
 }
 
 Json read_reduction_json(const std::filesystem::path& path) {
-  return parse_json(read_text_file(path), path.string());
+  return read_json_file(path);
 }
 
 CampaignInfo read_campaign_block(const std::filesystem::path& path) {

@@ -2,7 +2,6 @@
 // vertical speed and the drag and lift areas per kg (formulas in jumplog.hpp).
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "atmosphere/atmosphere.hpp"
 #include "common/units.hpp"
@@ -12,7 +11,6 @@
 namespace sitfly::jumplog {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Below this airspeed the areas are not defined (V^2 in the denominator).
 constexpr double kMinAirspeed_mps = 5.0;
 

@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "common/quantile.hpp"
+
 namespace sitfly::jumplog::detail {
 
 /// The median of `x`, non-empty: the upper one of an even count (x is reordered).
@@ -18,18 +20,16 @@ inline double median(std::vector<double>& x) {
 }
 
 /// The 5-95 % range of `x`, non-empty, relative to its median (x is sorted; the
-/// percentiles are the order statistics at floor(q (n - 1))); infinity when the median is
-/// not positive. `*median_out`, when given, receives the median.
+/// percentiles are sitfly's one sample quantile, common/quantile.hpp); infinity when the
+/// median is not positive. `*median_out`, when given, receives the median.
 inline double relative_spread(std::vector<double>& x, double* median_out = nullptr) {
   std::sort(x.begin(), x.end());
-  const auto at = [&](double q) {
-    return x[static_cast<std::size_t>(q * static_cast<double>(x.size() - 1))];
-  };
   const double med = x[x.size() / 2];  // median()'s, of a sorted sample
   if (median_out != nullptr) {
     *median_out = med;
   }
-  return med > 0.0 ? (at(0.95) - at(0.05)) / med : std::numeric_limits<double>::infinity();
+  return med > 0.0 ? (quantile(x, 0.95) - quantile(x, 0.05)) / med
+                   : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace sitfly::jumplog::detail

@@ -31,7 +31,6 @@
 namespace sitfly::jumplog {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Line {
   long number = 0;

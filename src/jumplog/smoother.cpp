@@ -2,17 +2,16 @@
 // (jumplog.hpp; Savitzky & Golay, Anal. Chem. 36:1627, 1964; Press et al., Numerical
 // Recipes 3rd ed., sec. 14.9, for the unevenly spaced form used here).
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Dense>
 
+#include "common/units.hpp"
 #include "jumplog/jumplog.hpp"
 
 namespace sitfly::jumplog {
 
 std::vector<Eigen::Vector3d> smoothed_acceleration(const std::vector<GnssSample>& samples,
                                                    double half_window_s) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   constexpr std::size_t kMinPoints = 5;
   std::vector<Eigen::Vector3d> out(samples.size(), Eigen::Vector3d::Constant(kNaN));
   // Usable samples with the index of their gap-free segment.

@@ -4,7 +4,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
-#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -20,7 +19,6 @@ namespace py = pybind11;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The explicit derivatives of `derivatives={...}` (aero/lateral.hpp names).
 const std::map<std::string, double aero::Derivatives::*>& derivative_members() {

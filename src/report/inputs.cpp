@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 
@@ -300,10 +299,6 @@ Sweep sweep_from_json(const JsonField& j) {
     s.points.push_back(std::move(point));
   }
   return s;
-}
-
-Json read_json_file(const std::string& path) {
-  return parse_json(read_text_file(path), path);
 }
 
 }  // namespace sitfly::report

@@ -194,7 +194,5 @@ struct Sweep {
 };
 Sweep sweep_from_json(const JsonField& j);
 
-/// Parse a JSON file (sitfly::Error naming it when it is not JSON).
-Json read_json_file(const std::string& path);
 
 }  // namespace sitfly::report

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -407,7 +406,6 @@ void log_section(Page& page, const LogReport& log, int k) {
     page.html += "<p>No jump in this log: no figures.</p>\n";
     return;
   }
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<std::string>> events;
   for (const auto& [e, ev] : {std::pair{"exit", &j.exit}, std::pair{"deployment", &j.deployment},
                               std::pair{"landing", &j.landing}}) {

@@ -8,7 +8,6 @@
 #include <Eigen/Eigenvalues>
 
 #include "atmosphere/atmosphere.hpp"
-#include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
@@ -254,14 +253,7 @@ CheckCase check_case_from_json(const Json& j, const std::string& source) {
 }
 
 CheckCase read_check_case(const std::filesystem::path& path) {
-  const std::string text = read_text_file(path);
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {
-    throw Error(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
-  }
-  return check_case_from_json(j, path.string());
+  return check_case_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace sitfly::simulation

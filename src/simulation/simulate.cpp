@@ -68,7 +68,6 @@ std::string_view name(Divergence::Cause cause) {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- Integrators --------------------------------------------------------------------
 
