@@ -1,1 +1,1 @@
-sitfly_add_bench(validation SOURCES validation_bench.cpp DEPS sitfly_uncertainty sitfly_validation)
+sitfly_add_bench(validation SOURCES validation_bench.cpp DEPS sitfly_uncertainty)

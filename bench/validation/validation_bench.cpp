@@ -43,17 +43,17 @@ BENCHMARK(BM_QuasiSteady)->Unit(benchmark::kMillisecond);
 /// aerodynamics, trim): Arg 0 the integrator (0: Dormand-Prince 1e-6, the Monte Carlo's
 /// default; 1: RK4 1 ms), Arg 1 the rate model (0: body, the default; 1: strip).
 void BM_OneFlight(benchmark::State& state) {
-  validation::MonteCarloNumerics f;
+  uncertainty::MonteCarloNumerics f;
   if (state.range(0) == 1) {
     f.integrator = simulation::Integrator::kRk4;
     f.step_s = 1e-3;
   }
-  simulation::FlightRequest j = validation::nominal_request(model(), setup());
+  simulation::FlightRequest j = uncertainty::nominal_request(model(), setup());
   j.aero.rate_model =
       state.range(1) == 0 ? simulation::RateModel::kBody : simulation::RateModel::kStrip;
-  const std::vector<double> altitudes_m = validation::MonteCarloOptions{}.altitudes_m;
+  const std::vector<double> altitudes_m = uncertainty::MonteCarloOptions{}.altitudes_m;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(validation::fly_draw(j, f, altitudes_m));
+    benchmark::DoNotOptimize(uncertainty::fly_draw(j, f, altitudes_m));
   }
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(std::string(state.range(0) == 0 ? "dormand-prince 1e-6" : "rk4 1 ms") + ", " +
@@ -69,13 +69,13 @@ BENCHMARK(BM_OneFlight)
 /// 1000 draws of the paper's case; Arg(0) threads, Arg(1): 0 every input (the default of
 /// `sitfly validate`), 1 fit only. Sobol off: items are the interval draws.
 void BM_MonteCarlo1000(benchmark::State& state) {
-  validation::MonteCarloOptions o;
+  uncertainty::MonteCarloOptions o;
   o.draws = 1000;
   o.threads = static_cast<int>(state.range(0));
-  o.inputs = state.range(1) == 0 ? validation::drawable_inputs(validation::InputSet::all(), {})
-                                 : validation::InputSet::fit_only();
+  o.inputs = state.range(1) == 0 ? uncertainty::drawable_inputs(uncertainty::InputSet::all(), {})
+                                 : uncertainty::InputSet::fit_only();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(validation::run_montecarlo(model(), setup(), o));
+    benchmark::DoNotOptimize(uncertainty::run_montecarlo(model(), setup(), o));
   }
   state.SetItemsProcessed(state.iterations() * o.draws);
 }

@@ -49,8 +49,8 @@ void MonteCarloCli::add_to(po::options_description& od, bool with_sobol) {
   }
 }
 
-void MonteCarloCli::apply(validation::MonteCarloOptions* mc,
-                          validation::MonteCarloNumerics* numerics, double step_s,
+void MonteCarloCli::apply(uncertainty::MonteCarloOptions* mc,
+                          uncertainty::MonteCarloNumerics* numerics, double step_s,
                           const atmosphere::WindProfile& wind) const {
   // --montecarlo, --threads, --mc-tolerance, --sobol: checked by their domains.
   mc->draws = draws;
@@ -60,9 +60,9 @@ void MonteCarloCli::apply(validation::MonteCarloOptions* mc,
   numerics->tolerance = tolerance;
   numerics->step_s = step_s;
   for (const auto& text : spreads) {
-    validation::apply_spread_override(&mc->spreads, text);
+    uncertainty::apply_spread_override(&mc->spreads, text);
   }
-  mc->inputs = validation::drawable_inputs(validation::parse_input_set(inputs), wind);
+  mc->inputs = uncertainty::drawable_inputs(uncertainty::parse_input_set(inputs), wind);
   mc->sobol_base = sobol;
   if (mc->sobol_base > draws) {
     throw Error(

@@ -21,7 +21,7 @@ struct MonteCarloCli {
   std::vector<std::string> spreads;
   long sobol = 0;  ///< Sobol base sample M (0: no variance shares)
   std::string integrator = "dormand-prince";
-  double tolerance = validation::MonteCarloNumerics{}.tolerance;
+  double tolerance = uncertainty::MonteCarloNumerics{}.tolerance;
   int threads = 2;
   std::string shard;
   std::vector<std::string> merge;
@@ -31,7 +31,7 @@ struct MonteCarloCli {
   void add_to(po::options_description& od, bool with_sobol);
   /// Check the values and fill `mc` and `numerics` (RK4 step `step_s`); the wind inputs
   /// are drawn only in a wind (`wind` not empty). Throws sitfly::Error naming the option.
-  void apply(validation::MonteCarloOptions* mc, validation::MonteCarloNumerics* numerics,
+  void apply(uncertainty::MonteCarloOptions* mc, uncertainty::MonteCarloNumerics* numerics,
              double step_s, const atmosphere::WindProfile& wind) const;
 };
 

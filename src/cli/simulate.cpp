@@ -30,7 +30,7 @@
 #include "simulation/identified_aero.hpp"
 #include "simulation/output.hpp"
 #include "simulation/simulate.hpp"
-#include "validation/log_comparison.hpp"
+#include "validation/flysight.hpp"
 
 namespace sitfly::cli {
 namespace {

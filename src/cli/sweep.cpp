@@ -9,7 +9,6 @@
 #include "cli/montecarlo_options.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
-#include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "report/sweep_figure.hpp"
 #include "uncertainty/sweep.hpp"
@@ -20,7 +19,7 @@ namespace sitfly::cli {
 int run_sweep(const Args& args) {
   namespace fs = std::filesystem;
   validation::FlightSetup setup;
-  validation::SweepOptions so;
+  uncertainty::SweepOptions so;
   MonteCarloCli mco;
   std::string out_dir;
   std::vector<std::string> poses;
@@ -49,9 +48,9 @@ int run_sweep(const Args& args) {
   if (!mco.merge.empty()) {
     const std::vector<fs::path> files(mco.merge.begin(), mco.merge.end());
     Json key;
-    const auto points = validation::merge_sweep_shards(files, &key);
-    report::write_sweep(out, validation::sweep_csv(points, key),
-                        validation::sweep_json(points, key));
+    const auto points = uncertainty::merge_sweep_shards(files, &key);
+    report::write_sweep(out, uncertainty::sweep_csv(points, key),
+                        uncertainty::sweep_json(points, key));
     std::cout << fmt::format("merged {} shard files, {} points -> {}\n", files.size(),
                              points.size(), (out / "sweep.json").string());
     return 0;
@@ -64,9 +63,9 @@ int run_sweep(const Args& args) {
   apply_integrator_options(vm, &setup.numerics);
   const fs::path model_file(flight.model_files.front());
   const aero::Model& model = flight.request.aero.models.front();
-  so.masses_kg = validation::parse_range(vm["mass"].as<std::string>(), "--mass");
+  so.masses_kg = uncertainty::parse_range(vm["mass"].as<std::string>(), "--mass");
   so.statures_m = vm.count("height") != 0U
-                      ? validation::parse_range(vm["height"].as<std::string>(), "--height")
+                      ? uncertainty::parse_range(vm["height"].as<std::string>(), "--height")
                       : std::vector<double>{simulation::stature_m(setup.request)};
   mco.apply(&so.montecarlo, &so.numerics, setup.numerics.step_s, setup.request.environment.wind);
   so.montecarlo.sobol_base = 0;
@@ -90,23 +89,21 @@ int run_sweep(const Args& args) {
   if (!choices.empty()) {
     provenance["flight"] = choices;  // the other choices that are not the defaults
   }
-  provenance["montecarlo"] = validation::montecarlo_flight_json(setup.request, so.numerics);
+  provenance["montecarlo"] = uncertainty::montecarlo_flight_json(setup.request, so.numerics);
   so.progress = progress_reporter(
       so.shard_count > 1 ? fmt::format("sweep shard {}/{}", so.shard_index, so.shard_count)
                          : std::string("sweep"),
       mco.quiet);
-  const auto points = validation::run_sweep(model, setup, so);
+  const auto points = uncertainty::run_sweep(model, setup, so);
   if (!mco.shard.empty()) {
-    const fs::path file =
-        out / fmt::format("sweep-shard-{}-of-{}.json", so.shard_index, so.shard_count);
-    write_file_atomic(file, dump_json(validation::sweep_shard_json(points, so, provenance)));
+    const fs::path file = uncertainty::write_sweep_shard(out, points, so, provenance);
     std::cout << fmt::format("shard {}/{}: {} points -> {}\n", so.shard_index, so.shard_count,
                              points.size(), file.string());
     return 0;
   }
-  const Json key = validation::sweep_key(so, provenance);
-  const Json sweep = validation::sweep_json(points, key);
-  report::write_sweep(out, validation::sweep_csv(points, key), sweep);
+  const Json key = uncertainty::sweep_key(so, provenance);
+  const Json sweep = uncertainty::sweep_json(points, key);
+  report::write_sweep(out, uncertainty::sweep_csv(points, key), sweep);
   std::cout << fmt::format("{} points ({} failed) -> {}\n", points.size(),
                            sweep.at("failed").get<long>(), (out / "sweep.json").string());
   return sweep.at("failed").get<long>() == 0 ? 0 : 1;

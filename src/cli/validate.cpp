@@ -18,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void print_montecarlo(const std::vector<validation::DrawResult>& draws,
-                      const validation::MonteCarloOptions& mc) {
-  for (const auto& m : validation::summarise(draws, mc.altitudes_m, mc.draws)) {
+void print_montecarlo(const std::vector<uncertainty::DrawResult>& draws,
+                      const uncertainty::MonteCarloOptions& mc) {
+  for (const auto& m : uncertainty::summarise(draws, mc.altitudes_m, mc.draws)) {
     std::cout << fmt::format("monte carlo {:<20} mean {:>10} {}  95% [{}, {}]  ({} draws)\n",
                              m.name, format_double(m.mean, 5), m.unit, format_double(m.p2_5, 5),
                              format_double(m.p97_5, 5), m.count);
@@ -30,10 +30,10 @@ void print_montecarlo(const std::vector<validation::DrawResult>& draws,
   }
   std::cout << fmt::format("variance shares (first-order Sobol index, Saltelli 2010; base {}):\n",
                            mc.sobol_base);
-  for (const auto& m : validation::variance_shares(validation::design(mc), draws, mc.altitudes_m)) {
+  for (const auto& m : uncertainty::variance_shares(uncertainty::design(mc), draws, mc.altitudes_m)) {
     std::string line = fmt::format("  {:<20}", m.name);
     for (const auto& v : m.shares) {
-      line += fmt::format(" {} {:.2f}", validation::name(v.input), v.first_order);
+      line += fmt::format(" {} {:.2f}", uncertainty::name(v.input), v.first_order);
     }
     std::cout << line << "\n";
   }
@@ -61,8 +61,8 @@ void print_checks(const validation::ValidationResult& r) {
 
 int run_validate(const Args& args) {
   validation::ValidateOptions vo;
-  validation::MonteCarloOptions mc;
-  validation::MonteCarloNumerics mc_numerics;
+  uncertainty::MonteCarloOptions mc;
+  uncertainty::MonteCarloNumerics mc_numerics;
   MonteCarloCli mco;
   std::string out_dir;
   bool no_table = false;
@@ -104,8 +104,8 @@ int run_validate(const Args& args) {
   if (!mco.merge.empty()) {
     std::vector<fs::path> files(mco.merge.begin(), mco.merge.end());
     Json provenance;
-    const auto draws = validation::merge_shards(files, &mc, &provenance);
-    validation::write_montecarlo(out, draws, mc, provenance);
+    const auto draws = uncertainty::merge_shards(files, &mc, &provenance);
+    uncertainty::write_montecarlo(out, draws, mc, provenance);
     std::cout << fmt::format("merged {} shard files, {} runs -> {}\n", files.size(), draws.size(),
                              (out / "montecarlo.json").string());
     return 0;
@@ -128,20 +128,20 @@ int run_validate(const Args& args) {
     }
   }
   if (mc.draws > 0) {
-    (void)validation::nominal_request(model, vo.flight);  // refused before any output
+    (void)uncertainty::nominal_request(model, vo.flight);  // refused before any output
   }
   const Json provenance =
       validation::validation_provenance(model, model_file, vo.table_csv, out, vo.flight);
   Json mc_provenance = provenance;
-  mc_provenance["montecarlo"] = validation::montecarlo_flight_json(vo.flight.request, mc_numerics);
+  mc_provenance["montecarlo"] = uncertainty::montecarlo_flight_json(vo.flight.request, mc_numerics);
   if (!mco.shard.empty()) {
     if (mc.draws <= 0) {
       throw Error("--shard needs --montecarlo N > 0");
     }
     mc.progress = progress_reporter(
         fmt::format("monte carlo shard {}/{}", mc.shard_index, mc.shard_count), mco.quiet);
-    const auto draws = validation::run_montecarlo(model, vo.flight, mc, mc_numerics);
-    const fs::path file = validation::write_montecarlo_shard(out, draws, mc, mc_provenance);
+    const auto draws = uncertainty::run_montecarlo(model, vo.flight, mc, mc_numerics);
+    const fs::path file = uncertainty::write_montecarlo_shard(out, draws, mc, mc_provenance);
     std::cout << fmt::format("shard {}/{}: {} runs -> {}\n", mc.shard_index, mc.shard_count,
                              draws.size(), file.string());
     return 0;
@@ -151,8 +151,8 @@ int run_validate(const Args& args) {
   print_checks(result);
   if (mc.draws > 0) {
     mc.progress = progress_reporter("monte carlo", mco.quiet);
-    const auto draws = validation::run_montecarlo(model, vo.flight, mc, mc_numerics);
-    validation::write_montecarlo(out, draws, mc, mc_provenance);
+    const auto draws = uncertainty::run_montecarlo(model, vo.flight, mc, mc_numerics);
+    uncertainty::write_montecarlo(out, draws, mc, mc_provenance);
     print_montecarlo(draws, mc);
   } else {
     OutputSet(out, "montecarlo").commit();  // an earlier run's Monte Carlo goes

@@ -10,6 +10,7 @@
 #include "reduction/reduce.hpp"
 #include "reduction/writer.hpp"
 #include "report/report.hpp"
+#include "uncertainty/montecarlo_flight.hpp"
 
 namespace sitfly::pipeline {
 
@@ -85,38 +86,39 @@ PipelineResult run_pipeline(const fs::path& campaign_dir, const PipelineOptions&
     // Monte Carlo: the jumper-level run (montecarlo.json) and the fit alone beside it
     // (montecarlo-fit.json), same seed, default numerics, the flight's air (calm by
     // default).
-    const validation::MonteCarloNumerics mc_numerics;
+    const uncertainty::MonteCarloNumerics mc_numerics;
     const simulation::FlightRequest& request = o.flight.request;
     Json mc_provenance = provenance;
-    mc_provenance["montecarlo"] = validation::montecarlo_flight_json(request, mc_numerics);
+    mc_provenance["montecarlo"] = uncertainty::montecarlo_flight_json(request, mc_numerics);
     const struct {
       long draws;
       long sobol;
-      validation::InputSet inputs;
+      uncertainty::InputSet inputs;
       const char* stem;
-    } runs[] = {{o.montecarlo_draws, std::min(o.sobol_base, o.montecarlo_draws),
-                 validation::drawable_inputs(validation::InputSet::all(), request.environment.wind),
-                 "montecarlo"},
-                {o.fit_draws, 0, validation::InputSet::fit_only(), "montecarlo-fit"}};
+    } runs[] = {
+        {o.montecarlo_draws, std::min(o.sobol_base, o.montecarlo_draws),
+         uncertainty::drawable_inputs(uncertainty::InputSet::all(), request.environment.wind),
+         "montecarlo"},
+        {o.fit_draws, 0, uncertainty::InputSet::fit_only(), "montecarlo-fit"}};
     for (const auto& run : runs) {
       if (run.draws <= 0) {
         OutputSet(out, run.stem).commit();  // an earlier run's draws go
         continue;
       }
-      validation::MonteCarloOptions mc;
+      uncertainty::MonteCarloOptions mc;
       mc.draws = run.draws;
       mc.sobol_base = run.sobol;
       mc.inputs = run.inputs;
       mc.seed = o.seed;
       mc.threads = o.threads;
       mc.progress = o.montecarlo_progress;
-      const auto draws = validation::run_montecarlo(model, o.flight, mc, mc_numerics);
-      validation::write_montecarlo(out, draws, mc, mc_provenance, run.stem);
+      const auto draws = uncertainty::run_montecarlo(model, o.flight, mc, mc_numerics);
+      uncertainty::write_montecarlo(out, draws, mc, mc_provenance, run.stem);
       // The draws asked for, and the flights of the variance-share design beside them
       // (docs/validation.md: base x (inputs + 1) more), so the counts add up.
       const long flights = static_cast<long>(draws.size());
       say(fmt::format("monte carlo ({}): configuration {}: {}{} -> {}",
-                      validation::to_string(mc.inputs), model.configuration,
+                      uncertainty::to_string(mc.inputs), model.configuration,
                       counted(run.draws, "draw"),
                       flights == run.draws
                           ? std::string()

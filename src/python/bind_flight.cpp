@@ -130,7 +130,7 @@ py::list checks_list(const std::vector<validation::Check>& checks) {
   return out;
 }
 
-py::list summaries_list(const std::vector<validation::MetricSummary>& summaries) {
+py::list summaries_list(const std::vector<uncertainty::MetricSummary>& summaries) {
   py::list out;
   for (const auto& m : summaries) {
     out.append(py::dict("name"_a = m.name, "column"_a = m.column, "unit"_a = m.unit,
@@ -150,13 +150,13 @@ struct Validation {
 };
 
 struct MonteCarlo {
-  validation::MonteCarloOptions options;
-  std::vector<validation::DrawResult> draws;
+  uncertainty::MonteCarloOptions options;
+  std::vector<uncertainty::DrawResult> draws;
   Json provenance_json;
 };
 
 /// The Monte Carlo keywords into `mc` (draws, seed, inputs, spreads, sobol, threads).
-void montecarlo_options(Keywords& kw, validation::MonteCarloOptions* mc,
+void montecarlo_options(Keywords& kw, uncertainty::MonteCarloOptions* mc,
                         const atmosphere::WindProfile& wind) {
   mc->draws = at_least(kw.take<long>("draws").value_or(mc->draws), 0, "draws");
   mc->seed =
@@ -164,11 +164,11 @@ void montecarlo_options(Keywords& kw, validation::MonteCarloOptions* mc,
   mc->threads = static_cast<int>(at_least(kw.take<long>("threads").value_or(2), 1, "threads"));
   for (const auto& [name, value] : kw.take<std::map<std::string, double>>("spreads").value_or(
            std::map<std::string, double>{})) {
-    validation::apply_spread_override(&mc->spreads,
+    uncertainty::apply_spread_override(&mc->spreads,
                                       fmt::format("{}={}", name, format_double(value)));
   }
   mc->inputs =
-      validation::drawable_inputs(validation::parse_input_set(kw.text("inputs", "all")), wind);
+      uncertainty::drawable_inputs(uncertainty::parse_input_set(kw.text("inputs", "all")), wind);
   mc->sobol_base = at_least(kw.take<long>("sobol").value_or(0), 0, "sobol");
   if (mc->sobol_base > mc->draws) {
     throw Error(fmt::format("sobol {}: must be <= draws {} (its A sample is the first draws)",
@@ -176,8 +176,8 @@ void montecarlo_options(Keywords& kw, validation::MonteCarloOptions* mc,
   }
 }
 
-validation::MonteCarloNumerics montecarlo_numerics(Keywords& kw, double step_s) {
-  validation::MonteCarloNumerics n;
+uncertainty::MonteCarloNumerics montecarlo_numerics(Keywords& kw, double step_s) {
+  uncertainty::MonteCarloNumerics n;
   n.integrator =
       by_name(simulation::integrator_from_name, kw.text("mc_integrator", "dormand-prince"),
               "mc_integrator", "dormand-prince, rk4");
@@ -307,7 +307,7 @@ void bind_flight(py::module_& m) {
       .def(
           "arrays",
           [](const MonteCarlo& mc) {
-            return csv_columns(validation::montecarlo_csv(mc.draws, mc.options.altitudes_m,
+            return csv_columns(uncertainty::montecarlo_csv(mc.draws, mc.options.altitudes_m,
                                                           mc.options.inputs, mc.options.draws),
                                "montecarlo");
           },
@@ -317,19 +317,19 @@ void bind_flight(py::module_& m) {
           "summary",
           [](const MonteCarlo& mc) {
             return summaries_list(
-                validation::summarise(mc.draws, mc.options.altitudes_m, mc.options.draws));
+                uncertainty::summarise(mc.draws, mc.options.altitudes_m, mc.options.draws));
           },
           "per metric: mean, std, p2_5, p97_5 (its unit), count")
       .def(
           "to_json",
           [](const MonteCarlo& mc) {
-            return to_python(validation::montecarlo_json(mc.draws, mc.options, mc.provenance_json));
+            return to_python(uncertainty::montecarlo_json(mc.draws, mc.options, mc.provenance_json));
           },
           "montecarlo.json as Python objects (with the variance shares when sobol > 0)")
       .def("__repr__", [](const MonteCarlo& mc) {
         std::string metrics;
         for (const auto& s :
-             validation::summarise(mc.draws, mc.options.altitudes_m, mc.options.draws)) {
+             uncertainty::summarise(mc.draws, mc.options.altitudes_m, mc.options.draws)) {
           if (s.column == "fall_time_s" || s.column == "drift_m") {
             metrics += fmt::format("; {} {} {} [{}, {}]", s.name, num(s.mean, 5), s.unit,
                                    num(s.p2_5, 5), num(s.p97_5, 5));
@@ -358,16 +358,16 @@ void bind_flight(py::module_& m) {
         setup.numerics.step_s = positive(kw.number("step_s", setup.numerics.step_s), "step_s");
         MonteCarlo mc;
         montecarlo_options(kw, &mc.options, setup.request.environment.wind);
-        const validation::MonteCarloNumerics numerics =
+        const uncertainty::MonteCarloNumerics numerics =
             montecarlo_numerics(kw, setup.numerics.step_s);
         kw.finish();
         mc.options.progress = progress.function();
         mc.provenance_json = provenance("montecarlo");
         mc.provenance_json["montecarlo"] =
-            validation::montecarlo_flight_json(setup.request, numerics);
+            uncertainty::montecarlo_flight_json(setup.request, numerics);
         {
           const py::gil_scoped_release release;
-          mc.draws = validation::run_montecarlo(model, setup, mc.options, numerics);
+          mc.draws = uncertainty::run_montecarlo(model, setup, mc.options, numerics);
         }
         progress.rethrow();
         mc.options.progress = {};
@@ -388,7 +388,7 @@ void bind_flight(py::module_& m) {
          const std::vector<double>& statures_m, py::kwargs kwargs) {
         Keywords kw(kwargs, "sweep");
         Progress progress(kw.take<py::object>("progress").value_or(py::none()));
-        validation::SweepOptions so;
+        uncertainty::SweepOptions so;
         so.masses_kg = masses_kg;
         so.statures_m = statures_m;
         for (const double v : masses_kg) {
@@ -411,16 +411,16 @@ void bind_flight(py::module_& m) {
         so.progress = progress.function();
         Json provenance_json = provenance("sweep");
         provenance_json["montecarlo"] =
-            validation::montecarlo_flight_json(setup.request, so.numerics);
-        std::vector<validation::SweepPoint> points;
+            uncertainty::montecarlo_flight_json(setup.request, so.numerics);
+        std::vector<uncertainty::SweepPoint> points;
         {
           const py::gil_scoped_release release;
-          points = validation::run_sweep(model, setup, so);
+          points = uncertainty::run_sweep(model, setup, so);
         }
         progress.rethrow();
         so.progress = {};
         return csv_columns(
-            validation::sweep_csv(points, validation::sweep_key(so, provenance_json)), "sweep");
+            uncertainty::sweep_csv(points, uncertainty::sweep_key(so, provenance_json)), "sweep");
       },
       "model"_a, "masses_kg"_a, "statures_m"_a, kSweepDoc.c_str());
 

@@ -9,9 +9,9 @@
 #include "common/number_format.hpp"
 #include "common/sutherland.hpp"
 #include "common/units.hpp"
-#include "uncertainty/montecarlo.hpp"
+#include "uncertainty/draws.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 constexpr std::array<std::string_view, kInputCount> kNames = {
@@ -140,7 +140,7 @@ InputSeeds input_seeds(std::uint64_t draw_seed) {
   InputSeeds seeds{};
   seeds[0] = draw_seed;  // fit: as before the jumper inputs existed
   for (int i = 1; i < kInputCount; ++i) {
-    seeds[static_cast<std::size_t>(i)] = validation::draw_seed(draw_seed, i);
+    seeds[static_cast<std::size_t>(i)] = uncertainty::draw_seed(draw_seed, i);
   }
   return seeds;
 }
@@ -196,4 +196,4 @@ simulation::FlightRequest draw_jumper(const simulation::FlightRequest& nominal,
   return d;
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

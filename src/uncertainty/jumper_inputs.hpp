@@ -51,7 +51,7 @@
 #include "common/json.hpp"
 #include "simulation/flight_request.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 
 enum class Input : int {
   kFit,
@@ -126,4 +126,4 @@ simulation::FlightRequest draw_jumper(const simulation::FlightRequest& nominal,
                                       const InputSpreads& spreads, const InputSet& drawn,
                                       const InputSeeds& seeds);
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -1,50 +1,27 @@
 #include "uncertainty/montecarlo.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
-#include <set>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/quantile.hpp"
 #include "common/units.hpp"
 #include "uncertainty/sobol.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 constexpr const char* kShardFormat = "sitfly-montecarlo-shard/1";
 constexpr const char* kSummaryFormat = "sitfly-montecarlo/1";
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  // SplitMix64 finaliser (Steele, Lea & Flood 2014).
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27U)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31U);
-}
-
-std::string speed_column(double altitude_m) {
-  return "speed_" + format_double(altitude_m) + "m_mps";
-}
-
 Json draw_to_json(const DrawResult& d) {
   Json j;
   j["draw"] = d.index;
   j["seed"] = d.seed;
-  j["ok"] = d.metrics.ok;
-  j["message"] = d.metrics.message;
-  Json speeds = Json::array();
-  for (const double v : d.metrics.speed_at_altitude_mps) {
-    speeds.push_back(number_or_null(v));
-  }
-  j["speeds_mps"] = speeds;
-  j["fall_time_s"] = number_or_null(d.metrics.fall_time_s);
-  j["drift_m"] = number_or_null(d.metrics.drift_m);
+  add_metrics_json(d.metrics, &j);
   if (!d.inputs.empty()) {
     Json inputs = Json::array();
     for (const double v : d.inputs) {
@@ -53,6 +30,19 @@ Json draw_to_json(const DrawResult& d) {
     j["inputs"] = inputs;
   }
   return j;
+}
+
+DrawResult draw_from_json(const Json& r, const Json& /*key*/) {
+  DrawResult d;
+  d.index = r.at("draw").get<long>();
+  d.seed = r.at("seed").get<std::uint64_t>();
+  d.metrics = metrics_from_json(r);
+  if (r.contains("inputs")) {
+    for (const auto& v : r.at("inputs")) {
+      d.inputs.push_back(number_or_nan(v));
+    }
+  }
+  return d;
 }
 
 /// What every shard of one run must agree on (and the merge restores).
@@ -85,25 +75,6 @@ InputSpreads spreads_from_json(const Json& j) {
 }
 
 }  // namespace
-
-std::uint64_t draw_seed(std::uint64_t seed, long index) {
-  return splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(index));
-}
-
-double GaussianSource::next() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
-  }
-  // Uniforms in (0, 1) from the 53 high bits; u1 > 0 keeps the log finite.
-  const auto uniform = [this] { return (static_cast<double>(engine_() >> 11U) + 0.5) * 0x1.0p-53; };
-  const double u1 = uniform();
-  const double u2 = uniform();
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  spare_ = radius * std::sin(2.0 * kPi * u2);
-  has_spare_ = true;
-  return radius * std::cos(2.0 * kPi * u2);
-}
 
 std::vector<std::pair<std::string, Input>> input_columns(const InputSet& inputs) {
   static const std::vector<std::pair<std::string, Input>> kAll = {
@@ -151,14 +122,6 @@ std::vector<double> input_values(const simulation::FlightRequest& d, const Input
   return out;
 }
 
-aero::Model perturbed_model(const aero::Model& model, std::uint64_t seed) {
-  // One draw from the identification uncertainty: structure member and parameters
-  // (aero::draw_parameters, model.hpp), so averaged and joint Cx+Cz models spread as
-  // their unconditional bands.
-  GaussianSource gauss(seed);
-  return aero::draw_parameters(model, [&gauss] { return gauss.next(); });
-}
-
 SobolDesign design(const MonteCarloOptions& o) {
   SobolDesign d;
   d.draws = o.draws;
@@ -168,81 +131,32 @@ SobolDesign design(const MonteCarloOptions& o) {
   return d;
 }
 
-std::pair<long, long> shard_range(const MonteCarloOptions& o) {
-  if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count) {
-    throw Error(fmt::format("--shard {}/{}: need 1 <= i <= n", o.shard_index, o.shard_count));
-  }
-  const long runs = design(o).total_runs();
-  const long first = (o.shard_index - 1) * runs / o.shard_count;
-  const long last = o.shard_index * runs / o.shard_count;
-  return {first, last};
+ShardRange shard_range(const MonteCarloOptions& o) {
+  return shard_range(o.shard_index, o.shard_count, design(o).total_runs());
 }
 
 std::vector<DrawResult> run_draws(const simulation::FlightRequest& nominal,
                                   const DrawSimulator& simulator, const MonteCarloOptions& o) {
   const SobolDesign plan = design(o);
-  const auto [first, last] = shard_range(o);
-  std::vector<DrawResult> results(static_cast<std::size_t>(last - first));
-  std::atomic<long> next{first};
-  std::atomic<long> done{0};
-  std::mutex error_mutex;
-  std::string first_error;
-  const auto worker = [&] {
-    for (long k = next++; k < last; k = next++) {
-      DrawResult& r = results[static_cast<std::size_t>(k - first)];
-      r.index = k;
-      const InputSeeds seeds = plan.seeds(o.seed, k);
-      r.seed = seeds[0];
-      try {
-        const simulation::FlightRequest draw = draw_jumper(nominal, o.spreads, o.inputs, seeds);
-        r.inputs = input_values(draw, o.inputs);
-        r.metrics = simulator(draw);
-      } catch (const std::exception& e) {
-        r.metrics = DrawMetrics{};
-        r.metrics.ok = false;
-        r.metrics.message = e.what();
-      }
-      if (o.progress) {
-        o.progress(++done, last - first);
-      }
+  const ShardRange shard = shard_range(o);
+  std::vector<DrawResult> results(static_cast<std::size_t>(shard.last - shard.first));
+  const auto fly = [&](long k) {
+    DrawResult& r = results[static_cast<std::size_t>(k - shard.first)];
+    r.index = k;
+    const InputSeeds seeds = plan.seeds(o.seed, k);
+    r.seed = seeds[0];
+    try {
+      const simulation::FlightRequest draw = draw_jumper(nominal, o.spreads, o.inputs, seeds);
+      r.inputs = input_values(draw, o.inputs);
+      r.metrics = simulator(draw);
+    } catch (const std::exception& e) {
+      r.metrics = DrawMetrics{};
+      r.metrics.ok = false;
+      r.metrics.message = e.what();
     }
   };
-  const int n_threads = std::max(1, o.threads);
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n_threads; ++i) {
-    pool.emplace_back(worker);
-  }
-  worker();
-  for (auto& t : pool) {
-    t.join();
-  }
+  run_shared(shard.first, shard.last, o.threads, fly, o.progress);
   return results;
-}
-
-double quantile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) {
-    return std::nan("");
-  }
-  // Hyndman & Fan (1996) definition 7: h = (n - 1) p, linear between order statistics.
-  const double h = static_cast<double>(sorted.size() - 1) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
-std::vector<MetricDefinition> metric_definitions(const std::vector<double>& altitudes_m) {
-  std::vector<MetricDefinition> out;
-  for (std::size_t i = 0; i < altitudes_m.size(); ++i) {
-    out.push_back({"speed at " + format_double(altitudes_m[i]) + " m", speed_column(altitudes_m[i]),
-                   "m/s", [i](const DrawMetrics& d) {
-                     return i < d.speed_at_altitude_mps.size() ? d.speed_at_altitude_mps[i]
-                                                               : std::nan("");
-                   }});
-  }
-  out.push_back(
-      {"fall time", "fall_time_s", "s", [](const DrawMetrics& d) { return d.fall_time_s; }});
-  out.push_back({"drift", "drift_m", "m", [](const DrawMetrics& d) { return d.drift_m; }});
-  return out;
 }
 
 std::vector<MetricSummary> summarise(const std::vector<DrawResult>& draws,
@@ -370,11 +284,11 @@ std::string montecarlo_csv(const std::vector<DrawResult>& draws,
     for (std::size_t i = 0; i < altitudes_m.size(); ++i) {
       out += "," + format_double(i < d.metrics.speed_at_altitude_mps.size()
                                      ? d.metrics.speed_at_altitude_mps[i]
-                                     : std::nan(""));
+                                     : kNaN);
     }
     out += "," + format_double(d.metrics.fall_time_s) + "," + format_double(d.metrics.drift_m);
     for (std::size_t i = 0; i < columns.size(); ++i) {
-      out += "," + format_double(i < d.inputs.size() ? d.inputs[i] : std::nan(""));
+      out += "," + format_double(i < d.inputs.size() ? d.inputs[i] : kNaN);
     }
     out += "\n";
   }
@@ -383,12 +297,11 @@ std::string montecarlo_csv(const std::vector<DrawResult>& draws,
 
 Json shard_json(const std::vector<DrawResult>& draws, const MonteCarloOptions& o,
                 const Json& provenance) {
-  const auto [first, last] = shard_range(o);
+  const ShardRange shard = shard_range(o);
   Json j = run_key(o, provenance);
   j["format"] = kShardFormat;
   j["runs"] = design(o).total_runs();
-  j["shard"] = {
-      {"index", o.shard_index}, {"count", o.shard_count}, {"first", first}, {"last", last}};
+  j["shard"] = shard_range_json(shard);
   Json results = Json::array();
   for (const auto& d : draws) {
     results.push_back(draw_to_json(d));
@@ -399,78 +312,27 @@ Json shard_json(const std::vector<DrawResult>& draws, const MonteCarloOptions& o
 
 std::vector<DrawResult> merge_shards(const std::vector<std::filesystem::path>& files,
                                      MonteCarloOptions* options, Json* provenance) {
-  if (files.empty()) {
-    throw Error("merge: no shard files given");
-  }
-  std::vector<DrawResult> all;
-  std::set<long> seen;
+  const ShardFormat format{
+      kShardFormat, "shard", "results",
+      "draw",       "run",   "seed, draws, inputs, spreads, Sobol base, altitudes or model"};
+  const auto key_of = [](const Json& j) {
+    Json key = {{"seed", j.at("seed")},
+                {"draws", j.at("draws")},
+                {"runs", j.at("runs")},
+                {"inputs", j.at("inputs")},
+                {"sobol_base", j.at("sobol_base")},
+                {"altitudes_m", j.at("altitudes_m")},
+                {"provenance", j.at("provenance")}};
+    if (j.contains("spreads")) {
+      key["spreads"] = j.at("spreads");
+    }
+    return key;
+  };
+  const auto runs = [](const Json& key) { return key.at("runs").get<long>(); };
   Json reference;
-  for (const auto& file : files) {
-    Json j;
-    try {
-      j = Json::parse(read_text_file(file));
-    } catch (const Json::exception& e) {
-      throw Error(fmt::format("{}: not a valid shard file ({})", file.string(), e.what()));
-    }
-    if (j.value("format", std::string()) != kShardFormat) {
-      throw Error(fmt::format("{}: key 'format' must be \"{}\"", file.string(), kShardFormat));
-    }
-    try {
-      Json key = {{"seed", j.at("seed")},
-                  {"draws", j.at("draws")},
-                  {"runs", j.at("runs")},
-                  {"inputs", j.at("inputs")},
-                  {"sobol_base", j.at("sobol_base")},
-                  {"altitudes_m", j.at("altitudes_m")},
-                  {"provenance", j.at("provenance")}};
-      if (j.contains("spreads")) {
-        key["spreads"] = j.at("spreads");
-      }
-      if (reference.is_null()) {
-        reference = key;
-      } else if (key != reference) {
-        throw Error(
-            fmt::format("{}: seed, draws, inputs, spreads, Sobol base, altitudes or "
-                        "model differ from {}",
-                        file.string(), files.front().string()));
-      }
-      for (const auto& r : j.at("results")) {
-        DrawResult d;
-        d.index = r.at("draw").get<long>();
-        d.seed = r.at("seed").get<std::uint64_t>();
-        d.metrics.ok = r.at("ok").get<bool>();
-        d.metrics.message = r.at("message").get<std::string>();
-        for (const auto& v : r.at("speeds_mps")) {
-          d.metrics.speed_at_altitude_mps.push_back(number_or_nan(v));
-        }
-        d.metrics.fall_time_s = number_or_nan(r.at("fall_time_s"));
-        d.metrics.drift_m = number_or_nan(r.at("drift_m"));
-        if (r.contains("inputs")) {
-          for (const auto& v : r.at("inputs")) {
-            d.inputs.push_back(number_or_nan(v));
-          }
-        }
-        if (!seen.insert(d.index).second) {
-          throw Error(fmt::format("{}: draw {} is also in another shard", file.string(), d.index));
-        }
-        all.push_back(std::move(d));
-      }
-    } catch (const Json::exception& e) {
-      throw Error(fmt::format("{}: malformed shard ({})", file.string(), e.what()));
-    }
-  }
-  const long n = reference.at("runs").get<long>();
-  if (static_cast<long>(all.size()) != n) {
-    throw Error(
-        fmt::format("merge: the shards hold {} of the {} draws (missing shard?)", all.size(), n));
-  }
-  std::sort(all.begin(), all.end(),
-            [](const DrawResult& a, const DrawResult& b) { return a.index < b.index; });
-  for (long k = 0; k < n; ++k) {
-    if (all[static_cast<std::size_t>(k)].index != k) {
-      throw Error(fmt::format("merge: run {} is missing", k));
-    }
-  }
+  std::vector<DrawResult> all =
+      merge_shard_files<DrawResult>(files, format, key_of, draw_from_json, runs, &reference);
+  const long n = runs(reference);
   try {
     options->seed = reference.at("seed").get<std::uint64_t>();
     options->draws = reference.at("draws").get<long>();
@@ -491,4 +353,4 @@ std::vector<DrawResult> merge_shards(const std::vector<std::filesystem::path>& f
   return all;
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

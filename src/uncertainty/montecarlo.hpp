@@ -3,19 +3,8 @@
 // factor, temperature and wind), each flown, summarised as mean and 2.5-97.5 % range,
 // with each input's share of the variance (sobol.hpp).
 //
-// Draws. The fit input is aero::draw_parameters (aero/model.hpp): for each coefficient (in
-// the model's order Cx, Cy, ... Cn) a structure member is picked with its averaging
-// weight (a joint Cx+Cz cross-flow member for both at once), and its parameters are
-// drawn as p = p_hat + L z, with L L^T = Cov(p_hat) (L = V sqrt(D) from the symmetric
-// eigen-decomposition, so a semi-definite covariance is fine), z standard normal by the
-// Box-Muller transform (Box & Muller, Ann. Math. Stat. 29 (1958) 610) of uniforms taken
-// from std::mt19937_64's 53 high bits. Coefficients other than a joint Cx+Cz block are
-// drawn independently (the model file holds no other cross-coefficient covariance).
-// Draw k uses the seed draw_seed(seed, k) (SplitMix64 of seed and k; Steele, Lea & Flood,
-// OOPSLA 2014) and each input its own generator derived from it (input_seeds), so a
-// draw does not depend on the thread that flies it, on the thread count, or on how the
-// run is split into shards. The fit and jumper inputs are drawn jointly: independent of
-// each other, all in the same draw.
+// Draws: draws.hpp (the seeds, the Gaussian deviates, the perturbed model) and
+// jumper_inputs.hpp.
 //
 // Execution. The runs of the shard (the N draws, then the Sobol runs, sobol.hpp) are
 // shared among `threads` std::threads by an atomic counter; results are stored by run
@@ -25,40 +14,25 @@
 //
 // Statistics (per metric, over the draws whose flight succeeded): mean, sample standard
 // deviation, and the 2.5 % and 97.5 % quantiles by linear interpolation between order
-// statistics (Hyndman & Fan 1996, definition 7).
+// statistics (Hyndman & Fan 1996, definition 7: common/quantile.hpp).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "aero/model.hpp"
 #include "common/csv_table.hpp"
 #include "common/json.hpp"
+#include "uncertainty/draws.hpp"
 #include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/metrics.hpp"
+#include "uncertainty/shards.hpp"
 #include "uncertainty/sobol.hpp"
 
-namespace sitfly::validation {
-
-/// What one flight reports.
-struct DrawMetrics {
-  bool ok = true;
-  std::string message;                        ///< why not ok
-  std::vector<double> speed_at_altitude_mps;  ///< one per MonteCarloOptions::altitudes_m
-  double fall_time_s = 0.0;
-  double drift_m = 0.0;
-};
-
-struct DrawResult {
-  long index = 0;          ///< run index (sobol.hpp); draws are runs 0..N-1
-  std::uint64_t seed = 0;  ///< seed of the run's fit input (draw k: draw_seed(seed, k))
-  DrawMetrics metrics;
-  /// Scalar jumper inputs of the draw (mass_kg, stature_m, ...: input_columns), in order.
-  std::vector<double> inputs;
-};
+namespace sitfly::uncertainty {
 
 /// The scalar inputs written per draw for a set of drawn inputs: (column, input), e.g.
 /// ("mass_kg", kMass). Fit and pose are vectors and are not listed.
@@ -84,40 +58,14 @@ struct MonteCarloOptions {
 /// Flies one drawn request and returns its metrics. Must be thread-safe.
 using DrawSimulator = std::function<DrawMetrics(const simulation::FlightRequest& draw)>;
 
-std::uint64_t draw_seed(std::uint64_t seed, long index);
-/// The model of draw `seed` (parameters perturbed as in the header).
-aero::Model perturbed_model(const aero::Model& model, std::uint64_t seed);
-/// Standard normal deviates by Box-Muller from std::mt19937_64 (the engine's output is
-/// fixed by the C++ standard; std::normal_distribution's is not).
-class GaussianSource {
- public:
-  explicit GaussianSource(std::uint64_t seed) : engine_(seed) {}
-  double next();
-
- private:
-  std::mt19937_64 engine_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
-
 /// The run design of `options` (N draws and the Sobol runs).
 SobolDesign design(const MonteCarloOptions& options);
-/// Runs [first, last) of the shard in `options`.
-std::pair<long, long> shard_range(const MonteCarloOptions& options);
+/// The runs of the shard in `options` (shards.hpp).
+ShardRange shard_range(const MonteCarloOptions& options);
 
 /// Fly the runs of the shard described by `options`, drawing around `nominal`.
 std::vector<DrawResult> run_draws(const simulation::FlightRequest& nominal,
                                   const DrawSimulator& simulator, const MonteCarloOptions& options);
-
-/// One output of a flight: name, montecarlo.csv column, unit, and how to read it.
-struct MetricDefinition {
-  std::string name;    ///< e.g. "speed at 1000 m"
-  std::string column;  ///< e.g. "speed_1000m_mps"
-  std::string unit;
-  std::function<double(const DrawMetrics&)> get;
-};
-/// Speed at each altitude, fall time, drift.
-std::vector<MetricDefinition> metric_definitions(const std::vector<double>& altitudes_m);
 
 struct MetricSummary {
   std::string name;    ///< e.g. "speed at 1000 m"
@@ -126,9 +74,6 @@ struct MetricSummary {
   long count = 0;
   double mean = 0.0, std = 0.0, p2_5 = 0.0, p97_5 = 0.0;
 };
-
-/// Quantile by Hyndman & Fan definition 7 of `sorted` values, p in [0, 1].
-double quantile(const std::vector<double>& sorted, double p);
 
 /// Statistics of a complete set of draws (indices 0..N-1, in order; runs past N, the
 /// Sobol runs, are not used).
@@ -151,4 +96,14 @@ Json shard_json(const std::vector<DrawResult>& draws, const MonteCarloOptions& o
 std::vector<DrawResult> merge_shards(const std::vector<std::filesystem::path>& files,
                                      MonteCarloOptions* options, Json* provenance);
 
-}  // namespace sitfly::validation
+/// Write DIR/<stem>.json and DIR/<stem>.csv (a complete set of runs; stem "montecarlo").
+void write_montecarlo(const std::filesystem::path& dir, const std::vector<DrawResult>& draws,
+                      const MonteCarloOptions& options, const Json& provenance,
+                      const std::string& stem = "montecarlo");
+/// Write DIR/montecarlo-shard-<i>-of-<n>.json; returns its path.
+std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
+                                             const std::vector<DrawResult>& draws,
+                                             const MonteCarloOptions& options,
+                                             const Json& provenance);
+
+}  // namespace sitfly::uncertainty

@@ -6,25 +6,8 @@
 #include <fmt/format.h>
 
 #include "common/number_format.hpp"
-#include "validation/validate.hpp"
 
-namespace sitfly::validation {
-
-double airspeed_at_altitude_mps(const simulation::Summary& s, double altitude_m) {
-  for (const auto& row : s.speed_at) {
-    if (std::abs(row.altitude_m - altitude_m) < 1e-6) {
-      return row.airspeed_mps;
-    }
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-simulation::FlightRequest vertical_plane(simulation::FlightRequest request) {
-  if (request.environment.earth == simulation::EarthModel::kFlat) {
-    request.mode = simulation::Mode::kLongitudinal;
-  }
-  return request;
-}
+namespace sitfly::uncertainty {
 
 Json montecarlo_flight_json(const simulation::FlightRequest& request,
                             const MonteCarloNumerics& numerics) {
@@ -48,7 +31,8 @@ std::string describe(const MonteCarloNumerics& n) {
 
 DrawMetrics fly_draw(const simulation::FlightRequest& draw, const MonteCarloNumerics& numerics,
                      const std::vector<double>& altitudes_m) {
-  const simulation::JumperFlight flight = simulation::build_flight(vertical_plane(draw));
+  const simulation::JumperFlight flight =
+      simulation::build_flight(validation::vertical_plane(draw));
   simulation::Options options;
   options.integrator = numerics.integrator;
   options.step_s = numerics.step_s;
@@ -64,15 +48,16 @@ DrawMetrics fly_draw(const simulation::FlightRequest& draw, const MonteCarloNume
   m.ok = res.status == simulation::Status::kOk;
   m.message = m.ok ? "" : std::string(simulation::name(res.status)) + ": " + res.message;
   for (const double h : altitudes_m) {
-    m.speed_at_altitude_mps.push_back(airspeed_at_altitude_mps(res.summary, h));
+    m.speed_at_altitude_mps.push_back(validation::airspeed_at_altitude_mps(res.summary, h));
   }
   m.fall_time_s = res.summary.fall_time_s;
   m.drift_m = res.summary.drift_m;
   return m;
 }
 
-simulation::FlightRequest nominal_request(const aero::Model& model, const FlightSetup& setup) {
-  return simulation::with_resolved_jumper(flying(model, setup.request));
+simulation::FlightRequest nominal_request(const aero::Model& model,
+                                          const validation::FlightSetup& setup) {
+  return simulation::with_resolved_jumper(validation::flying(model, setup.request));
 }
 
 InputSet drawable_inputs(const InputSet& inputs, const atmosphere::WindProfile& wind) {
@@ -84,7 +69,8 @@ InputSet drawable_inputs(const InputSet& inputs, const atmosphere::WindProfile& 
   return out;
 }
 
-std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
+std::vector<DrawResult> run_montecarlo(const aero::Model& model,
+                                       const validation::FlightSetup& setup,
                                        const MonteCarloOptions& options,
                                        const MonteCarloNumerics& numerics) {
   const simulation::FlightRequest nominal = nominal_request(model, setup);
@@ -95,4 +81,4 @@ std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSet
   return run_draws(nominal, simulator, options);
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -24,10 +24,9 @@
 #include "simulation/simulate.hpp"
 #include "uncertainty/jumper_inputs.hpp"
 #include "uncertainty/montecarlo.hpp"
+#include "validation/validate.hpp"
 
-namespace sitfly::validation {
-
-struct FlightSetup;
+namespace sitfly::uncertainty {
 
 struct MonteCarloNumerics {
   simulation::Integrator integrator = simulation::Integrator::kDormandPrince;
@@ -35,14 +34,6 @@ struct MonteCarloNumerics {
   double step_s = 2e-3;     ///< RK4 step (and Dormand-Prince's first trial step)
 };
 std::string describe(const MonteCarloNumerics& numerics);
-
-/// Airspeed of a flight where Ro passed `altitude_m` (Summary::speed_at), NaN if absent.
-double airspeed_at_altitude_mps(const simulation::Summary& summary, double altitude_m);
-
-/// `request` as the agreement table and the Monte Carlo fly it: in the vertical plane
-/// (Mode::kLongitudinal) over the flat Earth; over the rotating Earth, where no vertical
-/// plane holds the motion, in the full 6-DOF.
-simulation::FlightRequest vertical_plane(simulation::FlightRequest request);
 
 /// The numerics and the flight of the Monte Carlo as JSON (joined to the provenance of
 /// its outputs, so shards flown differently do not merge): numerics, wind knots, the
@@ -59,7 +50,8 @@ DrawMetrics fly_draw(const simulation::FlightRequest& draw, const MonteCarloNume
 /// `setup`'s request flying `model` as its first configuration (replacing the request's
 /// first model, if any), with the stature and pose resolved (with_resolved_jumper): what
 /// the Monte Carlo draws around. Throws sitfly::Error as simulation::build_flight.
-simulation::FlightRequest nominal_request(const aero::Model& model, const FlightSetup& setup);
+simulation::FlightRequest nominal_request(const aero::Model& model,
+                                          const validation::FlightSetup& setup);
 
 /// `inputs` without the wind inputs when `wind` is calm (empty): they would change
 /// nothing and cost two Sobol samples each.
@@ -67,8 +59,9 @@ InputSet drawable_inputs(const InputSet& inputs, const atmosphere::WindProfile& 
 
 /// Monte Carlo of `model` flown as `setup`'s request with `numerics`, the speeds at
 /// `options.altitudes_m`: the runs of the shard in `options`.
-std::vector<DrawResult> run_montecarlo(const aero::Model& model, const FlightSetup& setup,
+std::vector<DrawResult> run_montecarlo(const aero::Model& model,
+                                       const validation::FlightSetup& setup,
                                        const MonteCarloOptions& options,
                                        const MonteCarloNumerics& numerics = {});
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

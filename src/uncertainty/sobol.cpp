@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
-#include "uncertainty/montecarlo.hpp"
+#include "common/units.hpp"
+#include "uncertainty/draws.hpp"
+#include "uncertainty/metrics.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 
 long SobolDesign::total_runs() const {
   return draws + (base > 0 ? base * (1 + static_cast<long>(inputs.size())) : 0);
@@ -117,16 +119,16 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
       const auto sd = [n](double sum, double sum_sq) {
         const double mean_term = sum / n;
         return n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean_term * mean_term) / (n - 1.0)))
-                     : std::nan("");
+                     : kNaN;
       };
       const double first_mean = first / n;
       const double first_sd = sd(first, first_sq);
       // V = 0 (an output that does not vary): no share can be stated.
       const bool varies = var > 0.0 && rows.size() > 1;
-      share.first_order = varies ? first_mean / var : std::nan("");
-      share.first_order_se = varies ? first_sd / std::sqrt(n) / var : std::nan("");
-      share.total = varies ? total / n / var : std::nan("");
-      share.total_se = varies ? sd(total, total_sq) / std::sqrt(n) / var : std::nan("");
+      share.first_order = varies ? first_mean / var : kNaN;
+      share.first_order_se = varies ? first_sd / std::sqrt(n) / var : kNaN;
+      share.total = varies ? total / n / var : kNaN;
+      share.total_se = varies ? sd(total, total_sq) / std::sqrt(n) / var : kNaN;
       ms.shares.push_back(share);
     }
     out.push_back(std::move(ms));
@@ -134,4 +136,4 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
   return out;
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -36,10 +36,9 @@
 #include <vector>
 
 #include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/metrics.hpp"
 
-namespace sitfly::validation {
-
-struct DrawResult;
+namespace sitfly::uncertainty {
 
 struct SobolDesign {
   long draws = 0;  ///< N, interval draws (A rows)
@@ -82,4 +81,4 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
                                           const std::vector<DrawResult>& runs,
                                           const std::vector<double>& altitudes_m);
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

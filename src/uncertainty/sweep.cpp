@@ -1,18 +1,14 @@
 #include "uncertainty/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <set>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
-#include "validation/validate.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 constexpr const char* kSweepFormat = "sitfly-sweep/1";
@@ -20,19 +16,9 @@ constexpr const char* kSweepShardFormat = "sitfly-sweep-shard/1";
 constexpr long kMaxValues = 100000;
 
 Json point_json(const SweepPoint& p) {
-  Json speeds = Json::array();
-  for (const double v : p.nominal.speed_at_altitude_mps) {
-    speeds.push_back(number_or_null(v));
-  }
-  Json j = {{"point", p.index},
-            {"mass_kg", p.mass_kg},
-            {"stature_m", p.stature_m},
-            {"pose", p.pose},
-            {"ok", p.nominal.ok},
-            {"message", p.nominal.message},
-            {"speeds_mps", speeds},
-            {"fall_time_s", number_or_null(p.nominal.fall_time_s)},
-            {"drift_m", number_or_null(p.nominal.drift_m)}};
+  Json j = {
+      {"point", p.index}, {"mass_kg", p.mass_kg}, {"stature_m", p.stature_m}, {"pose", p.pose}};
+  add_metrics_json(p.nominal, &j);
   if (!p.montecarlo.empty()) {
     Json mc = Json::array();
     for (const auto& m : p.montecarlo) {
@@ -54,13 +40,7 @@ SweepPoint point_from_json(const Json& j, const std::vector<double>& altitudes_m
   p.mass_kg = j.at("mass_kg").get<double>();
   p.stature_m = j.at("stature_m").get<double>();
   p.pose = j.at("pose").get<std::string>();
-  p.nominal.ok = j.at("ok").get<bool>();
-  p.nominal.message = j.at("message").get<std::string>();
-  for (const auto& v : j.at("speeds_mps")) {
-    p.nominal.speed_at_altitude_mps.push_back(number_or_nan(v));
-  }
-  p.nominal.fall_time_s = number_or_nan(j.at("fall_time_s"));
-  p.nominal.drift_m = number_or_nan(j.at("drift_m"));
+  p.nominal = metrics_from_json(j);
   if (j.contains("montecarlo")) {
     const auto defs = metric_definitions(altitudes_m);
     std::size_t i = 0;
@@ -153,15 +133,11 @@ long sweep_size(const SweepOptions& o) {
   return static_cast<long>(o.masses_kg.size() * o.statures_m.size() * o.poses.size());
 }
 
-std::pair<long, long> sweep_shard_range(const SweepOptions& o) {
-  if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count) {
-    throw Error(fmt::format("--shard {}/{}: need 1 <= i <= n", o.shard_index, o.shard_count));
-  }
-  const long n = sweep_size(o);
-  return {(o.shard_index - 1) * n / o.shard_count, o.shard_index * n / o.shard_count};
+ShardRange sweep_shard_range(const SweepOptions& o) {
+  return shard_range(o.shard_index, o.shard_count, sweep_size(o));
 }
 
-std::vector<SweepPoint> run_sweep(const aero::Model& model, const FlightSetup& setup,
+std::vector<SweepPoint> run_sweep(const aero::Model& model, const validation::FlightSetup& setup,
                                   const SweepOptions& o) {
   if (o.masses_kg.empty() || o.statures_m.empty() || o.poses.empty()) {
     throw Error("sweep: the grid needs at least one mass, stature and pose");
@@ -169,7 +145,7 @@ std::vector<SweepPoint> run_sweep(const aero::Model& model, const FlightSetup& s
   // Every pose resolved (and the grid's corner jumper checked) before any flight.
   std::vector<simulation::FlightRequest> nominals;
   for (const auto& pose : o.poses) {
-    FlightSetup s = setup;
+    validation::FlightSetup s = setup;
     s.request.jumper.pose = pose;
     s.request.jumper.mass_kg = o.masses_kg.front();
     s.request.jumper.stature_m = o.statures_m.front();
@@ -186,46 +162,32 @@ std::vector<SweepPoint> run_sweep(const aero::Model& model, const FlightSetup& s
     return fly_draw(d, o.numerics, altitudes_m);
   };
 
-  const auto [first, last] = sweep_shard_range(o);
+  const ShardRange shard = sweep_shard_range(o);
   const auto n_mass = static_cast<long>(o.masses_kg.size());
   const auto n_stature = static_cast<long>(o.statures_m.size());
-  std::vector<SweepPoint> points(static_cast<std::size_t>(last - first));
-  std::atomic<long> next{first};
-  std::atomic<long> done{0};
-  const auto worker = [&] {
-    for (long k = next++; k < last; k = next++) {
-      SweepPoint& p = points[static_cast<std::size_t>(k - first)];
-      p.index = k;
-      const auto pose_index = static_cast<std::size_t>(k / (n_mass * n_stature));
-      p.mass_kg = o.masses_kg[static_cast<std::size_t>(k % n_mass)];
-      p.stature_m = o.statures_m[static_cast<std::size_t>((k / n_mass) % n_stature)];
-      p.pose = o.poses[pose_index];
-      simulation::FlightRequest d = nominals[pose_index];
-      d.jumper.mass_kg = p.mass_kg;
-      d.jumper.stature_m = p.stature_m;
-      try {
-        p.nominal = simulator(d);
-      } catch (const std::exception& e) {
-        p.nominal = DrawMetrics{};
-        p.nominal.ok = false;
-        p.nominal.message = e.what();
-      }
-      if (mc.draws > 0) {
-        p.montecarlo = summarise(run_draws(d, simulator, mc), mc.altitudes_m, mc.draws);
-      }
-      if (o.progress) {
-        o.progress(++done, last - first);
-      }
+  std::vector<SweepPoint> points(static_cast<std::size_t>(shard.last - shard.first));
+  const auto fly = [&](long k) {
+    SweepPoint& p = points[static_cast<std::size_t>(k - shard.first)];
+    p.index = k;
+    const auto pose_index = static_cast<std::size_t>(k / (n_mass * n_stature));
+    p.mass_kg = o.masses_kg[static_cast<std::size_t>(k % n_mass)];
+    p.stature_m = o.statures_m[static_cast<std::size_t>((k / n_mass) % n_stature)];
+    p.pose = o.poses[pose_index];
+    simulation::FlightRequest d = nominals[pose_index];
+    d.jumper.mass_kg = p.mass_kg;
+    d.jumper.stature_m = p.stature_m;
+    try {
+      p.nominal = simulator(d);
+    } catch (const std::exception& e) {
+      p.nominal = DrawMetrics{};
+      p.nominal.ok = false;
+      p.nominal.message = e.what();
+    }
+    if (mc.draws > 0) {
+      p.montecarlo = summarise(run_draws(d, simulator, mc), mc.altitudes_m, mc.draws);
     }
   };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::max(1, o.threads); ++i) {
-    pool.emplace_back(worker);
-  }
-  worker();
-  for (auto& t : pool) {
-    t.join();
-  }
+  run_shared(shard.first, shard.last, o.threads, fly, o.progress);
   return points;
 }
 
@@ -287,12 +249,10 @@ Json sweep_json(const std::vector<SweepPoint>& points, const Json& key) {
 
 Json sweep_shard_json(const std::vector<SweepPoint>& points, const SweepOptions& o,
                       const Json& provenance) {
-  const auto [first, last] = sweep_shard_range(o);
   Json j;
   j["format"] = kSweepShardFormat;
   j["key"] = sweep_key(o, provenance);
-  j["shard"] = {
-      {"index", o.shard_index}, {"count", o.shard_count}, {"first", first}, {"last", last}};
+  j["shard"] = shard_range_json(sweep_shard_range(o));
   Json list = Json::array();
   for (const auto& p : points) {
     list.push_back(point_json(p));
@@ -303,58 +263,17 @@ Json sweep_shard_json(const std::vector<SweepPoint>& points, const SweepOptions&
 
 std::vector<SweepPoint> merge_sweep_shards(const std::vector<std::filesystem::path>& files,
                                            Json* key) {
-  if (files.empty()) {
-    throw Error("merge: no shard files given");
-  }
-  std::vector<SweepPoint> all;
-  std::set<long> seen;
-  Json reference;
-  for (const auto& file : files) {
-    Json j;
-    try {
-      j = Json::parse(read_text_file(file));
-    } catch (const Json::exception& e) {
-      throw Error(fmt::format("{}: not a valid sweep shard file ({})", file.string(), e.what()));
-    }
-    if (j.value("format", std::string()) != kSweepShardFormat) {
-      throw Error(fmt::format("{}: key 'format' must be \"{}\"", file.string(), kSweepShardFormat));
-    }
-    try {
-      if (reference.is_null()) {
-        reference = j.at("key");
-      } else if (j.at("key") != reference) {
-        throw Error(fmt::format("{}: grid, Monte Carlo settings or model differ from {}",
-                                file.string(), files.front().string()));
-      }
-      const auto altitudes = reference.at("altitudes_m").get<std::vector<double>>();
-      for (const auto& p : j.at("points")) {
-        SweepPoint point = point_from_json(p, altitudes);
-        if (!seen.insert(point.index).second) {
-          throw Error(
-              fmt::format("{}: point {} is also in another shard", file.string(), point.index));
-        }
-        all.push_back(std::move(point));
-      }
-    } catch (const Json::exception& e) {
-      throw Error(fmt::format("{}: malformed sweep shard ({})", file.string(), e.what()));
-    }
-  }
-  const auto n =
-      static_cast<long>(reference.at("masses_kg").size() * reference.at("statures_m").size() *
-                        reference.at("poses").size());
-  if (static_cast<long>(all.size()) != n) {
-    throw Error(
-        fmt::format("merge: the shards hold {} of the {} points (missing shard?)", all.size(), n));
-  }
-  std::sort(all.begin(), all.end(),
-            [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
-  for (long k = 0; k < n; ++k) {
-    if (all[static_cast<std::size_t>(k)].index != k) {
-      throw Error(fmt::format("merge: point {} is missing", k));
-    }
-  }
-  *key = reference;
-  return all;
+  const ShardFormat format{kSweepShardFormat, "sweep shard", "points",
+                           "point",           "point",       "grid, Monte Carlo settings or model"};
+  const auto key_of = [](const Json& j) { return j.at("key"); };
+  const auto read = [](const Json& p, const Json& k) {
+    return point_from_json(p, k.at("altitudes_m").get<std::vector<double>>());
+  };
+  const auto points = [](const Json& k) {
+    return static_cast<long>(k.at("masses_kg").size() * k.at("statures_m").size() *
+                             k.at("poses").size());
+  };
+  return merge_shard_files<SweepPoint>(files, format, key_of, read, points, key);
 }
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -25,9 +25,7 @@
 #include "uncertainty/montecarlo.hpp"
 #include "uncertainty/montecarlo_flight.hpp"
 
-namespace sitfly::validation {
-
-struct FlightSetup;
+namespace sitfly::uncertainty {
 
 /// "v1,v2,...", each item a value or "a:b:step" (header), in the order given. Throws
 /// sitfly::Error naming `option` (an empty item, not a number, step <= 0, b < a, more
@@ -58,13 +56,13 @@ struct SweepPoint {
 };
 
 long sweep_size(const SweepOptions& options);
-/// Points [first, last) of the shard.
-std::pair<long, long> sweep_shard_range(const SweepOptions& options);
+/// The points of the shard (shards.hpp).
+ShardRange sweep_shard_range(const SweepOptions& options);
 
 /// Fly the points of the shard: `setup`'s request flying `model` (validate's request:
 /// the jumper's table and rig, the aerodynamic choices, the environment, the drop) with
 /// the grid's mass, stature and pose.
-std::vector<SweepPoint> run_sweep(const aero::Model& model, const FlightSetup& setup,
+std::vector<SweepPoint> run_sweep(const aero::Model& model, const validation::FlightSetup& setup,
                                   const SweepOptions& options);
 
 /// What every shard of one sweep must agree on.
@@ -74,8 +72,12 @@ std::string sweep_csv(const std::vector<SweepPoint>& points, const Json& key);
 Json sweep_json(const std::vector<SweepPoint>& points, const Json& key);
 Json sweep_shard_json(const std::vector<SweepPoint>& points, const SweepOptions& options,
                       const Json& provenance);
+/// Write DIR/sweep-shard-<i>-of-<n>.json; returns its path.
+std::filesystem::path write_sweep_shard(const std::filesystem::path& dir,
+                                        const std::vector<SweepPoint>& points,
+                                        const SweepOptions& options, const Json& provenance);
 /// Read sweep shard files (any order); throws sitfly::Error naming the file when they
 /// disagree or do not cover every point exactly once. `key` receives the sweep_key.
 std::vector<SweepPoint> merge_sweep_shards(const std::vector<std::filesystem::path>& files,
                                            Json* key);
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -19,8 +18,6 @@
 
 namespace sitfly::validation {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// US 1976 with the density and pressure scaled by the day's pressure ratio r at the
 /// standard's temperature (jumplog densities(): rho = r rho_1976 = r p_1976 / (R T)).
@@ -118,6 +115,92 @@ double tunnel_steady_mps(const QuasiSteadyResult& q, double mass_kg) {
          std::cos(q.glide_angle_rad);
 }
 
+/// Step 3 of the header, the mass that matches: bisection of the tunnel jumper's steady
+/// sea-level vertical speed against c's flight_steady_mps over the setup's mass range,
+/// into c's matching_mass_kg, u_matching_mass_kg and matching_statement.
+void match_mass(const aero::Model& model, const jumplog::Analysis& log,
+                const LogComparisonSetup& setup,
+                const std::shared_ptr<const atmosphere::Atmosphere>& air, LogComparison* out) {
+  LogComparison& c = *out;
+  const double rig_kg = setup.flight.jumper.body.rig_mass_kg;
+  const double lo = setup.min_mass_kg > 0.0 ? setup.min_mass_kg : rig_kg + 1.0;
+  const double hi = setup.max_mass_kg;
+  const auto excess = [&](double m) {
+    return tunnel_steady_mps(fly_setup(model, log, setup, m, air).quasi_steady, m) -
+           c.flight_steady_mps;
+  };
+  const double f_lo = excess(lo);
+  const double f_hi = excess(hi);
+  if (f_lo > 0.0) {
+    c.matching_statement = fmt::format(
+        "no matching mass: the tunnel jumper falls faster than the flight ({} m/s at sea level) "
+        "even at {} kg",
+        format_double(c.flight_steady_mps, 4), format_double(lo, 4));
+  } else if (!(f_hi > 0.0)) {
+    c.matching_statement = fmt::format(
+        "no matching mass: the tunnel jumper falls slower than the flight ({} m/s at sea level) "
+        "even at {} kg",
+        format_double(c.flight_steady_mps, 4), format_double(hi, 4));
+  } else {
+    const double m = bisect_sign_change(excess, lo, hi, 1e-4);
+    c.matching_mass_kg = m;
+    c.u_matching_mass_kg = m * 2.0 *
+                           std::hypot(c.u_flight_steady_mps / c.flight_steady_mps,
+                                      c.u_tunnel_steady_mps / c.tunnel_steady_mps);
+    c.matching_statement = fmt::format(
+        "the tunnel jumper falls at the flight's steady sea-level vertical speed {} m/s at an "
+        "exit mass of {} +- {} kg",
+        format_double(c.flight_steady_mps, 4), format_double(m, 4),
+        format_double(c.u_matching_mass_kg, 2));
+  }
+}
+
+/// Step 1 of the header, the comparison rows: the log's, the simulated flights' and the
+/// quasi-steady vertical speed every `step` m from the exit down to the deployment, and
+/// the rms of simulated minus logged, into c's rows and rms_vertical_speed_difference_mps.
+void compare_vertical_speeds(const jumplog::Analysis& log, const QuasiSteadyResult& q, double step,
+                             const atmosphere::Atmosphere& air, LogComparison* out) {
+  LogComparison& c = *out;
+  std::vector<double> log_h, log_v;
+  for (std::size_t i = log.events.exit_index; i <= log.events.deployment_index; ++i) {
+    const jumplog::GnssSample& s = log.track.samples[i];
+    if (s.usable()) {
+      log_h.push_back(s.hmsl_m);
+      log_v.push_back(s.v_W_mps.z());
+    }
+  }
+  const auto series = [](const simulation::Result& r, std::vector<double>* h,
+                         std::vector<double>* v) {
+    for (const auto& x : r.trajectory) {
+      h->push_back(x.altitude_m);
+      v->push_back(x.v_Bcm_W.z());
+    }
+  };
+  std::vector<double> sim_h, sim_v, mat_h, mat_v;
+  series(c.simulated, &sim_h, &sim_v);
+  if (c.matched) {
+    series(*c.matched, &mat_h, &mat_v);
+  }
+  double sum2 = 0.0;
+  int n = 0;
+  for (double h = std::floor(c.exit_altitude_m / step) * step; h >= c.deployment_altitude_m;
+       h -= step) {
+    ComparisonRow row;
+    row.altitude_m = h;
+    row.log_mps = at_altitude(log_h, log_v, h);
+    row.simulated_mps = at_altitude(sim_h, sim_v, h);
+    row.quasi_steady_mps =
+        terminal_velocity_mps(c.mass_kg, q.area_m2, q.C_R, air, h) * std::cos(q.glide_angle_rad);
+    row.matched_mps = c.matched ? at_altitude(mat_h, mat_v, h) : kNaN;
+    if (std::isfinite(row.log_mps) && std::isfinite(row.simulated_mps)) {
+      sum2 += (row.simulated_mps - row.log_mps) * (row.simulated_mps - row.log_mps);
+      ++n;
+    }
+    c.rows.push_back(row);
+  }
+  c.rms_vertical_speed_difference_mps = n > 0 ? std::sqrt(sum2 / n) : kNaN;
+}
+
 }  // namespace
 
 SteadyDescent steady_descent(double d, double l, double rho_kgm3, double g_mps2) {
@@ -203,37 +286,7 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
         steady_descent(q.Cx * k, q.Cz * k, atmosphere::kSeaLevelDensity_kgm3, g0);
     c.u_tunnel_steady_mps = std::hypot(t.dv_dd * c.u_Cx * k, t.dv_dl * c.u_Cz * k);
   }
-  const double rig_kg = setup.flight.jumper.body.rig_mass_kg;
-  const double lo = setup.min_mass_kg > 0.0 ? setup.min_mass_kg : rig_kg + 1.0;
-  const double hi = setup.max_mass_kg;
-  const auto excess = [&](double m) {
-    return tunnel_steady_mps(fly_setup(model, log, setup, m, air).quasi_steady, m) -
-           c.flight_steady_mps;
-  };
-  const double f_lo = excess(lo);
-  const double f_hi = excess(hi);
-  if (f_lo > 0.0) {
-    c.matching_statement = fmt::format(
-        "no matching mass: the tunnel jumper falls faster than the flight ({} m/s at sea level) "
-        "even at {} kg",
-        format_double(c.flight_steady_mps, 4), format_double(lo, 4));
-  } else if (!(f_hi > 0.0)) {
-    c.matching_statement = fmt::format(
-        "no matching mass: the tunnel jumper falls slower than the flight ({} m/s at sea level) "
-        "even at {} kg",
-        format_double(c.flight_steady_mps, 4), format_double(hi, 4));
-  } else {
-    const double m = bisect_sign_change(excess, lo, hi, 1e-4);
-    c.matching_mass_kg = m;
-    c.u_matching_mass_kg = m * 2.0 *
-                           std::hypot(c.u_flight_steady_mps / c.flight_steady_mps,
-                                      c.u_tunnel_steady_mps / c.tunnel_steady_mps);
-    c.matching_statement = fmt::format(
-        "the tunnel jumper falls at the flight's steady sea-level vertical speed {} m/s at an "
-        "exit mass of {} +- {} kg",
-        format_double(c.flight_steady_mps, 4), format_double(m, 4),
-        format_double(c.u_matching_mass_kg, 2));
-  }
+  match_mass(model, log, setup, air, &c);
 
   // Step 1: the flights, and the vertical speed against altitude.
   c.simulated = simulate(nominal.flight.scenario, setup.step_s);
@@ -241,45 +294,7 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
     c.matched = simulate(fly_setup(model, log, setup, *c.matching_mass_kg, air).flight.scenario,
                          setup.step_s);
   }
-  std::vector<double> log_h, log_v;
-  for (std::size_t i = log.events.exit_index; i <= log.events.deployment_index; ++i) {
-    const jumplog::GnssSample& s = log.track.samples[i];
-    if (s.usable()) {
-      log_h.push_back(s.hmsl_m);
-      log_v.push_back(s.v_W_mps.z());
-    }
-  }
-  const auto series = [](const simulation::Result& r, std::vector<double>* h,
-                         std::vector<double>* v) {
-    for (const auto& x : r.trajectory) {
-      h->push_back(x.altitude_m);
-      v->push_back(x.v_Bcm_W.z());
-    }
-  };
-  std::vector<double> sim_h, sim_v, mat_h, mat_v;
-  series(c.simulated, &sim_h, &sim_v);
-  if (c.matched) {
-    series(*c.matched, &mat_h, &mat_v);
-  }
-  const double step = setup.altitude_step_m;
-  double sum2 = 0.0;
-  int n = 0;
-  for (double h = std::floor(c.exit_altitude_m / step) * step; h >= c.deployment_altitude_m;
-       h -= step) {
-    ComparisonRow row;
-    row.altitude_m = h;
-    row.log_mps = at_altitude(log_h, log_v, h);
-    row.simulated_mps = at_altitude(sim_h, sim_v, h);
-    row.quasi_steady_mps =
-        terminal_velocity_mps(c.mass_kg, q.area_m2, q.C_R, *air, h) * std::cos(q.glide_angle_rad);
-    row.matched_mps = c.matched ? at_altitude(mat_h, mat_v, h) : kNaN;
-    if (std::isfinite(row.log_mps) && std::isfinite(row.simulated_mps)) {
-      sum2 += (row.simulated_mps - row.log_mps) * (row.simulated_mps - row.log_mps);
-      ++n;
-    }
-    c.rows.push_back(row);
-  }
-  c.rms_vertical_speed_difference_mps = n > 0 ? std::sqrt(sum2 / n) : kNaN;
+  compare_vertical_speeds(log, q, setup.altitude_step_m, *air, &c);
   c.ok = c.simulated.status == simulation::Status::kOk;
   // The verdict on the flight: it agrees when its freefall lasts as long as the log's
   // within kFreefallTimeAgreement (a simulation that finished is not yet one that agrees).
@@ -307,32 +322,6 @@ LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis
     c.statement += "; the flight's lift was held at 0: its drag area and u are conditional on that";
   }
   return c;
-}
-
-std::vector<jumplog::TrackPoint> flysight_track(const simulation::Result& flight, double lat0_deg,
-                                                double lon0_deg) {
-  std::vector<jumplog::TrackPoint> track;
-  track.reserve(flight.trajectory.size());
-  for (const auto& x : flight.trajectory) {
-    track.push_back(jumplog::track_point(x.t_s, x.north_m, x.east_m, x.altitude_m, x.v_Bcm_W,
-                                         lat0_deg, lon0_deg));
-  }
-  return track;
-}
-
-std::vector<jumplog::SensorPoint> flysight_sensor(const simulation::Result& flight, double mass_kg,
-                                                  const Eigen::Vector3d& field_N_gauss) {
-  std::vector<jumplog::SensorPoint> sensor;
-  sensor.reserve(flight.trajectory.size());
-  for (const auto& x : flight.trajectory) {
-    // C_NB from the 3-2-1 Euler angles (psi, theta, phi) relative to NED.
-    const Eigen::Matrix3d C_NB = (Eigen::AngleAxisd(x.euler_rad.z(), Eigen::Vector3d::UnitZ()) *
-                                  Eigen::AngleAxisd(x.euler_rad.y(), Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(x.euler_rad.x(), Eigen::Vector3d::UnitX()))
-                                     .toRotationMatrix();
-    sensor.push_back({x.t_s, x.vel.w_WB_B, x.aero.F_B / mass_kg, C_NB.transpose() * field_N_gauss});
-  }
-  return sensor;
 }
 
 std::string comparison_csv(const LogComparison& c) {

@@ -1,6 +1,6 @@
 // The tunnel model against a real flight: the tunnel-identified jumper flown from a jump
 // log's exit through the wind the log's fit identified, and its fall held against the
-// logged one (issue #13; docs/jumplog.md, "The tunnel model against the flight").
+// logged one (docs/jumplog.md, "The tunnel model against the flight").
 //
 //  1. The flight: the 6-DOF simulator (the builder of simulate and validate,
 //     simulation/jumper_flight.hpp) from the log's exit altitude, at the aircraft's
@@ -123,30 +123,6 @@ struct LogComparison {
 /// and for a model that cannot be flown (simulation/jumper_flight.hpp).
 LogComparison compare_with_log(const aero::Model& model, const jumplog::Analysis& log,
                                const LogComparisonSetup& setup);
-
-/// A mid-latitude Earth field, NED, gauss: 0.53 gauss at a dip of 70 deg and a
-/// declination of -4 deg, the order of the World Magnetic Model's near the default drop
-/// point (41.4 N, 88.8 W). Only its direction matters to the log's attitude.
-inline const Eigen::Vector3d kMidLatitudeField_N_gauss(0.1808, -0.0126, 0.4980);
-
-/// The simulated jump's SENSOR.CSV (the round trip of `sitfly simulate --flysight`): one
-/// $IMU and $MAG instant per trajectory sample of a unit at the CoM with its axes the
-/// body's (D = B): the body rate w_WB_B, the specific force F_aero_B / m (what an
-/// accelerometer reads: the acceleration minus gravity, so the aerodynamic force alone),
-/// and the Earth field turned into body axes by the attitude relative to NED (the
-/// samples' Euler angles). Noise-free: jumplog::add_sensor_noise adds it, seeded.
-std::vector<jumplog::SensorPoint> flysight_sensor(
-    const simulation::Result& flight, double mass_kg,
-    const Eigen::Vector3d& field_N_gauss = kMidLatitudeField_N_gauss);
-
-/// The simulated jump as a FlySight logs it (the round trip of `sitfly simulate --flysight`,
-/// issue #13): one solution per trajectory sample, with the CoM's velocity over the ground
-/// (NED; the point mass of jumplog's fit) at Ro's north, east and altitude (the CoM is
-/// within a metre of Ro, below the receiver's position noise), mapped to latitude and
-/// longitude from (lat0, lon0) by jumplog::track_point. Every accuracy 0: the GNSS noise,
-/// seeded, is jumplog::add_gnss_noise's, so one flight can be noised per seed.
-std::vector<jumplog::TrackPoint> flysight_track(const simulation::Result& flight,
-                                                double lat0_deg = 41.4, double lon0_deg = -88.79);
 
 /// DIR/comparison.csv: altitude_m, log_vertical_speed_mps, simulated_vertical_speed_mps,
 /// quasi_steady_vertical_speed_mps, matched_mass_vertical_speed_mps (empty: not defined).

@@ -80,31 +80,18 @@ Eigen::Vector3d longitudinal_residual(const simulation::Dynamics& dyn, const bod
           simulation::packed::H_Ro_B(xd).y()};
 }
 
-}  // namespace
-
-StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSteadyResult& qs,
-                                  const StabilityOptions& o) {
-  StabilityResult r;
-  r.altitude_m = o.altitude_m;
-  if (!qs.ok) {
-    r.message = "no quasi-steady trim to linearise about: " + qs.message;
-    r.statement = r.message;
-    return r;
-  }
-  const body::MassState mass = dyn.mass_state(0.0);
-  const double m = mass.properties.mass_kg;
-  const Eigen::Vector3d p_W(0.0, 0.0, -o.altitude_m);
-  const double rho = (dyn.environment().atmosphere ? dyn.environment().atmosphere->at(o.altitude_m)
-                                                   : atmosphere::Us1976().at(o.altitude_m))
-                         .density_kgm3;
-  const double v_t =
-      std::sqrt(2.0 * m * atmosphere::gravity_mps2(o.altitude_m) / (rho * qs.area_m2 * qs.C_R));
+/// The longitudinal equilibrium (theta, u, w) nearest the quasi-steady trim: the trim
+/// with either sense of the glide as the start, then damped Newton steps with the
+/// Jacobian by central differences. Returns the residual's norm over the weight.
+double find_equilibrium(const simulation::Dynamics& dyn, const body::MassState& mass,
+                        const Eigen::Vector3d& p_W, const QuasiSteadyResult& qs, double v_t,
+                        const StabilityOptions& o, Eigen::Vector3d* z_out) {
+  Eigen::Vector3d& z = *z_out;
   // Scale of the residual: forces by the weight, moments by weight x stature-ish 1 m.
-  const double weight = m * kStandardGravity_mps2;
+  const double weight = mass.properties.mass_kg * kStandardGravity_mps2;
   const auto scaled_norm = [&](const Eigen::Vector3d& f) { return f.norm() / weight; };
 
   // Start: the quasi-steady trim with either sense of the glide; keep the better.
-  Eigen::Vector3d z = Eigen::Vector3d::Zero();
   double best = std::numeric_limits<double>::infinity();
   for (const double sense : {1.0, -1.0}) {
     const Eigen::Vector3d cand(qs.trim_alpha_rad - 0.5 * kPi + sense * qs.glide_angle_rad,
@@ -143,6 +130,79 @@ StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSt
       }
     }
   }
+  return best;
+}
+
+/// The modes of the perturbation dynamics `A` (one per conjugate pair), each with its
+/// plane (the larger share of its eigenvector, velocities scaled by `airspeed_mps`) and
+/// kind; *unstable when one grows.
+std::vector<EigenMode> eigen_modes(const Eigen::Matrix<double, 9, 9>& A, double airspeed_mps,
+                                   double neutral_tolerance_per_s, bool* unstable) {
+  std::vector<EigenMode> modes;
+  const Eigen::EigenSolver<Eigen::Matrix<double, 9, 9>> solver(A);
+  const auto values = solver.eigenvalues();
+  const auto vectors = solver.eigenvectors();
+  for (int k = 0; k < 9; ++k) {
+    const std::complex<double> lambda = values(k);
+    if (lambda.imag() < 0.0) {
+      continue;  // listed with its conjugate
+    }
+    EigenMode md;
+    md.re_per_s = lambda.real();
+    md.im_radps = lambda.imag();
+    const bool neutral = std::abs(lambda) < neutral_tolerance_per_s;
+    if (md.im_radps > 0.0) {
+      md.period_s = 2.0 * kPi / md.im_radps;
+    }
+    if (!neutral && md.re_per_s < 0.0) {
+      md.time_to_half_s = std::numbers::ln2 / -md.re_per_s;
+    }
+    if (!neutral && md.re_per_s > 0.0) {
+      md.time_to_double_s = std::numbers::ln2 / md.re_per_s;
+      *unstable = true;
+    }
+    // Longitudinal share of the eigenvector (velocities scaled by the airspeed).
+    double lon = 0.0;
+    double lat = 0.0;
+    for (int i = 0; i < 9; ++i) {
+      const double scale = (i >= 3 && i < 6) ? 1.0 / airspeed_mps : 1.0;
+      const double w = std::norm(vectors(i, k)) * scale * scale;
+      (i == 1 || i == 3 || i == 5 || i == 7 ? lon : lat) += w;
+    }
+    const std::string plane = lon >= lat ? "longitudinal" : "lateral";
+    if (neutral) {
+      md.kind = plane + " neutral";
+    } else if (md.im_radps > 0.0) {
+      md.kind = plane + (md.re_per_s < 0.0 ? " damped oscillation" : " growing oscillation");
+    } else {
+      md.kind = plane + (md.re_per_s < 0.0 ? " subsidence" : " divergence");
+    }
+    modes.push_back(md);
+  }
+  return modes;
+}
+
+}  // namespace
+
+StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSteadyResult& qs,
+                                  const StabilityOptions& o) {
+  StabilityResult r;
+  r.altitude_m = o.altitude_m;
+  if (!qs.ok) {
+    r.message = "no quasi-steady trim to linearise about: " + qs.message;
+    r.statement = r.message;
+    return r;
+  }
+  const body::MassState mass = dyn.mass_state(0.0);
+  const double m = mass.properties.mass_kg;
+  const Eigen::Vector3d p_W(0.0, 0.0, -o.altitude_m);
+  const double rho = (dyn.environment().atmosphere ? dyn.environment().atmosphere->at(o.altitude_m)
+                                                   : atmosphere::Us1976().at(o.altitude_m))
+                         .density_kgm3;
+  const double v_t =
+      std::sqrt(2.0 * m * atmosphere::gravity_mps2(o.altitude_m) / (rho * qs.area_m2 * qs.C_R));
+  Eigen::Vector3d z = Eigen::Vector3d::Zero();
+  const double best = find_equilibrium(dyn, mass, p_W, qs, v_t, o, &z);
   r.equilibrium_residual = longitudinal_residual(dyn, mass, p_W, z).norm();
   Equilibrium e;
   e.p_WRo_W = p_W;
@@ -171,47 +231,8 @@ StabilityResult analyse_stability(const simulation::Dynamics& dyn, const QuasiSt
     r.A.col(k) = (perturbation_rate(dyn, mass, e, dp) - perturbation_rate(dyn, mass, e, -dp)) /
                  (2.0 * steps(k));
   }
-  const Eigen::EigenSolver<Eigen::Matrix<double, 9, 9>> solver(r.A);
-  const auto values = solver.eigenvalues();
-  const auto vectors = solver.eigenvectors();
   bool unstable = false;
-  for (int k = 0; k < 9; ++k) {
-    const std::complex<double> lambda = values(k);
-    if (lambda.imag() < 0.0) {
-      continue;  // listed with its conjugate
-    }
-    EigenMode md;
-    md.re_per_s = lambda.real();
-    md.im_radps = lambda.imag();
-    const bool neutral = std::abs(lambda) < o.neutral_tolerance_per_s;
-    if (md.im_radps > 0.0) {
-      md.period_s = 2.0 * kPi / md.im_radps;
-    }
-    if (!neutral && md.re_per_s < 0.0) {
-      md.time_to_half_s = std::numbers::ln2 / -md.re_per_s;
-    }
-    if (!neutral && md.re_per_s > 0.0) {
-      md.time_to_double_s = std::numbers::ln2 / md.re_per_s;
-      unstable = true;
-    }
-    // Longitudinal share of the eigenvector (velocities scaled by the airspeed).
-    double lon = 0.0;
-    double lat = 0.0;
-    for (int i = 0; i < 9; ++i) {
-      const double scale = (i >= 3 && i < 6) ? 1.0 / r.airspeed_mps : 1.0;
-      const double w = std::norm(vectors(i, k)) * scale * scale;
-      (i == 1 || i == 3 || i == 5 || i == 7 ? lon : lat) += w;
-    }
-    const std::string plane = lon >= lat ? "longitudinal" : "lateral";
-    if (neutral) {
-      md.kind = plane + " neutral";
-    } else if (md.im_radps > 0.0) {
-      md.kind = plane + (md.re_per_s < 0.0 ? " damped oscillation" : " growing oscillation");
-    } else {
-      md.kind = plane + (md.re_per_s < 0.0 ? " subsidence" : " divergence");
-    }
-    r.modes.push_back(md);
-  }
+  r.modes = eigen_modes(r.A, r.airspeed_mps, o.neutral_tolerance_per_s, &unstable);
   std::sort(r.modes.begin(), r.modes.end(), [](const EigenMode& a, const EigenMode& b) {
     return a.re_per_s != b.re_per_s ? a.re_per_s > b.re_per_s : a.im_radps > b.im_radps;
   });

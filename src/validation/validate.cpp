@@ -1,7 +1,6 @@
 #include "validation/validate.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -15,7 +14,6 @@ namespace {
 
 using aero::Coefficient;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Check relative_check(std::string name, std::string unit, double identified, double simulated,
                      double tolerance) {
@@ -61,6 +59,22 @@ simulation::Options validation_numerics() {
   o.output_interval_s = 0.1;
   o.max_mach = 0.6;
   return o;
+}
+
+double airspeed_at_altitude_mps(const simulation::Summary& s, double altitude_m) {
+  for (const auto& row : s.speed_at) {
+    if (std::abs(row.altitude_m - altitude_m) < 1e-6) {
+      return row.airspeed_mps;
+    }
+  }
+  return kNaN;
+}
+
+simulation::FlightRequest vertical_plane(simulation::FlightRequest request) {
+  if (request.environment.earth == simulation::EarthModel::kFlat) {
+    request.mode = simulation::Mode::kLongitudinal;
+  }
+  return request;
 }
 
 simulation::FlightRequest flying(const aero::Model& model, simulation::FlightRequest request) {

@@ -30,8 +30,9 @@
 //  5. Stability of the steady fall (stability.hpp).
 //
 // The verdict is "pass" only when every check passes; the CLI exits non-zero otherwise.
-// Monte Carlo over the identification covariance and the jumper is in montecarlo.hpp
-// and montecarlo_flight.hpp (which flies each draw as step 3's longitudinal run).
+// The Monte Carlo over the identification covariance and the jumper is the uncertainty
+// stage's (uncertainty/montecarlo.hpp; uncertainty/montecarlo_flight.hpp flies each draw
+// as step 3's longitudinal run, vertical_plane()).
 #pragma once
 
 #include <filesystem>
@@ -47,8 +48,6 @@
 #include "common/json.hpp"
 #include "simulation/flight_request.hpp"
 #include "simulation/simulate.hpp"
-#include "uncertainty/montecarlo.hpp"
-#include "uncertainty/montecarlo_flight.hpp"
 #include "validation/quasi_steady.hpp"
 #include "validation/stability.hpp"
 
@@ -65,6 +64,14 @@ struct FlightSetup {
   simulation::FlightRequest request;
   simulation::Options numerics = validation_numerics();
 };
+
+/// Airspeed of a flight where Ro passed `altitude_m` (Summary::speed_at), NaN if absent.
+double airspeed_at_altitude_mps(const simulation::Summary& summary, double altitude_m);
+
+/// `request` as the agreement table (and each Monte Carlo draw) flies it: in the vertical plane
+/// (Mode::kLongitudinal) over the flat Earth; over the rotating Earth, where no vertical
+/// plane holds the motion, in the full 6-DOF.
+simulation::FlightRequest vertical_plane(simulation::FlightRequest request);
 
 /// `request` flying `model` as its first configuration (replacing the first model, or
 /// the only one when the request has none).
@@ -154,15 +161,5 @@ Json validation_json(const aero::Model& model, const ValidationResult& result,
 void write_validation(const std::filesystem::path& dir, const aero::Model& model,
                       const ValidationResult& result, const ValidateOptions& options,
                       const Json& provenance);
-
-/// Write DIR/<stem>.json and DIR/<stem>.csv (a complete set of runs; stem "montecarlo").
-void write_montecarlo(const std::filesystem::path& dir, const std::vector<DrawResult>& draws,
-                      const MonteCarloOptions& options, const Json& provenance,
-                      const std::string& stem = "montecarlo");
-/// Write DIR/montecarlo-shard-<i>-of-<n>.json; returns its path.
-std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
-                                             const std::vector<DrawResult>& draws,
-                                             const MonteCarloOptions& options,
-                                             const Json& provenance);
 
 }  // namespace sitfly::validation

@@ -185,24 +185,4 @@ Json validation_provenance(const aero::Model& model, const std::filesystem::path
           {"flight", flight_setup_json(model, setup)}};
 }
 
-void write_montecarlo(const std::filesystem::path& dir, const std::vector<DrawResult>& draws,
-                      const MonteCarloOptions& options, const Json& provenance,
-                      const std::string& stem) {
-  OutputSet out(dir, stem);
-  out.stage(dir / (stem + ".json"), dump_json(montecarlo_json(draws, options, provenance)));
-  out.stage(dir / (stem + ".csv"),
-            montecarlo_csv(draws, options.altitudes_m, options.inputs, options.draws));
-  out.commit();
-}
-
-std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
-                                             const std::vector<DrawResult>& draws,
-                                             const MonteCarloOptions& options,
-                                             const Json& provenance) {
-  const std::filesystem::path path =
-      dir / fmt::format("montecarlo-shard-{}-of-{}.json", options.shard_index, options.shard_count);
-  write_file_atomic(path, dump_json(shard_json(draws, options, provenance)));
-  return path;
-}
-
 }  // namespace sitfly::validation

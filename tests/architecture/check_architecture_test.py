@@ -3,7 +3,8 @@
 (ARCHITECTURE.md and src/): the clean copy passes; an include or a link of a stage not in
 the including stage's column fails, naming file:line and the rule; the checker follows
 the table as written (a column edited in the copy changes the verdict); a stage folder
-without a row fails.
+without a row fails; an include loop between a stage's modules fails unless listed, and a
+listed loop that is gone fails too.
 
     check_architecture_test.py SOURCE_DIR
 """
@@ -90,6 +91,28 @@ class PlantedViolations(unittest.TestCase):
         rc, out = self.run_checker()
         self.assertEqual(rc, 1, out)
         self.assertIn("src/newstage/ has no row", out)
+
+    def test_an_include_loop_between_modules_is_named(self):
+        # sobol.hpp includes metrics.hpp; metrics.cpp including sobol.hpp closes a loop.
+        self.insert_line("src/uncertainty/metrics.cpp", 2, '#include "uncertainty/sobol.hpp"')
+        rc, out = self.run_checker()
+        self.assertEqual(rc, 1, out)
+        self.assertIn("src/uncertainty/: include loop metrics -> sobol -> metrics", out)
+        self.assertIn("src/uncertainty/metrics.cpp:2", out)
+        # Listed, it passes.
+        self.edit_table("  - loop: `src/synth/`: synth -> writer -> synth\n",
+                        "  - loop: `src/synth/`: synth -> writer -> synth\n"
+                        "  - loop: `src/uncertainty/`: sobol -> metrics -> sobol\n")
+        rc, out = self.run_checker()
+        self.assertEqual(rc, 0, out)
+
+    def test_a_listed_loop_that_is_gone_fails(self):
+        self.edit_table("  - loop: `src/synth/`: synth -> writer -> synth\n",
+                        "  - loop: `src/synth/`: synth -> writer -> synth\n"
+                        "  - loop: `src/validation/`: validate -> stability -> validate\n")
+        rc, out = self.run_checker()
+        self.assertEqual(rc, 1, out)
+        self.assertIn("the listed include loop of src/validation/ is gone", out)
 
 
 if __name__ == "__main__":

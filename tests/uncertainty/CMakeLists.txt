@@ -1,5 +1,5 @@
 sitfly_add_test(uncertainty
-  SOURCES montecarlo_test.cpp jumper_inputs_test.cpp montecarlo_flight_test.cpp
+  SOURCES montecarlo_test.cpp jumper_inputs_test.cpp montecarlo_flight_test.cpp bundled_test.cpp
   DEPS sitfly_uncertainty)
 # scripts/shard through GNU parallel: sharded Monte Carlo and sweep merge to the
 # unsharded bytes (needs the sitfly binary and `parallel`, installed by scripts/setup).

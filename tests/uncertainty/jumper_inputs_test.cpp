@@ -16,7 +16,7 @@
 #include "uncertainty/montecarlo.hpp"
 #include "uncertainty/sobol.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 namespace fs = std::filesystem;
@@ -293,4 +293,4 @@ TEST(Sobol, AnInputThatChangesNothingHasZeroShares) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

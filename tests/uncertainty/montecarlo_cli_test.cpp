@@ -7,7 +7,7 @@
 #include "common/csv_table.hpp"
 #include "common/json.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 using cli_test::run_sitfly;
@@ -231,4 +231,4 @@ TEST(SweepCli, MergeRefusesIncompleteOrForeignShards) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

@@ -9,9 +9,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "uncertainty/montecarlo_flight.hpp"
 #include "validation/validate.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,8 +24,8 @@ const aero::Model& model_a() {
   return m;
 }
 
-FlightSetup paper_case() {
-  FlightSetup s;  // 70 kg, the model's 1.7 m, 2000 m from rest
+validation::FlightSetup paper_case() {
+  validation::FlightSetup s;  // 70 kg, the model's 1.7 m, 2000 m from rest
   s.request.jumper.pose_directory = kSource / "data" / "poses";
   return s;
 }
@@ -100,7 +101,7 @@ TEST(MonteCarloFlight, DrawsFlyWithTheSetupsDragRiseWithMach) {
   // From 30 km the jumper passes Mach 0.6 (docs/simulation.md): with the bluff-body
   // drag rise (K >= 1, > 1 above Mach 0.6) every draw falls slower, hence longer; the
   // provenance says so, so shards flown with and without it do not merge.
-  FlightSetup high = paper_case();
+  validation::FlightSetup high = paper_case();
   high.request.initial.altitude_m = 30000.0;
   MonteCarloOptions o;
   o.draws = 3;
@@ -121,9 +122,9 @@ TEST(MonteCarloFlight, DrawsFlyWithTheSetupsDragRiseWithMach) {
 TEST(MonteCarloFlight, NominalDrawFliesAsValidatesLongitudinalFlight) {
   // The same jumper, aerodynamics (the body model by default) and numerics (RK4 at 2 ms)
   // as validate's agreement-table flight: the same fall to the event tolerances.
-  ValidateOptions vo;
+  validation::ValidateOptions vo;
   vo.flight = paper_case();
-  const ValidationResult v = validate(model_a(), vo);
+  const validation::ValidationResult v = validation::validate(model_a(), vo);
   ASSERT_EQ(v.longitudinal_simulation.status, simulation::Status::kOk);
   MonteCarloNumerics rk4;
   rk4.integrator = simulation::Integrator::kRk4;
@@ -159,7 +160,7 @@ TEST(MonteCarloFlight, EveryChoiceOfTheRequestReachesTheDraws) {
   // A draw is the nominal request with the drawn fields perturbed: every other choice
   // (table, rig, derivatives, lateral rule, compressibility, Earth, gravity, wind, the
   // initial state, the stops) is the request's, whatever the inputs drawn.
-  FlightSetup setup = paper_case();
+  validation::FlightSetup setup = paper_case();
   simulation::FlightRequest& r = setup.request;
   r.jumper.body.table = body::TableSource::kDeLeva;
   r.jumper.body.rig_mass_kg = 11.0;
@@ -212,4 +213,4 @@ TEST(MonteCarloFlight, EveryChoiceOfTheRequestReachesTheDraws) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

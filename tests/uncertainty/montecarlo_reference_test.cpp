@@ -13,7 +13,7 @@
 #include "../cli/cli_run.hpp"
 #include "common/csv_table.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 using cli_test::run_sitfly;
@@ -55,4 +55,4 @@ TEST(MonteCarloReference, EveryDrawOfTheBodyModelIsTheRecordedOneTo1e6) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

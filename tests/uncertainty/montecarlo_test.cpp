@@ -10,7 +10,7 @@
 #include "common/units.hpp"
 #include "uncertainty/montecarlo.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 namespace fs = std::filesystem;
@@ -226,4 +226,4 @@ TEST(MonteCarlo, StatisticsOfKnownDraws) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

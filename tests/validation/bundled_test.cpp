@@ -1,7 +1,6 @@
 // Validation of the bundled campaign's committed identification (identification/
 // sitfly-2010/, written by `sitfly pipeline`): it passes; a model altered after fitting
-// fails with a verdict that names the broken check; the real Monte Carlo is the same
-// with one and two threads.
+// fails with a verdict that names the broken check.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -99,26 +98,6 @@ TEST(Bundled, SideslipStatementOfTheFlightIsListedOnce) {
   ASSERT_EQ(count(r.simulation.diagnostics, "lateral_divergence"), 1);
   for (const std::string rule : {"initial_sideslip", "wind_sideslip", "lateral_divergence"}) {
     EXPECT_EQ(count(r.diagnostics, rule), count(r.simulation.diagnostics, rule)) << rule;
-  }
-}
-
-TEST(Bundled, MonteCarloIsTheSameWithOneAndTwoThreads) {
-  const aero::Model m = aero::read_model_json(kDir / "A.json");
-  FlightSetup setup = options_for("A").flight;
-  setup.request.initial.altitude_m = 600.0;  // short flights: the property, not the figures
-  setup.numerics.step_s = 5e-3;
-  MonteCarloOptions o;
-  o.draws = 6;
-  o.altitudes_m = {500.0, 250.0};
-  o.threads = 1;
-  const auto one = run_montecarlo(m, setup, o);
-  o.threads = 2;
-  const auto two = run_montecarlo(m, setup, o);
-  ASSERT_EQ(one.size(), 6U);
-  ASSERT_EQ(two.size(), 6U);
-  EXPECT_EQ(montecarlo_csv(one, o.altitudes_m), montecarlo_csv(two, o.altitudes_m));
-  for (const auto& d : one) {
-    EXPECT_TRUE(d.metrics.ok) << d.metrics.message;
   }
 }
 

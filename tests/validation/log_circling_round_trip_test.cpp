@@ -17,6 +17,7 @@
 #include "jumplog/climb_and_canopy.hpp"
 #include "jumplog/jumplog.hpp"
 #include "thrown_jumper.hpp"
+#include "validation/flysight.hpp"
 #include "validation/log_comparison.hpp"
 
 namespace sitfly::validation {

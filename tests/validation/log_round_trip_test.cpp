@@ -17,6 +17,7 @@
 #include "jumplog/jumplog.hpp"
 #include "simulation/flight_request.hpp"
 #include "thrown_jumper.hpp"
+#include "validation/flysight.hpp"
 #include "validation/log_comparison.hpp"
 
 namespace sitfly::validation {
