@@ -20,7 +20,7 @@ std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
                                              const std::vector<DrawResult>& draws,
                                              const MonteCarloOptions& options,
                                              const Json& provenance) {
-  const std::filesystem::path path = shard_file(dir, "montecarlo", shard_range(options));
+  std::filesystem::path path = shard_file(dir, "montecarlo", shard_range(options));
   write_file_atomic(path, dump_json(shard_json(draws, options, provenance)));
   return path;
 }
@@ -28,7 +28,7 @@ std::filesystem::path write_montecarlo_shard(const std::filesystem::path& dir,
 std::filesystem::path write_sweep_shard(const std::filesystem::path& dir,
                                         const std::vector<SweepPoint>& points,
                                         const SweepOptions& options, const Json& provenance) {
-  const std::filesystem::path path = shard_file(dir, "sweep", sweep_shard_range(options));
+  std::filesystem::path path = shard_file(dir, "sweep", sweep_shard_range(options));
   write_file_atomic(path, dump_json(sweep_shard_json(points, options, provenance)));
   return path;
 }

@@ -140,7 +140,7 @@ std::vector<EigenMode> eigen_modes(const Eigen::Matrix<double, 9, 9>& A, double 
                                    double neutral_tolerance_per_s, bool* unstable) {
   std::vector<EigenMode> modes;
   const Eigen::EigenSolver<Eigen::Matrix<double, 9, 9>> solver(A);
-  const auto values = solver.eigenvalues();
+  const auto& values = solver.eigenvalues();
   const auto vectors = solver.eigenvectors();
   for (int k = 0; k < 9; ++k) {
     const std::complex<double> lambda = values(k);

@@ -8,6 +8,7 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "common/quantile.hpp"
 #include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::uncertainty {
