@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "uncertainty/montecarlo_flight.hpp"
 #include "validation/validate.hpp"
 
 namespace {
