@@ -11,6 +11,7 @@
 #include "common/units.hpp"
 #include "simulation/identified_aero.hpp"
 #include "simulation/simulate.hpp"
+#include "simulation/trim.hpp"
 
 namespace sitfly::exporting {
 namespace {

@@ -4,10 +4,10 @@
 // the velocities, and the same filter as a kernel on the acceleration (for the IMU).
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Dense>
 
+#include "common/units.hpp"
 #include "jumplog/smoother.hpp"
 
 namespace sitfly::jumplog {
@@ -68,7 +68,6 @@ std::vector<SmootherWindow> acceleration_windows(const std::vector<GnssSample>& 
 
 std::vector<Eigen::Vector3d> smoothed_acceleration(const std::vector<GnssSample>& samples,
                                                    double half_window_s) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const std::vector<SmootherWindow> windows = acceleration_windows(samples, half_window_s);
   std::vector<Eigen::Vector3d> out(samples.size(), Eigen::Vector3d::Constant(kNaN));
   for (std::size_t i = 0; i < samples.size(); ++i) {

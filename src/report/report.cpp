@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -395,8 +394,6 @@ void montecarlo_section(Page& page, const ConfigurationReport& cfg) {
     page.figure(id, p, "Monte Carlo histogram of " + label + ".");
   }
 }
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// What the figures of one jump log share: its ids and its event times.
 struct LogContext {

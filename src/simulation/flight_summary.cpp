@@ -14,8 +14,6 @@ namespace sitfly::simulation {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 /// A roll or yaw rate at t = 0 above this makes the start a motion of its own (Divergence,
 /// simulate.hpp): 1e-3 rad/s, 14 times the Earth's rate, far below a jumper thrown
 /// spinning (0.1 rad/s and more).

@@ -7,6 +7,7 @@
 #include "atmosphere/wind.hpp"
 #include "common/sha256.hpp"
 #include "jumplog/climb_and_canopy.hpp"
+#include "validation/flysight.hpp"
 
 namespace sitfly::validation {
 

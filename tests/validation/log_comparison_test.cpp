@@ -15,6 +15,7 @@
 #include "simulation/flight_request.hpp"
 #include "simulation/trim.hpp"
 #include "thrown_jumper.hpp"
+#include "validation/flysight.hpp"
 #include "validation/log_comparison.hpp"
 
 namespace sitfly::validation {

@@ -42,11 +42,10 @@
 #include <string>
 #include <vector>
 
-#include "validation/jumper_inputs.hpp"
+#include "uncertainty/jumper_inputs.hpp"
+#include "uncertainty/metrics.hpp"
 
-namespace sitfly::validation {
-
-struct DrawResult;
+namespace sitfly::uncertainty {
 
 struct SobolDesign {
   long draws = 0;  ///< N, interval draws (A rows)
@@ -89,4 +88,4 @@ std::vector<MetricShares> variance_shares(const SobolDesign& design,
                                           const std::vector<DrawResult>& runs,
                                           const std::vector<double>& altitudes_m);
 
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty

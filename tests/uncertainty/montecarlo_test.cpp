@@ -4,13 +4,14 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../validation/scoped_temp_dir.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
-#include "scoped_temp_dir.hpp"
-#include "validation/montecarlo.hpp"
+#include "common/quantile.hpp"
+#include "uncertainty/montecarlo.hpp"
 
-namespace sitfly::validation {
+namespace sitfly::uncertainty {
 namespace {
 
 namespace fs = std::filesystem;
@@ -226,4 +227,4 @@ TEST(MonteCarlo, StatisticsOfKnownDraws) {
 }
 
 }  // namespace
-}  // namespace sitfly::validation
+}  // namespace sitfly::uncertainty
