@@ -187,6 +187,104 @@ Eigen::VectorXd predict(const Structure& structure, Coefficient c,
   return f;
 }
 
+namespace {
+
+/// The null structure's result: nothing to fit, the data are the residuals.
+void zero_structure_fit(const FitData& data, FitResult& r) {
+  r.dof = r.n;
+  r.parameters.resize(0);
+  r.covariance.resize(0, 0);
+  r.covariance_stated_u.resize(0, 0);
+  r.residuals = data.y;
+  r.weighted_residuals = data.y.cwiseQuotient(data.u);
+  r.chi2 = r.weighted_residuals.squaredNorm();
+  r.reduced_chi2 = r.n > 0 ? r.chi2 / r.n : 0.0;
+  r.termination = "none (no parameter)";
+  r.ok = r.n > 0;
+  r.message = r.ok ? "zero structure (no parameter)" : "no points";
+}
+
+/// One weighted residual per point (with the options' robust loss) on the parameter
+/// block p of size n, the held parameters fixed by a subset manifold.
+void add_point_residuals(const Structure& structure, Coefficient c, const FitData& data,
+                         const FitOptions& options, int n, const std::vector<int>& held,
+                         Eigen::VectorXd& p, ceres::Problem& problem) {
+  for (Eigen::Index i = 0; i < data.y.size(); ++i) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<PointResidual, 8>(
+        new PointResidual{&structure, data.at(i, c), data.alpha_rad[i], data.y[i], 1.0 / data.u[i],
+                          data.cz.size() == data.y.size() ? data.cz[i] : 0.0});
+    cost->AddParameterBlock(n);
+    cost->SetNumResiduals(1);
+    ceres::LossFunction* loss = nullptr;
+    if (options.loss == Loss::kHuber) {
+      loss = new ceres::HuberLoss(options.loss_scale);
+    } else if (options.loss == Loss::kCauchy) {
+      loss = new ceres::CauchyLoss(options.loss_scale);
+    }
+    problem.AddResidualBlock(cost, loss, p.data());
+  }
+  if (!held.empty()) {
+    problem.SetManifold(p.data(), new ceres::SubsetManifold(n, held));
+  }
+}
+
+/// Levenberg-Marquardt with dense QR, silent, one thread.
+ceres::Solver::Options solver_options(const Structure& structure, Coefficient c,
+                                      const Eigen::VectorXd& p, const FitData& data,
+                                      const FitOptions& options) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.max_num_iterations = options.max_iterations;
+  // Tolerances. Ceres's gradient test is absolute (max |J^T r|); roundoff in J^T r at
+  // the optimum grows with the size of J and of r, so the tolerance is set 1e-10 above
+  // that scale: a start already at the least-squares solution then converges at
+  // iteration 0 instead of failing on steps whose model decrease is pure roundoff.
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = gradient_tolerance(structure, c, p, data);
+  so.parameter_tolerance = 1e-12;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  return so;
+}
+
+/// The parameters' covariance at the solution into r (stated-u and scaled); false with
+/// r.message when it cannot be computed or is not finite.
+bool parameter_covariance(const FitOptions& options, const ceres::Solver::Summary& summary,
+                          Eigen::VectorXd& p, ceres::Problem& problem, FitResult& r) {
+  const auto n = p.size();
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.min_reciprocal_condition_number =
+      options.min_reciprocal_condition * options.min_reciprocal_condition;
+  co.null_space_rank = 0;
+  co.num_threads = 1;
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(n, n);
+  if (!covariance.Compute(blocks, &problem) ||
+      !covariance.GetCovarianceBlock(p.data(), p.data(), cov.data())) {
+    r.message = "ceres::Covariance (DENSE_SVD) failed: Jacobian rank deficient at the solution";
+    return false;
+  }
+  r.covariance_stated_u = cov;
+  // Scale by s^2 when the residuals say the stated u are too small (Birge ratio). With
+  // a robust loss, s^2 uses the robustified cost so an outlier does not inflate it.
+  const double s2 = options.loss == Loss::kNone ? r.reduced_chi2 : 2.0 * summary.final_cost / r.dof;
+  r.scale = s2 > 1.0 ? s2 : 1.0;
+  r.covariance_scaled = s2 > 1.0;
+  r.covariance = r.covariance_stated_u * r.scale;
+  if (!r.covariance.allFinite()) {
+    r.message = "covariance is not finite";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 FitResult fit_structure(const Structure& structure, Coefficient c, const FitData& data,
                         const FitOptions& options, const Eigen::VectorXd* initial) {
   FitResult r;
@@ -197,18 +295,7 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
     return r;
   }
   if (structure.kind == StructureKind::kZero) {
-    // The null structure: nothing to fit.
-    r.dof = r.n;
-    r.parameters.resize(0);
-    r.covariance.resize(0, 0);
-    r.covariance_stated_u.resize(0, 0);
-    r.residuals = data.y;
-    r.weighted_residuals = data.y.cwiseQuotient(data.u);
-    r.chi2 = r.weighted_residuals.squaredNorm();
-    r.reduced_chi2 = r.n > 0 ? r.chi2 / r.n : 0.0;
-    r.termination = "none (no parameter)";
-    r.ok = r.n > 0;
-    r.message = r.ok ? "zero structure (no parameter)" : "no points";
+    zero_structure_fit(data, r);
     return r;
   }
   r.held = held_parameters(structure, c, data.alpha_rad);
@@ -253,41 +340,9 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
   ceres::Problem::Options problem_options;
   problem_options.enable_fast_removal = false;
   ceres::Problem problem(problem_options);
-  std::vector<PointResidual*> functors;
-  for (Eigen::Index i = 0; i < data.y.size(); ++i) {
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<PointResidual, 8>(
-        new PointResidual{&structure, data.at(i, c), data.alpha_rad[i], data.y[i], 1.0 / data.u[i],
-                          data.cz.size() == data.y.size() ? data.cz[i] : 0.0});
-    cost->AddParameterBlock(n);
-    cost->SetNumResiduals(1);
-    ceres::LossFunction* loss = nullptr;
-    if (options.loss == Loss::kHuber) {
-      loss = new ceres::HuberLoss(options.loss_scale);
-    } else if (options.loss == Loss::kCauchy) {
-      loss = new ceres::CauchyLoss(options.loss_scale);
-    }
-    problem.AddResidualBlock(cost, loss, p.data());
-  }
-  if (!r.held.empty()) {
-    problem.SetManifold(p.data(), new ceres::SubsetManifold(n, r.held));
-  }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.max_num_iterations = options.max_iterations;
-  // Tolerances. Ceres's gradient test is absolute (max |J^T r|); roundoff in J^T r at
-  // the optimum grows with the size of J and of r, so the tolerance is set 1e-10 above
-  // that scale: a start already at the least-squares solution then converges at
-  // iteration 0 instead of failing on steps whose model decrease is pure roundoff.
-  so.function_tolerance = 1e-12;
-  so.gradient_tolerance = gradient_tolerance(structure, c, p, data);
-  so.parameter_tolerance = 1e-12;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
+  add_point_residuals(structure, c, data, options, n, r.held, p, problem);
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  ceres::Solve(solver_options(structure, c, p, data, options), &problem, &summary);
   r.termination = ceres::TerminationTypeToString(summary.termination_type);
   r.iterations = static_cast<int>(summary.iterations.size());
   if (summary.termination_type != ceres::CONVERGENCE) {
@@ -307,33 +362,8 @@ FitResult fit_structure(const Structure& structure, Coefficient c, const FitData
   r.weighted_residuals = r.residuals.cwiseQuotient(data.u);
   r.chi2 = r.weighted_residuals.squaredNorm();
   r.reduced_chi2 = r.chi2 / r.dof;
-  if (options.compute_covariance) {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.min_reciprocal_condition_number =
-        options.min_reciprocal_condition * options.min_reciprocal_condition;
-    co.null_space_rank = 0;
-    co.num_threads = 1;
-    ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(n, n);
-    if (!covariance.Compute(blocks, &problem) ||
-        !covariance.GetCovarianceBlock(p.data(), p.data(), cov.data())) {
-      r.message = "ceres::Covariance (DENSE_SVD) failed: Jacobian rank deficient at the solution";
-      return r;
-    }
-    r.covariance_stated_u = cov;
-    // Scale by s^2 when the residuals say the stated u are too small (Birge ratio). With
-    // a robust loss, s^2 uses the robustified cost so an outlier does not inflate it.
-    const double s2 =
-        options.loss == Loss::kNone ? r.reduced_chi2 : 2.0 * summary.final_cost / r.dof;
-    r.scale = s2 > 1.0 ? s2 : 1.0;
-    r.covariance_scaled = s2 > 1.0;
-    r.covariance = r.covariance_stated_u * r.scale;
-    if (!r.covariance.allFinite()) {
-      r.message = "covariance is not finite";
-      return r;
-    }
+  if (options.compute_covariance && !parameter_covariance(options, summary, p, problem, r)) {
+    return r;
   }
   r.ok = true;
   r.message = "converged";

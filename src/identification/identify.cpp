@@ -430,6 +430,45 @@ Json options_to_json(const IdentifyOptions& options) {
   return j;
 }
 
+namespace {
+
+/// Whether the Cx+Cz pair is fitted jointly (the cross-flow pair) beside the separate
+/// selections: forced when either is fixed to crossflow-joint (both must then be, and
+/// both identified), else offered when the selection's families include cross-flow and
+/// neither is fixed. *joint_forced says which.
+bool joint_fit_wanted(const std::string& configuration,
+                      const std::map<Coefficient, CoefficientData>& data,
+                      const IdentifyOptions& options, bool* joint_forced) {
+  const auto fixed_kind = [&](Coefficient c) -> std::optional<aero::StructureKind> {
+    const auto it = options.fixed.find(c);
+    return it == options.fixed.end() ? std::nullopt : std::optional(it->second.kind);
+  };
+  const bool forced = fixed_kind(Coefficient::Cx) == aero::StructureKind::kCrossFlowJoint ||
+                      fixed_kind(Coefficient::Cz) == aero::StructureKind::kCrossFlowJoint;
+  const bool crossflow_offered =
+      std::find(options.selection.families.begin(), options.selection.families.end(),
+                aero::StructureKind::kCrossFlow) != options.selection.families.end();
+  const bool have_pair = data.count(Coefficient::Cx) != 0 && data.count(Coefficient::Cz) != 0;
+  if (forced && !have_pair) {
+    throw Error(
+        fmt::format("configuration {}: crossflow-joint needs both Cx and Cz", configuration));
+  }
+  if (forced && (fixed_kind(Coefficient::Cx).value_or(aero::StructureKind::kCrossFlowJoint) !=
+                     aero::StructureKind::kCrossFlowJoint ||
+                 fixed_kind(Coefficient::Cz).value_or(aero::StructureKind::kCrossFlowJoint) !=
+                     aero::StructureKind::kCrossFlowJoint)) {
+    throw Error(fmt::format(
+        "configuration {}: crossflow-joint fixed for one of Cx, Cz needs the other to be "
+        "crossflow-joint too",
+        configuration));
+  }
+  *joint_forced = forced;
+  return have_pair && (forced || (options.joint_crossflow && crossflow_offered &&
+                                  !fixed_kind(Coefficient::Cx) && !fixed_kind(Coefficient::Cz)));
+}
+
+}  // namespace
+
 ConfigurationResult identify_configuration(const std::string& configuration,
                                            const std::vector<Point>& points,
                                            const CampaignInfo& campaign,
@@ -522,32 +561,8 @@ ConfigurationResult identify_configuration(const std::string& configuration,
   }
 
   // 2. The Cx+Cz pair: joint cross-flow fit against the two separate selections.
-  const auto fixed_kind = [&](Coefficient c) -> std::optional<aero::StructureKind> {
-    const auto it = options.fixed.find(c);
-    return it == options.fixed.end() ? std::nullopt : std::optional(it->second.kind);
-  };
-  const bool joint_forced = fixed_kind(Coefficient::Cx) == aero::StructureKind::kCrossFlowJoint ||
-                            fixed_kind(Coefficient::Cz) == aero::StructureKind::kCrossFlowJoint;
-  const bool crossflow_offered =
-      std::find(options.selection.families.begin(), options.selection.families.end(),
-                aero::StructureKind::kCrossFlow) != options.selection.families.end();
-  const bool have_pair = data.count(Coefficient::Cx) != 0 && data.count(Coefficient::Cz) != 0;
-  if (joint_forced && !have_pair) {
-    throw Error(
-        fmt::format("configuration {}: crossflow-joint needs both Cx and Cz", configuration));
-  }
-  if (joint_forced && (fixed_kind(Coefficient::Cx).value_or(aero::StructureKind::kCrossFlowJoint) !=
-                           aero::StructureKind::kCrossFlowJoint ||
-                       fixed_kind(Coefficient::Cz).value_or(aero::StructureKind::kCrossFlowJoint) !=
-                           aero::StructureKind::kCrossFlowJoint)) {
-    throw Error(fmt::format(
-        "configuration {}: crossflow-joint fixed for one of Cx, Cz needs the other to be "
-        "crossflow-joint too",
-        configuration));
-  }
-  const bool try_joint =
-      have_pair && (joint_forced || (options.joint_crossflow && crossflow_offered &&
-                                     !fixed_kind(Coefficient::Cx) && !fixed_kind(Coefficient::Cz)));
+  bool joint_forced = false;
+  const bool try_joint = joint_fit_wanted(configuration, data, options, &joint_forced);
   if (try_joint) {
     identify_pair(configuration, data, options, joint_forced, &result);
   }

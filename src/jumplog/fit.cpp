@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include <ceres/ceres.h>
@@ -394,6 +395,152 @@ void fit_lift_from_attitude(const Window& w, const Layout& layout,
   }
 }
 
+/// The covariance of the fitted parameters: the sandwich estimator over the free
+/// parameters F (Morelli & Klein 1997; colored_residuals.hpp), the residuals'
+/// autocorrelation an AR(1) of coefficient `ar1` at every lag, then the held wind knots
+/// H: the estimate moves with them by S = -(J_F^T J_F)^-1 J_F^T J_H (the linearised
+/// solution's sensitivity), so C_FF += S C_H S^T, C_FH = S C_H.
+struct FitCovariance {
+  Eigen::MatrixXd cov;          ///< of every parameter of the layout flown
+  Eigen::MatrixXd CF;           ///< the sandwich over F alone
+  Eigen::MatrixXd MinvF;        ///< (J_F^T J_F)^-1, the white-residual covariance of F
+  std::vector<Eigen::Index> F;  ///< the free parameters
+};
+
+FitCovariance fit_covariance(const OutputError& final_model, std::size_t n,
+                             const std::vector<double>& p, const Attempt& best,
+                             const std::vector<int>& wind_held,
+                             const std::vector<std::optional<WindEstimate>>& known,
+                             const Eigen::Map<const Eigen::VectorXd>& rv, double ar1) {
+  FitCovariance out;
+  const auto npu = static_cast<Eigen::Index>(final_model.layout.size());
+  const Eigen::MatrixXd J = full_jacobian(final_model, n, p);
+  std::vector<Eigen::Index>& F = out.F;
+  std::vector<Eigen::Index> H;
+  for (Eigen::Index c = 0; c < npu; ++c) {
+    const bool held = std::find(best.held.begin(), best.held.end(), c) != best.held.end();
+    const bool wind = std::find(wind_held.begin(), wind_held.end(), c) != wind_held.end();
+    if (!held) {
+      F.push_back(c);
+    } else if (wind) {
+      H.push_back(c);
+    }
+  }
+  const auto fi = static_cast<Eigen::Index>(F.size());
+  const auto hi = static_cast<Eigen::Index>(H.size());
+  out.MinvF.resize(fi, fi);
+  Eigen::MatrixXd& MinvF = out.MinvF;
+  Eigen::MatrixXd JF(J.rows(), fi), JH(J.rows(), hi), CH = Eigen::MatrixXd::Zero(hi, hi);
+  for (Eigen::Index a = 0; a < fi; ++a) {
+    JF.col(a) = J.col(F[a]);
+    for (Eigen::Index b = 0; b < fi; ++b) {
+      MinvF(a, b) = best.cov(F[a], F[b]);
+    }
+  }
+  for (Eigen::Index a = 0; a < hi; ++a) {
+    JH.col(a) = J.col(H[a]);
+  }
+  for (Eigen::Index k = 0; k < hi / 2; ++k) {
+    const std::size_t knot =
+        static_cast<std::size_t>(H[2 * k] - static_cast<Eigen::Index>(Layout::kWind)) / 2;
+    CH.block<2, 2>(2 * k, 2 * k) = known[knot]->cov_NE_mps2;
+  }
+  out.CF = detail::ar1_sandwich_covariance(JF, rv, 3, ar1, MinvF);
+  const Eigen::MatrixXd& CF = out.CF;
+  const Eigen::MatrixXd S = -MinvF * JF.transpose() * JH;
+  out.cov = Eigen::MatrixXd::Zero(npu, npu);
+  Eigen::MatrixXd& cov = out.cov;
+  {
+    const Eigen::MatrixXd CFF = CF + S * CH * S.transpose();
+    const Eigen::MatrixXd CFH = S * CH;
+    for (Eigen::Index a = 0; a < fi; ++a) {
+      for (Eigen::Index b = 0; b < fi; ++b) {
+        cov(F[a], F[b]) = CFF(a, b);
+      }
+      for (Eigen::Index b = 0; b < hi; ++b) {
+        cov(F[a], H[b]) = CFH(a, b);
+        cov(H[b], F[a]) = CFH(a, b);
+      }
+    }
+    for (Eigen::Index a = 0; a < hi; ++a) {
+      for (Eigen::Index b = 0; b < hi; ++b) {
+        cov(H[a], H[b]) = CH(a, b);
+      }
+    }
+  }
+  return out;
+}
+
+/// The wind knots' values, u and source into r: "circling" where held at the climb's or
+/// the canopy's wind; with `glide_ambiguity` (the lift in the vertical plane) a fitted
+/// knot's u holds the glide it may be.
+void wind_knots_of_fit(const std::vector<double>& knots, const std::vector<double>& p,
+                       const std::vector<std::optional<WindEstimate>>& known, bool glide_ambiguity,
+                       const Eigen::MatrixXd& cov, FitResult& r) {
+  const auto var = [&](std::size_t i) {
+    return cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
+  };
+  r.wind.altitude_m = knots;
+  for (std::size_t k = 0; k < knots.size(); ++k) {
+    const std::size_t i = Layout::kWind + 2 * k;
+    r.wind.wind_NE_mps.emplace_back(p[i], p[i + 1]);
+    Eigen::Vector2d u(std::sqrt(var(i)), std::sqrt(var(i + 1)));
+    if (known[k]) {
+      r.wind_source.emplace_back("circling");
+    } else if (glide_ambiguity) {
+      // The glide ambiguity: with the lift in the vertical plane a glide whose heading
+      // turns and a wind are the same data (v_ground = glide(t) + w(h)), so the fitted
+      // knot may be a glide of the jumper as large as itself: its u holds |w| on each
+      // component (the wind is known only to lie within a circle of that radius).
+      const double amb = std::hypot(p[i], p[i + 1]);
+      u = (u.array().square() + amb * amb).sqrt();
+      r.wind_source.emplace_back("freefall_glide_ambiguous");
+    } else {
+      r.wind_source.emplace_back("freefall");
+    }
+    r.u_wind_NE_mps.push_back(u);
+  }
+}
+
+/// g with g . p the drag area's mean over the window's samples: per band (knots), so its
+/// u is sqrt(g^T C g).
+Eigen::VectorXd mean_drag_gradient(const Window& w, const Layout& layout, Eigen::Index npu) {
+  const std::size_t n = w.t.size();
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(npu);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t k = 0; k < layout.drag_knots; ++k) {
+      std::vector<double> unit(layout.drag_knots, 0.0);
+      unit[k] = 1.0;
+      g[static_cast<Eigen::Index>(layout.drag() + k)] +=
+          at_knots(unit.data(), 1, w.knots, layout.drag_knots, w.h[j]) / static_cast<double>(n);
+    }
+  }
+  return g;
+}
+
+/// The residual check's one-line statement of the fit's covariance.
+std::string residual_statement(const FitResult& r, double ar1, std::size_t held_knots,
+                               std::size_t knots) {
+  return fmt::format(
+      "chi2/dof = {}, lag-1 autocorrelation of the residuals {}, integrated autocorrelation "
+      "time {} samples: sandwich covariance (Morelli & Klein 1997) with an AR(1) "
+      "autocorrelation of lag-1 coefficient {} at every lag, the drag area's "
+      "variance {} times the white-residual value{}{}{}",
+      format_double(r.chi2_per_dof, 4), format_double(r.lag1_autocorrelation, 3),
+      format_double(r.autocorrelation_time, 3), format_double(ar1, 3),
+      format_double(r.covariance_scale, 3),
+      r.chi2_per_dof > 4.0 ? "; the point-mass model does not explain the velocities to their "
+                             "stated accuracy (a jumper changing position?)"
+                           : "",
+      held_knots == 0 ? ""
+                      : fmt::format("; {} of the {} wind knots held at the climb's or canopy's "
+                                    "wind, their covariance propagated",
+                                    held_knots, knots),
+      r.lift_identified ? ""
+                        : "; lift area held at 0: the drag area and its u are conditional on no "
+                          "lift");
+}
+
 }  // namespace
 
 FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, double t_start_s,
@@ -467,10 +614,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   std::vector<double> res(3 * n);
   const double* pp = p.data();
   final_model(&pp, res.data());
-  double chi2 = 0.0;
-  for (const double x : res) {
-    chi2 += x * x;
-  }
+  const double chi2 = std::inner_product(res.begin(), res.end(), res.begin(), 0.0);
   const double dof =
       static_cast<double>(3 * n) - static_cast<double>(used.size()) + (r.lift_identified ? 0 : 1);
   r.chi2_per_dof = chi2 / dof;
@@ -479,62 +623,11 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   Eigen::Index lag = 0;
   r.autocorrelation_time = detail::geyer_autocorrelation_time(rv, 3, &lag);
   r.covariance_max_lag = static_cast<int>(lag);
-  // Covariance: the sandwich estimator over the free parameters F (Morelli & Klein 1997;
-  // colored_residuals.hpp), the residuals' autocorrelation an AR(1) of their lag-1 one,
-  // then the held wind knots H: the estimate moves with them by S = -(J_F^T J_F)^-1 J_F^T
-  // J_H (the linearised solution's sensitivity), so C_FF += S C_H S^T, C_FH = S C_H.
+  // Covariance: the sandwich estimator with the held knots' propagated (fit_covariance).
   const auto npu = static_cast<Eigen::Index>(used.size());
-  const Eigen::MatrixXd J = full_jacobian(final_model, n, p);
-  std::vector<Eigen::Index> F, H;
-  for (Eigen::Index c = 0; c < npu; ++c) {
-    const bool held = std::find(best.held.begin(), best.held.end(), c) != best.held.end();
-    const bool wind = std::find(wind_held.begin(), wind_held.end(), c) != wind_held.end();
-    if (!held) {
-      F.push_back(c);
-    } else if (wind) {
-      H.push_back(c);
-    }
-  }
-  const auto fi = static_cast<Eigen::Index>(F.size());
-  const auto hi = static_cast<Eigen::Index>(H.size());
-  Eigen::MatrixXd JF(J.rows(), fi), JH(J.rows(), hi), MinvF(fi, fi),
-      CH = Eigen::MatrixXd::Zero(hi, hi);
-  for (Eigen::Index a = 0; a < fi; ++a) {
-    JF.col(a) = J.col(F[a]);
-    for (Eigen::Index b = 0; b < fi; ++b) {
-      MinvF(a, b) = best.cov(F[a], F[b]);
-    }
-  }
-  for (Eigen::Index a = 0; a < hi; ++a) {
-    JH.col(a) = J.col(H[a]);
-  }
-  for (Eigen::Index k = 0; k < hi / 2; ++k) {
-    const std::size_t knot =
-        static_cast<std::size_t>(H[2 * k] - static_cast<Eigen::Index>(Layout::kWind)) / 2;
-    CH.block<2, 2>(2 * k, 2 * k) = known[knot]->cov_NE_mps2;
-  }
   const double ar1 = detail::ar1_coefficient(r.lag1_autocorrelation);
-  const Eigen::MatrixXd CF = detail::ar1_sandwich_covariance(JF, rv, 3, ar1, MinvF);
-  const Eigen::MatrixXd S = -MinvF * JF.transpose() * JH;
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(npu, npu);
-  {
-    const Eigen::MatrixXd CFF = CF + S * CH * S.transpose();
-    const Eigen::MatrixXd CFH = S * CH;
-    for (Eigen::Index a = 0; a < fi; ++a) {
-      for (Eigen::Index b = 0; b < fi; ++b) {
-        cov(F[a], F[b]) = CFF(a, b);
-      }
-      for (Eigen::Index b = 0; b < hi; ++b) {
-        cov(F[a], H[b]) = CFH(a, b);
-        cov(H[b], F[a]) = CFH(a, b);
-      }
-    }
-    for (Eigen::Index a = 0; a < hi; ++a) {
-      for (Eigen::Index b = 0; b < hi; ++b) {
-        cov(H[a], H[b]) = CH(a, b);
-      }
-    }
-  }
+  const FitCovariance fc = fit_covariance(final_model, n, p, best, wind_held, known, rv, ar1);
+  const Eigen::MatrixXd& cov = fc.cov;
   const auto var = [&](std::size_t i) {
     return cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
   };
@@ -545,65 +638,22 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     r.u_heading_offset_rad = std::sqrt(std::max(0.0, var(used.offset())));
   }
   r.v0_W_mps = Eigen::Vector3d(p[Layout::kV0], p[Layout::kV0 + 1], p[Layout::kV0 + 2]);
-  r.wind.altitude_m = w.knots;
-  for (std::size_t k = 0; k < layout.knots; ++k) {
-    const std::size_t i = Layout::kWind + 2 * k;
-    r.wind.wind_NE_mps.emplace_back(p[i], p[i + 1]);
-    Eigen::Vector2d u(std::sqrt(var(i)), std::sqrt(var(i + 1)));
-    if (known[k]) {
-      r.wind_source.emplace_back("circling");
-    } else if (options.glide_ambiguity && used.heading == false) {
-      // The glide ambiguity: with the lift in the vertical plane a glide whose heading
-      // turns and a wind are the same data (v_ground = glide(t) + w(h)), so the fitted
-      // knot may be a glide of the jumper as large as itself: its u holds |w| on each
-      // component (the wind is known only to lie within a circle of that radius).
-      const double amb = std::hypot(p[i], p[i + 1]);
-      u = (u.array().square() + amb * amb).sqrt();
-      r.wind_source.emplace_back("freefall_glide_ambiguous");
-    } else {
-      r.wind_source.emplace_back("freefall");
-    }
-    r.u_wind_NE_mps.push_back(u);
-  }
+  wind_knots_of_fit(w.knots, p, known, used.heading ? false : options.glide_ambiguity, cov, r);
   // Drag: per band (knots) and its mean over the window's samples, u from g^T C g.
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(npu);
-  for (std::size_t j = 0; j < n; ++j) {
-    for (std::size_t k = 0; k < layout.drag_knots; ++k) {
-      std::vector<double> unit(layout.drag_knots, 0.0);
-      unit[k] = 1.0;
-      g[static_cast<Eigen::Index>(layout.drag() + k)] +=
-          at_knots(unit.data(), 1, w.knots, layout.drag_knots, w.h[j]) / static_cast<double>(n);
-    }
-  }
+  const Eigen::VectorXd g = mean_drag_gradient(w, layout, npu);
   const Eigen::Map<const Eigen::VectorXd> pv(p.data(), npu);
   r.drag_area_per_kg_m2pkg = g.dot(pv);
   r.u_drag_area_per_kg_m2pkg = std::sqrt(g.dot(cov * g));
   {
+    const auto fi = static_cast<Eigen::Index>(fc.F.size());
     Eigen::VectorXd gF(fi);
     for (Eigen::Index a = 0; a < fi; ++a) {
-      gF[a] = g[F[a]];
+      gF[a] = g[fc.F[a]];
     }
-    const double white = gF.dot(MinvF * gF);
-    r.covariance_scale = white > 0.0 ? gF.dot(CF * gF) / white : 1.0;
+    const double white = gF.dot(fc.MinvF * gF);
+    r.covariance_scale = white > 0.0 ? gF.dot(fc.CF * gF) / white : 1.0;
   }
-  r.residual_statement = fmt::format(
-      "chi2/dof = {}, lag-1 autocorrelation of the residuals {}, integrated autocorrelation "
-      "time {} samples: sandwich covariance (Morelli & Klein 1997) with an AR(1) "
-      "autocorrelation of lag-1 coefficient {} at every lag, the drag area's "
-      "variance {} times the white-residual value{}{}{}",
-      format_double(r.chi2_per_dof, 4), format_double(r.lag1_autocorrelation, 3),
-      format_double(r.autocorrelation_time, 3), format_double(ar1, 3),
-      format_double(r.covariance_scale, 3),
-      r.chi2_per_dof > 4.0 ? "; the point-mass model does not explain the velocities to their "
-                             "stated accuracy (a jumper changing position?)"
-                           : "",
-      wind_held.empty() ? ""
-                        : fmt::format("; {} of the {} wind knots held at the climb's or canopy's "
-                                      "wind, their covariance propagated",
-                                      wind_held.size() / 2, layout.knots),
-      r.lift_identified ? ""
-                        : "; lift area held at 0: the drag area and its u are conditional on no "
-                          "lift");
+  r.residual_statement = residual_statement(r, ar1, wind_held.size() / 2, layout.knots);
   r.cov_drag_lift_per_kg2 = g.dot(cov.col(static_cast<Eigen::Index>(Layout::kLift)));
   for (std::size_t k = 0; k < layout.drag_knots; ++k) {
     r.drag_band_per_kg_m2pkg.push_back(p[layout.drag() + k]);

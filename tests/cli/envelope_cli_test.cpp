@@ -1,4 +1,4 @@
-// Outside the tested envelope, said (issue #14), through the binary: the time above the
+// Outside the tested envelope, said, through the binary: the time above the
 // Mach limit and outside the identified sideslip range in summary.json and validate's
 // validation.json, the bluff-body drag rise, the causes of a sideslip above the
 // divergence threshold, and a configuration schedule flown without a pose schedule.

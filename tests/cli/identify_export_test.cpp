@@ -1,4 +1,4 @@
-// `sitfly identify` and `sitfly export` through the real binary (issue #3): the stable
+// `sitfly identify` and `sitfly export` through the real binary: the stable
 // contract only — file names, columns, exit codes, message shape, options taking effect —
 // not the identified numbers (those are tested in tests/identification and tests/export).
 //

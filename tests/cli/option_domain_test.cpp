@@ -193,7 +193,7 @@ TEST_F(CliOptionDomains, EveryNumericOptionOfEveryCommandRefusesValuesOutsideIts
   RecordProperty("runs", static_cast<int>(runs));
 }
 
-// The offenders of issue #16, each with the value that used to get through.
+// Values just outside a domain, each refused with its domain named.
 TEST_F(CliOptionDomains, ValuesThatUsedToGetThroughAreRefused) {
   struct Case {
     std::string command, option, value, domain;

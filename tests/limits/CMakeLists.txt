@@ -1,4 +1,4 @@
-# Limits of `sitfly reduce` (issue #7): 10 million samples in one run, 200 runs, a run file
+# Limits of `sitfly reduce`: 10 million samples in one run, 200 runs, a run file
 # over 1 GiB, each through the real binary with its peak memory checked. Label "limits":
 # about a minute on the 2-core build machine and several GB of temporary files, so the
 # sanitizer run (scripts/sanitize) should exclude it: ctest -LE limits.

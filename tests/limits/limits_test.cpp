@@ -1,4 +1,4 @@
-// Limits of `sitfly reduce` (issue #7), through the real binary (SITFLY_EXE, set by ctest):
+// Limits of `sitfly reduce`, through the real binary (SITFLY_EXE, set by ctest):
 //   (a) one run file of 10 million data samples,
 //   (b) a campaign of 200 runs (against the same run reduced alone),
 //   (c) one run file of more than 1 GiB (1.1 million lines of 1 kB: an extra, ignored

@@ -127,7 +127,7 @@ TEST(BodyDamping, PitchOscillationOfModelAHalvesAsTheLinearisedModelSays) {
 namespace sitfly::validation {
 namespace {
 
-// The crosswind release (issue #14): model A, 70 kg, 1.7 m, released at rest heading
+// The crosswind release: model A, 70 kg, 1.7 m, released at rest heading
 // north into a steady 10 m/s westerly at 2000 m: beta = -90 deg at t = 0. With the body
 // model (its conservative residual pitch moment, simulation/identified_aero.hpp) the
 // jumper weathervanes into the flow and what is left is the lateral oscillation of the

@@ -1,4 +1,4 @@
-// The round trip of issue #13 through the 6-DOF simulator: the bundled tunnel jumper
+// The round trip of `sitfly log` through the 6-DOF simulator: the bundled tunnel jumper
 // (model A of identification/sitfly-2010) flown once through a wind profile, written by
 // the simulator's FlySight writer (validation::flysight_track, what `sitfly simulate
 // --flysight` writes) with jumplog's seeded GNSS noise, one noise draw per seed, read
