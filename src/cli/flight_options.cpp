@@ -16,7 +16,6 @@
 namespace sitfly::cli {
 namespace {
 
-
 /// The value of option `key` when given or defaulted, else nullopt.
 template <class T>
 std::optional<T> get(const po::variables_map& vm, const char* key) {

@@ -30,7 +30,8 @@ void print_montecarlo(const std::vector<uncertainty::DrawResult>& draws,
   }
   std::cout << fmt::format("variance shares (first-order Sobol index, Saltelli 2010; base {}):\n",
                            mc.sobol_base);
-  for (const auto& m : uncertainty::variance_shares(uncertainty::design(mc), draws, mc.altitudes_m)) {
+  for (const auto& m :
+       uncertainty::variance_shares(uncertainty::design(mc), draws, mc.altitudes_m)) {
     std::string line = fmt::format("  {:<20}", m.name);
     for (const auto& v : m.shares) {
       line += fmt::format(" {} {:.2f}", uncertainty::name(v.input), v.first_order);

@@ -31,7 +31,6 @@
 namespace sitfly::jumplog {
 namespace {
 
-
 struct Line {
   long number = 0;
   std::string_view text;

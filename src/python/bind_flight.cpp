@@ -165,7 +165,7 @@ void montecarlo_options(Keywords& kw, uncertainty::MonteCarloOptions* mc,
   for (const auto& [name, value] : kw.take<std::map<std::string, double>>("spreads").value_or(
            std::map<std::string, double>{})) {
     uncertainty::apply_spread_override(&mc->spreads,
-                                      fmt::format("{}={}", name, format_double(value)));
+                                       fmt::format("{}={}", name, format_double(value)));
   }
   mc->inputs =
       uncertainty::drawable_inputs(uncertainty::parse_input_set(kw.text("inputs", "all")), wind);
@@ -313,7 +313,7 @@ void bind_montecarlo(py::module_& m) {
           "arrays",
           [](const MonteCarlo& mc) {
             return csv_columns(uncertainty::montecarlo_csv(mc.draws, mc.options.altitudes_m,
-                                                          mc.options.inputs, mc.options.draws),
+                                                           mc.options.inputs, mc.options.draws),
                                "montecarlo");
           },
           "The runs as numpy arrays: the columns of montecarlo.csv (run, status, the drawn "
@@ -328,7 +328,8 @@ void bind_montecarlo(py::module_& m) {
       .def(
           "to_json",
           [](const MonteCarlo& mc) {
-            return to_python(uncertainty::montecarlo_json(mc.draws, mc.options, mc.provenance_json));
+            return to_python(
+                uncertainty::montecarlo_json(mc.draws, mc.options, mc.provenance_json));
           },
           "montecarlo.json as Python objects (with the variance shares when sobol > 0)")
       .def("__repr__", [](const MonteCarlo& mc) {

@@ -19,7 +19,6 @@ namespace py = pybind11;
 
 namespace {
 
-
 /// The explicit derivatives of `derivatives={...}` (aero/lateral.hpp names).
 const std::map<std::string, double aero::Derivatives::*>& derivative_members() {
   static const std::map<std::string, double aero::Derivatives::*> kMembers = {

@@ -240,5 +240,4 @@ struct Sweep {
 };
 Sweep sweep_from_json(const JsonField& j);
 
-
 }  // namespace sitfly::report

@@ -14,7 +14,6 @@ namespace {
 
 using aero::Coefficient;
 
-
 Check relative_check(std::string name, std::string unit, double identified, double simulated,
                      double tolerance) {
   Check c{std::move(name), std::move(unit), identified, simulated, 0.0,

@@ -7,8 +7,8 @@
 #include "../validation/scoped_temp_dir.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
-#include "common/units.hpp"
 #include "common/quantile.hpp"
+#include "common/units.hpp"
 #include "uncertainty/montecarlo.hpp"
 
 namespace sitfly::uncertainty {
