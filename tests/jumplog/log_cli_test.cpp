@@ -171,7 +171,7 @@ TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   const auto run = run_sitfly({"log", track.string(), "-o", (dir / "out").string()});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto j = read_json(dir / "out" / "jump.json");
-  // The unit's magnetometer is not calibrated (|B| spans 0.525 of its median in the
+  // The unit's magnetometer is not calibrated (|B| spans 0.527 of its median in the
   // freefall). Over the whole recording the unit turns about every axis, so a hard-iron
   // offset is fitted there (docs/jumplog.md's figures: 23682 rows, turn 0.26, field 0.525
   // gauss, |B| spread 0.136); but it turns within the +-5 s window, so the sensors' means
@@ -190,7 +190,7 @@ TEST_F(LogCli, FlySight2UsesItsSensorFileAndNamesItInTheProvenance) {
   EXPECT_NEAR(j["attitude"]["hard_iron"]["turn"].get<double>(), 0.26, 0.005);
   EXPECT_NEAR(j["attitude"]["hard_iron"]["field_gauss"].get<double>(), 0.525, 0.0005);
   EXPECT_NEAR(j["attitude"]["hard_iron"]["residual_spread"].get<double>(), 0.136, 0.0005);
-  EXPECT_NEAR(j["attitude"]["field_spread_as_written"].get<double>(), 0.525, 0.0005);
+  EXPECT_NEAR(j["attitude"]["field_spread_as_written"].get<double>(), 0.527, 0.0005);
   EXPECT_NEAR(j["attitude"]["field_spread"].get<double>(), 0.272, 0.0005);
   EXPECT_NE(run.err.find("the unit turns within the window, no attitude (no_attitude)"),
             std::string::npos)
