@@ -138,7 +138,7 @@ Json spreads_json(const InputSpreads& s) {
 
 InputSeeds input_seeds(std::uint64_t draw_seed) {
   InputSeeds seeds{};
-  seeds[0] = draw_seed;  // fit: as before the jumper inputs existed
+  seeds[0] = draw_seed;  // fit: the draw's own seed (header)
   for (int i = 1; i < kInputCount; ++i) {
     seeds[static_cast<std::size_t>(i)] = uncertainty::draw_seed(draw_seed, i);
   }

@@ -33,8 +33,8 @@
 //
 // Seeds: each input has its own generator, so a draw can take some inputs from one
 // sample and the rest from another (the Sobol design, sobol.hpp). The fit input of a
-// draw with seed s is seeded with s itself: a fit-only run (`--inputs fit`) draws
-// exactly the parameters it drew before the jumper inputs existed.
+// draw with seed s is seeded with s itself: a fit-only run (`--inputs fit`) draws the
+// same model parameters as the fit input of a jumper-level run of the same seed.
 #pragma once
 
 #include <array>
