@@ -426,22 +426,23 @@ void BM_ReadRunFile(benchmark::State& state) {
   remove_campaign(dir);
 }
 
-// The layout reader alone over the same run as BM_ReadRunFile, as a facility export.
-void BM_ReadLayoutFile(benchmark::State& state) {
-  const auto dir = make_export_campaign(1000);
+// Every sample of run A-1 of the layout campaign in `dir` through the layout reader; the
+// campaign is removed after.
+void read_layout_run(benchmark::State& state, const std::filesystem::path& dir) {
   const auto campaign = sitfly::campaign::read_campaign(dir);
   read_every_sample(
       state, [&] { return sitfly::campaign::RunSource(campaign, *campaign.find_run("A-1")); });
   remove_campaign(dir);
 }
 
+// The layout reader alone over the same run as BM_ReadRunFile, as a facility export.
+void BM_ReadLayoutFile(benchmark::State& state) {
+  read_layout_run(state, make_export_campaign(1000));
+}
+
 // The layout reader alone over the same run as BM_ReadRunFile, as an LVM file.
 void BM_ReadLvmFile(benchmark::State& state) {
-  const auto dir = make_lvm_campaign(1000);
-  const auto campaign = sitfly::campaign::read_campaign(dir);
-  read_every_sample(
-      state, [&] { return sitfly::campaign::RunSource(campaign, *campaign.find_run("A-1")); });
-  remove_campaign(dir);
+  read_layout_run(state, make_lvm_campaign(1000));
 }
 
 // End to end on the export form of BM_ReduceCampaign/1/1000/0's campaign.
