@@ -274,11 +274,14 @@ void hold_knot(std::size_t k, const Eigen::Vector2d& wind_NE_mps, std::vector<do
 /// knot's wind against its drag band for the point mass's misfit (in the 6-DOF round trip
 /// a knot above the climb's top determined band went to a 94 m/s wind and a negative drag
 /// band, the least-squares optimum). So it is held too, at the neighbour's wind (the
-/// lower neighbour's when both are measured), with the neighbour's covariance plus the
-/// glide ambiguity's |w|^2 on each component (the u a fitted glide-ambiguous knot states;
-/// the knots are at most 500 m apart), propagated into the jumper's parameters like the
-/// others. Knots farther from a measured one stay fitted. Returns which knots were so
-/// held; `start` and `wind_held` gain them.
+/// lower neighbour's when both are measured), its u the wind's change over one knot
+/// spacing: the neighbour's covariance plus, on each component, the square of the change
+/// measured across the next spacing beyond the neighbour (w_j - w_jj, and the covariance
+/// of that difference: the wind changes by as much again), or, where no second measured
+/// knot gives the change, the glide ambiguity's |w|^2 (the u a fitted glide-ambiguous
+/// knot states; the knots are at most 500 m apart); propagated into the jumper's
+/// parameters like the others. Knots farther from a measured one stay fitted. Returns
+/// which knots were so held; `start` and `wind_held` gain them.
 std::vector<bool> hold_next_to_circling(std::vector<std::optional<WindEstimate>>& known,
                                         const FitOptions& options, std::vector<double>& start,
                                         std::vector<int>& wind_held) {
@@ -297,9 +300,15 @@ std::vector<bool> hold_next_to_circling(std::vector<std::optional<WindEstimate>>
       continue;
     }
     const std::size_t j = below ? k - 1 : k + 1;
-    const double amb2 = measured[j]->wind_NE_mps.squaredNorm();
-    known[k] = WindEstimate{measured[j]->wind_NE_mps,
-                            measured[j]->cov_NE_mps2 + amb2 * Eigen::Matrix2d::Identity()};
+    const std::size_t jj = below ? j - 1 : j + 1;  // j - 1 wraps for j = 0
+    Eigen::Matrix2d allowance =
+        measured[j]->wind_NE_mps.squaredNorm() * Eigen::Matrix2d::Identity();
+    if (jj < measured.size() && measured[jj]) {
+      const Eigen::Vector2d change = measured[j]->wind_NE_mps - measured[jj]->wind_NE_mps;
+      allowance = Eigen::Matrix2d(change.cwiseAbs2().asDiagonal()) + measured[j]->cov_NE_mps2 +
+                  measured[jj]->cov_NE_mps2;
+    }
+    known[k] = WindEstimate{measured[j]->wind_NE_mps, measured[j]->cov_NE_mps2 + allowance};
     out[k] = true;
     hold_knot(k, known[k]->wind_NE_mps, start, wind_held);
   }
@@ -444,22 +453,23 @@ void fit_lift_from_attitude(const Window& w, const Layout& layout,
 }
 
 /// The covariance of the fitted parameters: the sandwich estimator over the free
-/// parameters F (Morelli & Klein 1997; colored_residuals.hpp), the residuals'
-/// autocorrelation an AR(1) of coefficient `ar1` at every lag, then the held wind knots
-/// H: the estimate moves with them by S = -(J_F^T J_F)^-1 J_F^T J_H (the linearised
+/// parameters F (Morelli & Klein 1997; colored_residuals.hpp), the residuals' noise an
+/// AR(1) found from them by the method of moments (ar1_noise_of_residuals), then the held wind
+/// knots H: the estimate moves with them by S = -(J_F^T J_F)^-1 J_F^T J_H (the linearised
 /// solution's sensitivity), so C_FF += S C_H S^T, C_FH = S C_H.
 struct FitCovariance {
   Eigen::MatrixXd cov;          ///< of every parameter of the layout flown
   Eigen::MatrixXd CF;           ///< the sandwich over F alone
   Eigen::MatrixXd MinvF;        ///< (J_F^T J_F)^-1, the white-residual covariance of F
   std::vector<Eigen::Index> F;  ///< the free parameters
+  detail::Ar1Noise noise;       ///< the residuals' noise the sandwich assumes
 };
 
 FitCovariance fit_covariance(const OutputError& final_model, std::size_t n,
                              const std::vector<double>& p, const Attempt& best,
                              const std::vector<int>& wind_held,
                              const std::vector<std::optional<WindEstimate>>& known,
-                             const Eigen::Map<const Eigen::VectorXd>& rv, double ar1) {
+                             const Eigen::Map<const Eigen::VectorXd>& rv) {
   FitCovariance out;
   const auto npu = static_cast<Eigen::Index>(final_model.layout.size());
   const Eigen::MatrixXd J = full_jacobian(final_model, n, p);
@@ -493,7 +503,8 @@ FitCovariance fit_covariance(const OutputError& final_model, std::size_t n,
         static_cast<std::size_t>(H[2 * k] - static_cast<Eigen::Index>(Layout::kWind)) / 2;
     CH.block<2, 2>(2 * k, 2 * k) = known[knot]->cov_NE_mps2;
   }
-  out.CF = detail::ar1_sandwich_covariance(JF, rv, 3, ar1, MinvF);
+  out.noise = detail::ar1_noise_of_residuals(JF, rv, 3, MinvF);
+  out.CF = detail::ar1_sandwich_covariance(JF, 3, out.noise, MinvF);
   const Eigen::MatrixXd& CF = out.CF;
   const Eigen::MatrixXd S = -MinvF * JF.transpose() * JH;
   out.cov = Eigen::MatrixXd::Zero(npu, npu);
@@ -674,8 +685,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
   r.covariance_max_lag = static_cast<int>(lag);
   // Covariance: the sandwich estimator with the held knots' propagated (fit_covariance).
   const auto npu = static_cast<Eigen::Index>(used.size());
-  const double ar1 = detail::ar1_coefficient(r.lag1_autocorrelation);
-  const FitCovariance fc = fit_covariance(final_model, n, p, best, wind_held, known, rv, ar1);
+  const FitCovariance fc = fit_covariance(final_model, n, p, best, wind_held, known, rv);
   const Eigen::MatrixXd& cov = fc.cov;
   const auto var = [&](std::size_t i) {
     return cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
@@ -703,7 +713,7 @@ FitResult fit_flight(const Track& track, const std::vector<double>& rho_kgm3, do
     const double white = gF.dot(fc.MinvF * gF);
     r.covariance_scale = white > 0.0 ? gF.dot(fc.CF * gF) / white : 1.0;
   }
-  r.residual_statement = residual_statement(r, ar1, wind_held.size() / 2, layout.knots);
+  r.residual_statement = residual_statement(r, fc.noise.a, wind_held.size() / 2, layout.knots);
   r.cov_drag_lift_per_kg2 = g.dot(cov.col(static_cast<Eigen::Index>(Layout::kLift)));
   for (std::size_t k = 0; k < layout.drag_knots; ++k) {
     r.drag_band_per_kg_m2pkg.push_back(p[layout.drag() + k]);

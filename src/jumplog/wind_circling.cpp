@@ -12,6 +12,7 @@
 #include "common/units.hpp"
 #include "jumplog/altitude_grid.hpp"
 #include "jumplog/colored_residuals.hpp"
+#include "jumplog/median.hpp"
 
 namespace sitfly::jumplog {
 namespace {
@@ -39,9 +40,13 @@ std::string_view name(CirclingFlight flight) {
   return flight == CirclingFlight::kClimb ? "climb" : "canopy";
 }
 
-CirclingBand fit_circle_band(const std::vector<Eigen::Vector2d>& v, const std::vector<double>& rho,
-                             const std::vector<double>& h, CirclingFlight flight,
-                             const CirclingOptions& o) {
+namespace {
+
+/// One circle fit over every sample given; `residuals` receives e at the optimum when the
+/// fit converged.
+CirclingBand fit_band_once(const std::vector<Eigen::Vector2d>& v, const std::vector<double>& rho,
+                           const std::vector<double>& h, CirclingFlight flight,
+                           const CirclingOptions& o, Eigen::VectorXd* residuals) {
   CirclingBand b;
   const auto n = static_cast<Eigen::Index>(v.size());
   b.samples = static_cast<int>(n);
@@ -118,8 +123,12 @@ CirclingBand fit_circle_band(const std::vector<Eigen::Vector2d>& v, const std::v
     return b;
   }
   b.autocorrelation_time = detail::geyer_autocorrelation_time(e, 1);
-  const Eigen::MatrixXd C = detail::ar1_sandwich_covariance(
-      J, e, 1, detail::ar1_coefficient(detail::pooled_autocorrelation(e, 1, 1)), lu.inverse());
+  if (residuals != nullptr) {
+    *residuals = e;
+  }
+  const Eigen::MatrixXd Minv = lu.inverse();
+  const Eigen::MatrixXd C =
+      detail::ar1_sandwich_covariance(J, 1, detail::ar1_noise_of_residuals(J, e, 1, Minv), Minv);
   b.cov_wind_NE_mps2 = C.topLeftCorner<2, 2>();
   b.u_airspeed_mps = std::sqrt(C(4, 4));
   if (b.arc_deg < o.min_arc_deg) {
@@ -153,6 +162,58 @@ CirclingBand fit_circle_band(const std::vector<Eigen::Vector2d>& v, const std::v
       "autocorrelation time {} samples",
       n, format_double(b.arc_deg, 3), format_double(b.airspeed_mps, 3),
       format_double(b.rms_residual_mps, 2), format_double(b.autocorrelation_time, 3));
+  return b;
+}
+
+}  // namespace
+
+CirclingBand fit_circle_band(const std::vector<Eigen::Vector2d>& v, const std::vector<double>& rho,
+                             const std::vector<double>& h, CirclingFlight flight,
+                             const CirclingOptions& o) {
+  // Samples the circle cannot hold (the aircraft levelling off into the jump run, a
+  // receiver's glitch) are left out: |e_i| beyond outlier_sigmas robust sigmas, sigma =
+  // 1.4826 median |e| (the normal-consistent median absolute deviation; Hampel 1974,
+  // JASA 69, 383-393) and beyond min_outlier_mps, then the circle is fitted again, until
+  // none is left out. One such sample 25 m/s off the circle moves a partial arc's
+  // centre by metres per second.
+  std::vector<Eigen::Vector2d> kv = v;
+  std::vector<double> kr = rho, kh = h;
+  Eigen::VectorXd e;
+  CirclingBand b = fit_band_once(kv, kr, kh, flight, o, &e);
+  int left_out = 0;
+  while (e.size() > 0 && static_cast<std::size_t>(e.size()) == kv.size()) {
+    std::vector<double> a(e.data(), e.data() + e.size());
+    for (double& x : a) {
+      x = std::abs(x);
+    }
+    const double limit = std::max(o.outlier_sigmas * 1.4826 * detail::median(a), o.min_outlier_mps);
+    std::vector<Eigen::Vector2d> nv;
+    std::vector<double> nr, nh;
+    for (std::size_t i = 0; i < kv.size(); ++i) {
+      if (std::abs(e[static_cast<Eigen::Index>(i)]) <= limit) {
+        nv.push_back(kv[i]);
+        nr.push_back(kr[i]);
+        nh.push_back(kh[i]);
+      }
+    }
+    if (nv.size() == kv.size()) {
+      break;
+    }
+    left_out += static_cast<int>(kv.size() - nv.size());
+    kv = std::move(nv);
+    kr = std::move(nr);
+    kh = std::move(nh);
+    e.resize(0);
+    b = fit_band_once(kv, kr, kh, flight, o, &e);
+  }
+  b.outliers = left_out;
+  if (left_out > 0) {
+    b.statement += fmt::format(
+        "; {} of the band's {} samples left out, more than {} robust sigma (and {} m/s) off "
+        "the circle",
+        left_out, v.size(), format_double(o.outlier_sigmas, 3),
+        format_double(o.min_outlier_mps, 3));
+  }
   return b;
 }
 
@@ -292,6 +353,7 @@ Json circling_json(const CirclingProfile& p) {
                          {"altitude_hi_m", b.altitude_hi_m},
                          {"altitude_m", b.altitude_m},
                          {"samples", b.samples},
+                         {"outliers", b.outliers},
                          {"arc_deg", b.arc_deg},
                          {"determined", b.determined},
                          {"statement", b.statement},

@@ -34,7 +34,7 @@ namespace sitfly::jumplog {
 
 struct CirclingOptions {
   double band_m = 500.0;       ///< altitude bands of this height, from the flight's lowest sample
-  double min_arc_deg = 150.0;  ///< the headings about the centre span at least this
+  double min_arc_deg = 200.0;  ///< the headings about the centre span at least this
   int min_samples = 30;        ///< in a band (3 s at 10 Hz)
   /// The fitted airspeed of a steady flight: a jump aircraft climbs at 25-100 m/s, a
   /// canopy flies at 5-30 m/s; outside, the circle is not that flight's.
@@ -43,6 +43,11 @@ struct CirclingOptions {
   /// The rms of the circle's residuals at most this fraction of the airspeed: the
   /// airspeed was steady enough for the circle to describe the band.
   double max_relative_rms = 0.15;
+  /// A sample whose residual is more than outlier_sigmas robust sigmas and more than
+  /// min_outlier_mps off the circle is not the band's steady flight: left out, and
+  /// counted (fit_circle_band).
+  double outlier_sigmas = 5.0;
+  double min_outlier_mps = 0.5;
   /// The climb: usable samples from the first moving faster than this over the ground to
   /// the exit, climbing faster than min_climb_rate_mps (the level jump run, flown slower,
   /// and the ground roll are left out).
@@ -62,8 +67,9 @@ std::string_view name(CirclingFlight flight);  ///< "climb", "canopy"
 struct CirclingBand {
   double altitude_lo_m = 0.0, altitude_hi_m = 0.0;
   double altitude_m = 0.0;  ///< mean altitude of the band's samples
-  int samples = 0;
-  double arc_deg = 0.0;  ///< span of the headings about the fitted centre
+  int samples = 0;          ///< fitted (the outliers left out)
+  int outliers = 0;         ///< samples left out, off the circle (CirclingOptions::outlier_sigmas)
+  double arc_deg = 0.0;     ///< span of the headings about the fitted centre
   bool determined = false;
   std::string statement;  ///< what determined it, or why not
   Eigen::Vector2d wind_NE_mps = Eigen::Vector2d::Zero();

@@ -159,8 +159,8 @@ Coverage run(double correlation_s) {
 // altitudes (a seed's knots share its noise, so the count is not binomial: as in the
 // other round trips, at least 88 % and z RMS within [0.7, 1.3]); the mean over the window
 // within 2 u in at least 44 of 50 (the binomial 1 % bound at p = 0.954) and z RMS within
-// [0.7, 1.3]; the change with altitude seen in every seed. Measured: knots 205/220 within
-// 2 u, z RMS 0.971; mean 47/50, z RMS 0.951; 50/50 ordered.
+// [0.7, 1.3]; the change with altitude seen in every seed. Measured: knots 209/222 within
+// 2 u, z RMS 0.960; mean 46/50, z RMS 1.218; 50/50 ordered.
 TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) {
   const Coverage c = run(0.0);
   EXPECT_EQ(c.seeds, 50);
@@ -175,18 +175,23 @@ TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) 
 
 // The receiver's colored errors (AR(1), 1 s: a FlySight's, round_trip.hpp). The model is
 // the truth's here, so the residuals are the noise less what the 20-odd parameters absorb
-// of its slow part; the sandwich's AR(1) coefficient, their lag-1 correlation, is then
-// below the receiver's (colored_residuals.hpp), and the stated u falls short: measured,
-// knots 184/224 within 2 u, z RMS 1.468; mean 41/50, z RMS 1.476 (u ~1.5x too small).
-// Asserted as that known shortfall (z RMS within [1.2, 1.8] for both), with the change
-// seen in every seed; the bounds of the white-noise test above are the target.
-TEST(JumpDragBands, WithTheReceiversColoredErrorsTheBandsUIsAboutOneAndAHalfTimesTooSmall) {
+// of its slow part; the sandwich's AR(1) noise is found from them by the method of
+// moments, which undoes that absorption (colored_residuals.hpp; the residuals' own lag-1
+// correlation left the u ~1.5x too small: knots z RMS 1.47, mean 1.48). Measured: the
+// mean over the window within 2 u in 46/50, z RMS 1.17, inside the white-noise test's
+// bounds, asserted as those. The knots' values are still short: 200/230 within 2 u, z RMS
+// 1.32 (over the whole freefall instead of the steady phase, 1.10: the steady phase's
+// window is cut where the noise lets the drag look steady, a choice made on the same
+// data); asserted as that known shortfall, z RMS within [1.15, 1.5], with the change seen
+// in every seed.
+TEST(JumpDragBands, WithTheReceiversColoredErrorsTheMeanIsCoveredAndTheBandsUIsAThirdShort) {
   const Coverage c = run(1.0);
   EXPECT_EQ(c.seeds, 50);
-  EXPECT_GT(c.rms_band(), 1.2);
-  EXPECT_LT(c.rms_band(), 1.8);
-  EXPECT_GT(c.rms_mean(), 1.2);
-  EXPECT_LT(c.rms_mean(), 1.8);
+  EXPECT_GT(c.rms_band(), 1.15);
+  EXPECT_LT(c.rms_band(), 1.5);
+  EXPECT_GE(c.mean_in, 44);
+  EXPECT_GT(c.rms_mean(), 0.7);
+  EXPECT_LT(c.rms_mean(), 1.3);
   EXPECT_EQ(c.ordered, 50);
 }
 

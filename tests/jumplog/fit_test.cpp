@@ -430,9 +430,9 @@ TEST(JumpFit, IterationLimitIsAReportedOutcomeNotASilentFallback) {
 
 TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
   // The figures docs/jumplog.md quotes, to its precision. FlySight 2: the steady phase is
-  // the head-down fall [1735.6, 1750.6] s, CdS/m 0.00070 +- 0.000012 m^2/kg (0.060 m^2 at
+  // the head-down fall [1735.6, 1750.6] s, CdS/m 0.00070 +- 0.000032 m^2/kg (0.060 m^2 at
   // 85 kg), chi2/dof 2.1. test-data-00: the steady phase [1488.9, 1505.9] s, CdS/m
-  // 0.00113 +- 0.000018, chi2/dof 0.63.
+  // 0.00113 +- 0.0000275, chi2/dof 0.63.
   {
     const Analysis a = analyse(read_track(fs2_dir() / "TRACK.CSV"));
     ASSERT_TRUE(a.fit && a.fit->ok) << (a.fit ? a.fit->message : "no fit");
@@ -440,7 +440,7 @@ TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
     EXPECT_NEAR(a.fit->t_start_s, 1735.6, 0.05);
     EXPECT_NEAR(a.fit->t_end_s, 1750.6, 0.05);
     EXPECT_NEAR(a.fit->drag_area_per_kg_m2pkg, 0.00070, 0.000005);
-    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.000012, 0.0000005);
+    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.000032, 0.0000005);
     EXPECT_NEAR(a.fit->chi2_per_dof, 2.1, 0.05);
   }
   {
@@ -450,7 +450,7 @@ TEST(JumpFit, RealLogsAreIdentifiedWithTheirResidualCheck) {
     EXPECT_NEAR(a.fit->t_start_s, 1488.9, 0.05);
     EXPECT_NEAR(a.fit->t_end_s, 1505.9, 0.05);
     EXPECT_NEAR(a.fit->drag_area_per_kg_m2pkg, 0.00113, 0.000005);
-    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.000018, 0.0000005);
+    EXPECT_NEAR(a.fit->u_drag_area_per_kg_m2pkg, 0.0000275, 0.0000005);
     EXPECT_NEAR(a.fit->chi2_per_dof, 0.63, 0.005);
   }
 }

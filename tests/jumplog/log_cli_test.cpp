@@ -165,7 +165,7 @@ TEST_F(LogCli, RealLogsGiveClimbAndCanopyWindsPhasesAndNoConfidentImpossibleWind
   // docs/jumplog.md: test-data-00's canopy determines its lowest band (the landing
   // pattern, 337 deg of heading); every other band of the three logs says why not. Its
   // figures as the docs quote them, to their precision: below 521 m, heading through 337
-  // deg, airspeed 17.8 m/s, wind (-3.9, 2.5) +- 1.4 m/s; the FlySight 2 log's climb
+  // deg, airspeed 17.8 m/s, wind (-3.9, 2.5) +- (2.0, 2.1) m/s; the FlySight 2 log's climb
   // starts at 3.76 km.
   EXPECT_EQ(determined, 1);
   ASSERT_TRUE(determined_band.is_object());
@@ -176,8 +176,8 @@ TEST_F(LogCli, RealLogsGiveClimbAndCanopyWindsPhasesAndNoConfidentImpossibleWind
   EXPECT_NEAR(determined_band["airspeed_mps"].get<double>(), 17.8, 0.05);
   EXPECT_NEAR(determined_band["north_mps"].get<double>(), -3.9, 0.05);
   EXPECT_NEAR(determined_band["east_mps"].get<double>(), 2.5, 0.05);
-  EXPECT_NEAR(determined_band["u_north_mps"].get<double>(), 1.4, 0.05);
-  EXPECT_NEAR(determined_band["u_east_mps"].get<double>(), 1.4, 0.05);
+  EXPECT_NEAR(determined_band["u_north_mps"].get<double>(), 2.0, 0.05);
+  EXPECT_NEAR(determined_band["u_east_mps"].get<double>(), 2.1, 0.05);
   EXPECT_NEAR(fs2_climb_start_m, 3760.0, 5.0);
   const auto w = read_json(dir / "out" / "winds.json");
   EXPECT_EQ(w["format"], "sitfly-winds/1");

@@ -145,20 +145,21 @@ Coverage run(bool with_sensor) {
 }
 
 // The covariance (both fits, the freefall's and the circles'): the sandwich of Morelli &
-// Klein (1997) with the residuals' autocorrelation modelled as AR(1) of their lag-1
-// coefficient at every lag (colored_residuals.hpp). Measured (RelWithDebInfo, seeds
-// 1-50, both tests): the freefall knots' winds within 2 u in 644 of 700 (92 %), z RMS
-// 1.16; the circling bands' 839 of 912 (92 %), z RMS 1.17. The winds' knots and bands of
+// Klein (1997) with the residuals' noise an AR(1) found from them by the method of
+// moments (colored_residuals.hpp). Measured (RelWithDebInfo, seeds 1-50, both tests): the
+// freefall knots' winds within 2 u in 656 of 700 (94 %), z RMS 1.12; the circling bands'
+// 761 of 800 (95 %), z RMS 0.99. The winds' knots and bands of
 // one seed share the climb's noise (the counts are not binomial): asserted, z RMS within
 // [0.7, 1.3] and at least 88 % within 2 u. ~4 s CPU (GNSS only), ~30 s (with the sensors).
 
 // GNSS only: the lift in the vertical plane, the wind held at the climb's (and the
-// canopy's) at the freefall's knots. In seed 20 the climb's top band is not determined
-// (its circle fit's airspeed 81 m/s), and the knot above the top determined band is held
-// at that band's wind with the glide ambiguity's |w| as its u (circling_neighbour, fit.cpp);
-// fitted free, it went to a 94 m/s wind and a negative drag band at the least-squares
-// optimum (CdS/m 13 % low, z = -12). Measured (RelWithDebInfo, seeds 1-50): the drag area
-// within 2 u in 50 of 50, z RMS 0.60, mean z -0.40, none beyond 4 u.
+// canopy's) at the freefall's knots. The climb's top band (a partial arc, under 200 deg)
+// is not determined, and the knot above the top determined band is held at that band's
+// wind with the wind's change across the next spacing as its u (circling_neighbour,
+// fit.cpp); fitted free, in seed 20 it went to a 94 m/s wind and a negative drag band at
+// the least-squares optimum (CdS/m 13 % low, z = -12). Measured (RelWithDebInfo, seeds
+// 1-50): the drag area within 2 u in 50 of 50, z RMS 0.43, mean z -0.27, none beyond 4
+// u; the neighbour-held knots' components 93 of 100 within 2 u.
 // The u is conservative over these seeds, and rightly: the point mass cannot follow the
 // 6-DOF jumper's turning glide (chi2/dof 69-90 over the seeds, lag-1 autocorrelation 0.99), a
 // misfit that is the same in every seed (one truth flight, the noise drawn per seed). The stated u
@@ -173,23 +174,24 @@ TEST(LogCirclingRoundTrip, GnssOnlyGivesTheWindAndTheDragAreaWithinTheirUncertai
   EXPECT_EQ(c.drag_far, 0);
   EXPECT_GT(c.rms(c.z2_drag, c.seeds), 0.4);
   EXPECT_LT(c.rms(c.z2_drag, c.seeds), 1.3);
-  EXPECT_GE(c.nearest_n, 2);  // seed 20's top knot
-  EXPECT_EQ(c.nearest_in, c.nearest_n);
+  EXPECT_GE(c.nearest_n, 2);
+  EXPECT_GE(c.nearest_in, 0.88 * c.nearest_n);
   EXPECT_GT(c.wind_n, 500);
   EXPECT_GE(c.wind_in, 0.88 * c.wind_n);
   EXPECT_GT(c.rms(c.z2_wind, c.wind_n), 0.7);
   EXPECT_LT(c.rms(c.z2_wind, c.wind_n), 1.3);
-  EXPECT_GT(c.band_n, 800);  // the climb's 8 bands and the canopy's 1-2, x 2 x 50
+  EXPECT_GE(c.band_n, 700);  // the climb's 7 full bands and the canopy's 1, x 2 x 50
   EXPECT_GE(c.band_in, 0.88 * c.band_n);
   EXPECT_GT(c.rms(c.z2_band, c.band_n), 0.7);
   EXPECT_LT(c.rms(c.z2_band, c.band_n), 1.3);
 }
 
 // With the unit's SENSOR.CSV: the lift from the attitude (chi2/dof ~0.9); the winds are
-// the circling ones as above. The drag area is covered: 44 of 50 within 2 u, z RMS 1.25
-// (measured; the residuals' own autocorrelation summed to Geyer's cutoff gave 36 of 50,
-// z RMS 1.75). Asserted: the binomial 1 % bound (p = 0.954: 44 of 50) and z RMS within
-// [0.7, 1.3].
+// the circling ones as above. The drag area is covered: 48 of 50 within 2 u, z RMS 1.01,
+// mean z -0.49 (measured; the AR(1) coefficient taken as the residuals' own lag-1
+// correlation gave 44 of 50, z RMS 1.25, their autocorrelation summed to Geyer's cutoff
+// 36 of 50, z RMS 1.75). Asserted: the binomial 1 % bound (p = 0.954: 44 of 50) and z
+// RMS within [0.7, 1.3].
 TEST(LogCirclingRoundTrip, WithTheSensorFileGivesTheWindAndTheDragAreaWithinTheirUncertainty) {
   const Coverage c = run(true);
   EXPECT_EQ(c.seeds, 50);
