@@ -4,7 +4,9 @@
 // divergence threshold, and a configuration schedule flown without a pose schedule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,24 @@ TEST_F(EnvelopeCli, StratosphericDropIsFlaggedAboveTheMachLimitAndBluffBodyDragS
   EXPECT_EQ(none.at("max_mach_limit").get<double>(), 0.6);
   EXPECT_TRUE(has_rule(none, "above_max_mach"));
   EXPECT_NE(text.find(" s above Mach 0.6 (max Mach "), std::string::npos) << text;
+  // The time above the limit is the trajectory's: its 1 s rows above Mach 0.6, to a row at
+  // each crossing (the summary integrates every step; the rows sample it).
+  {
+    std::istringstream rows(read_all(dir / "none" / "trajectory.csv"));
+    std::string line;
+    std::getline(rows, line);
+    const auto mach_column = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+    ASSERT_EQ(line.substr(line.rfind(',') + 1), "mach");
+    double above_s = 0.0;
+    while (std::getline(rows, line)) {
+      std::size_t at = 0;
+      for (std::size_t c = 0; c < mach_column; ++c) {
+        at = line.find(',', at) + 1;
+      }
+      above_s += std::stod(line.substr(at)) > 0.6 ? 1.0 : 0.0;
+    }
+    EXPECT_NEAR(none.at("time_above_max_mach_s").get<double>(), above_s, 2.0);
+  }
   EXPECT_FALSE(none.at("aerodynamics").contains("compressibility"));
 
   std::vector<std::string> bluff = drop;
