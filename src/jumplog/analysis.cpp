@@ -13,6 +13,33 @@
 
 namespace sitfly::jumplog {
 
+std::vector<Diagnostic> fit_diagnostics(const FitResult& fit, const std::string& source,
+                                        int max_iterations) {
+  std::vector<Diagnostic> out;
+  const double t0 = fit.t_start_s, t1 = fit.t_end_s;
+  if (fit.iteration_limit_reached) {
+    out.push_back({source, 0, "", "fit_iteration_limit",
+                   fmt::format("flight identification over [{}, {}] s: Ceres stopped at the {}-"
+                               "iteration limit ({})",
+                               format_double(t0, 5), format_double(t1, 5), max_iterations,
+                               fit.ok ? "with the lift free: the lift was then held at 0"
+                                      : "also with the lift held at 0: no fit")});
+  }
+  // Once: an iteration limit with the lift free is the fit_iteration_limit above.
+  if (fit.ok && !fit.lift_identified && fit.lift_held_reason.rfind("iteration_limit", 0) != 0) {
+    out.push_back({source, 0, "", "lift_held",
+                   fmt::format("flight identification: the lift area held at 0 ({}); the drag "
+                               "area and its u are conditional on no lift",
+                               fit.lift_held_reason)});
+  }
+  if (!fit.ok) {
+    out.push_back({source, 0, "", "fit_failed",
+                   fmt::format("flight identification over [{}, {}] s: {}", format_double(t0, 5),
+                               format_double(t1, 5), fit.message)});
+  }
+  return out;
+}
+
 Analysis analyse(Track track, const AnalysisOptions& options) {
   Analysis a;
   a.mass_kg = options.mass_kg;
@@ -75,31 +102,11 @@ Analysis analyse(Track track, const AnalysisOptions& options) {
       t1 = steady->t_end_s;
     }
     a.fit = fit_flight(track, a.rho_kgm3, t0, t1, fit_options, reference);
-    if (a.fit->iteration_limit_reached) {
-      a.diagnostics.push_back(
-          {track.source, 0, "", "fit_iteration_limit",
-           fmt::format("flight identification over [{}, {}] s: Ceres stopped at the {}-iteration "
-                       "limit ({})",
-                       format_double(t0, 5), format_double(t1, 5), options.fit.max_iterations,
-                       a.fit->ok ? "with the lift free: the lift was then held at 0"
-                                 : "also with the lift held at 0: no fit")});
-    }
-    // Once: an iteration limit with the lift free is the fit_iteration_limit above.
-    if (a.fit->ok && !a.fit->lift_identified &&
-        a.fit->lift_held_reason.rfind("iteration_limit", 0) != 0) {
-      a.diagnostics.push_back(
-          {track.source, 0, "", "lift_held",
-           fmt::format("flight identification: the lift area held at 0 ({}); the drag area and "
-                       "its u are conditional on no lift",
-                       a.fit->lift_held_reason)});
+    for (Diagnostic& d : fit_diagnostics(*a.fit, track.source, options.fit.max_iterations)) {
+      a.diagnostics.push_back(std::move(d));
     }
     if (a.fit->ok) {
       wind = a.fit->wind;
-    } else {
-      a.diagnostics.push_back(
-          {track.source, 0, "", "fit_failed",
-           fmt::format("flight identification over [{}, {}] s: {}", format_double(t0, 5),
-                       format_double(t1, 5), a.fit->message)});
     }
   }
   a.air = air_data(track, a.rho_kgm3, wind, options.events.smoothing_half_window_s);

@@ -57,4 +57,11 @@ struct Analysis {
 /// Density, events, the fit over the freefall and the air data with its wind.
 Analysis analyse(Track track, const AnalysisOptions& options = {});
 
+/// What a fit's outcome tells the user (analyse adds them to its diagnostics):
+/// fit_iteration_limit when an attempt stopped at `max_iterations`, lift_held when the
+/// lift was held at 0 for another reason (rank deficient, not converged), fit_failed
+/// when no attempt gave a fit. `source` names the log.
+std::vector<Diagnostic> fit_diagnostics(const FitResult& fit, const std::string& source,
+                                        int max_iterations);
+
 }  // namespace sitfly::jumplog

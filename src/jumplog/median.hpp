@@ -1,6 +1,7 @@
 // The median of a sample, as the jumplog stage takes it (events, air data, the reader's
-// gap rule, the attitude), and the sample's 5-95 % range relative to it (the attitude's
-// field-magnitude rules). Private to the jumplog stage.
+// gap rule, the attitude), the sample's 5-95 % range relative to it (the attitude's
+// field-magnitude rules) and a series' noise from its differences (the phases). Private to the
+// jumplog stage.
 #pragma once
 
 #include <algorithm>
@@ -30,6 +31,19 @@ inline double relative_spread(std::vector<double>& x, double* median_out = nullp
   }
   return med > 0.0 ? (quantile(x, 0.95) - quantile(x, 0.05)) / med
                    : std::numeric_limits<double>::infinity();
+}
+
+/// The noise sigma of a series of independent normal errors about a piecewise-constant
+/// level, from its successive differences: median |x_i - x_(i-1)| / (0.6745 sqrt 2) (a
+/// difference of two errors has sigma sqrt 2; the median of |N(0, s^2)| is 0.6745 s, the
+/// normal's 75 % point), robust to the level's few steps. `x` has at least two values.
+inline double difference_noise_sigma(const std::vector<double>& x) {
+  std::vector<double> d;
+  d.reserve(x.size());
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    d.push_back(x[i] > x[i - 1] ? x[i] - x[i - 1] : x[i - 1] - x[i]);
+  }
+  return median(d) / (0.6745 * 1.4142135623730951);
 }
 
 }  // namespace sitfly::jumplog::detail

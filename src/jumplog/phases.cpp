@@ -184,15 +184,14 @@ Phases find_phases(const Track& track, const std::vector<AirSample>& air, const 
                                 format_double(static_cast<double>(x.size()) * o.block_s, 3));
     return out;
   }
-  // Each channel's noise from its block-to-block differences (median absolute
-  // difference / (0.6745 sqrt 2), robust to the steps themselves).
+  // Each channel's noise from its block-to-block differences (robust to the steps).
   Block sigma{};
   for (std::size_t c = 0; c < kChannels; ++c) {
-    std::vector<double> d;
-    for (std::size_t i = 1; i < x.size(); ++i) {
-      d.push_back(std::abs(x[i][c] - x[i - 1][c]));
+    std::vector<double> channel;
+    for (const Block& b : x) {
+      channel.push_back(b[c]);
     }
-    sigma[c] = std::max(detail::median(d) / (0.6745 * std::sqrt(2.0)), 1e-6);
+    sigma[c] = std::max(detail::difference_noise_sigma(channel), 1e-6);
   }
   const double penalty = (kChannels + 1) * std::log(static_cast<double>(x.size()));
   std::vector<Piece> pieces;

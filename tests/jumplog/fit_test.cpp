@@ -16,6 +16,7 @@
 #include "jumplog/air_data.hpp"
 #include "jumplog/analysis.hpp"
 #include "jumplog/events.hpp"
+#include "jumplog/median.hpp"
 #include "jumplog/output.hpp"
 #include "jumplog/phases.hpp"
 #include "jumplog/reader.hpp"
@@ -559,6 +560,81 @@ TEST(JumpPhases, NoiseAloneDoesNotCutTheSteadyFall) {
   }
   std::cout << "noise alone: one steady piece in " << one_piece << " of 50 seeds\n";
   EXPECT_GE(one_piece, 41);
+}
+
+}  // namespace
+}  // namespace sitfly::jumplog
+
+namespace sitfly::jumplog {
+namespace {
+
+bool has(const std::vector<Diagnostic>& d, const std::string& rule) {
+  return std::any_of(d.begin(), d.end(), [&](const Diagnostic& x) { return x.rule == rule; });
+}
+
+// Each outcome of fit_flight's two attempts is said once, with its reason: the lift held
+// at 0 because its free fit was rank deficient (or did not converge) is lift_held, named;
+// an iteration limit is fit_iteration_limit alone; no fit is fit_failed.
+TEST(JumpFit, EachOutcomeOfTheTwoAttemptsIsDiagnosedOnceWithItsReason) {
+  FitResult r;
+  r.ok = true;
+  r.t_start_s = 10.0;
+  r.t_end_s = 40.0;
+  r.lift_identified = true;
+  EXPECT_TRUE(fit_diagnostics(r, "log.csv", 100).empty());
+
+  r.lift_identified = false;
+  r.lift_held_reason = "rank_deficient: the Jacobian with the lift area free is rank deficient";
+  auto d = fit_diagnostics(r, "log.csv", 100);
+  ASSERT_EQ(d.size(), 1U);
+  EXPECT_EQ(d[0].rule, "lift_held");
+  EXPECT_EQ(d[0].file, "log.csv");
+  EXPECT_NE(d[0].message.find("(rank_deficient: the Jacobian"), std::string::npos) << d[0].message;
+  EXPECT_NE(d[0].message.find("conditional on no lift"), std::string::npos) << d[0].message;
+  r.lift_held_reason = "not_converged: Ceres did not converge with the lift area free: x";
+  EXPECT_TRUE(has(fit_diagnostics(r, "log.csv", 100), "lift_held"));
+
+  r.lift_held_reason = "iteration_limit: Ceres stopped at the iteration limit";
+  r.iteration_limit_reached = true;
+  d = fit_diagnostics(r, "log.csv", 100);
+  ASSERT_EQ(d.size(), 1U);
+  EXPECT_EQ(d[0].rule, "fit_iteration_limit");
+  EXPECT_NE(d[0].message.find("over [10, 40] s: Ceres stopped at the 100-iteration limit (with "
+                              "the lift free: the lift was then held at 0)"),
+            std::string::npos)
+      << d[0].message;
+
+  r.ok = false;
+  r.message = "iteration_limit: both";
+  d = fit_diagnostics(r, "log.csv", 100);
+  EXPECT_TRUE(has(d, "fit_iteration_limit"));
+  EXPECT_TRUE(has(d, "fit_failed"));
+  EXPECT_FALSE(has(d, "lift_held"));
+}
+
+}  // namespace
+}  // namespace sitfly::jumplog
+
+namespace sitfly::jumplog {
+namespace {
+
+// The phases' noise from a series' differences (median.hpp) is the normal's sigma: over
+// 100 seeds of 2000 values of sigma 0.3 about a level with three steps of 2 sigma, the
+// mean estimate within 1 % of 0.3 (its standard error there ~0.25 %; without the
+// 0.6745 sqrt 2 it is 4.6 % low).
+TEST(JumpPhases, TheNoiseFromDifferencesIsTheNormalsSigma) {
+  double sum = 0.0;
+  for (int seed = 1; seed <= 100; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed) * 977U + 5U);
+    std::vector<double> x;
+    for (int i = 0; i < 2000; ++i) {
+      x.push_back(0.6 * (i / 500) + 0.3 * rng.normal());
+    }
+    sum += detail::difference_noise_sigma(x);
+  }
+  std::cout << fmt::format("noise from differences over 100 seeds: mean {:.5f} for 0.3\n",
+                           sum / 100.0);
+  EXPECT_NEAR(sum / 100.0, 0.3, 0.003);
 }
 
 }  // namespace
