@@ -237,6 +237,20 @@ TEST_F(ScenarioCli, TheJumperOverTheRoundEarthReportsLatitudeAndLongitude) {
   const Json s = Json::parse(read_all(out / "summary.json"));
   EXPECT_EQ(s["end_event"], "ground");
   EXPECT_GT(s["drift_m"].get<double>(), 50.0);
+  // The round Earth's gravity by default is WGS-84's with J2: the same flight as with
+  // --gravity j2, byte for byte, and not the point mass's inverse square.
+  EXPECT_EQ(s["environment"]["gravity"], "j2");
+  const auto with_gravity = [&](const std::string& g) {
+    const fs::path o = dir / g;
+    EXPECT_EQ(run_sitfly({"simulate", "-m", kModel, "--earth", "wgs84-rotating", "--latitude",
+                          "47.5", "--longitude", "8.5", "--output-interval", "1", "--gravity", g,
+                          "-o", o.string()})
+                  .status,
+              0);
+    return read_all(o / "trajectory.csv");
+  };
+  EXPECT_EQ(with_gravity("j2"), csv);
+  EXPECT_NE(with_gravity("inverse-square"), csv);
 }
 
 }  // namespace
