@@ -100,7 +100,7 @@ struct Coverage {
 /// 50 seeds of the jump with the climb and the canopy, GNSS velocity errors of
 /// correlation time `correlation_s` (0: white), analysed with sitfly log's defaults (drag
 /// per band, the steady phase, the winds of the climb and the canopy held at the knots).
-Coverage run(double correlation_s) {
+Coverage run(double correlation_s, bool steady_phase_only = true) {
   const std::vector<TrackPoint> freefall = fly_freefall();
   double shift_s = 0.0;
   const std::vector<TrackPoint> track = with_climb_and_canopy(freefall, wind_knots(), {}, &shift_s);
@@ -109,6 +109,7 @@ Coverage run(double correlation_s) {
   AnalysisOptions o;
   o.mass_kg = kMass_kg;
   EXPECT_TRUE(o.fit.drag_per_band);
+  o.fit_steady_phase_only = steady_phase_only;
   Coverage c;
   for (int seed = 1; seed <= 50; ++seed) {
     SCOPED_TRACE(seed);
@@ -148,10 +149,10 @@ Coverage run(double correlation_s) {
     ++c.seeds;
   }
   std::cout << fmt::format(
-      "drag per band, velocity errors' correlation {} s, over {} seeds: knots within 2 u {}/{}, "
-      "z RMS {:.3f}; mean within 2 u {}/{}, z RMS {:.3f}; top above bottom in {}\n",
-      correlation_s, c.seeds, c.band_in, c.band_n, c.rms_band(), c.mean_in, c.seeds, c.rms_mean(),
-      c.ordered);
+      "drag per band, velocity errors' correlation {} s, {}, over {} seeds: knots within 2 u "
+      "{}/{}, z RMS {:.3f}; mean within 2 u {}/{}, z RMS {:.3f}; top above bottom in {}\n",
+      correlation_s, steady_phase_only ? "steady phase" : "whole freefall", c.seeds, c.band_in,
+      c.band_n, c.rms_band(), c.mean_in, c.seeds, c.rms_mean(), c.ordered);
   return c;
 }
 
@@ -180,10 +181,11 @@ TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) 
 // correlation left the u ~1.5x too small: knots z RMS 1.47, mean 1.48). Measured: the
 // mean over the window within 2 u in 46/50, z RMS 1.17, inside the white-noise test's
 // bounds, asserted as those. The knots' values are still short: 200/230 within 2 u, z RMS
-// 1.32 (over the whole freefall instead of the steady phase, 1.10: the steady phase's
-// window is cut where the noise lets the drag look steady, a choice made on the same
-// data); asserted as that known shortfall, z RMS within [1.15, 1.5], with the change seen
-// in every seed.
+// 1.32; over the whole freefall instead of the steady phase they are covered (324/350,
+// z RMS 1.07; the mean 48/50, 1.16), so the rest is the steady phase's window, cut where
+// the noise lets the drag look steady: a choice made on the same data. Asserted: the
+// steady phase's known shortfall, z RMS within [1.15, 1.5], and the whole freefall within
+// the white-noise test's bounds, with the change seen in every seed.
 TEST(JumpDragBands, WithTheReceiversColoredErrorsTheMeanIsCoveredAndTheBandsUIsAThirdShort) {
   const Coverage c = run(1.0);
   EXPECT_EQ(c.seeds, 50);
@@ -193,6 +195,14 @@ TEST(JumpDragBands, WithTheReceiversColoredErrorsTheMeanIsCoveredAndTheBandsUIsA
   EXPECT_GT(c.rms_mean(), 0.7);
   EXPECT_LT(c.rms_mean(), 1.3);
   EXPECT_EQ(c.ordered, 50);
+  const Coverage whole = run(1.0, false);
+  EXPECT_EQ(whole.seeds, 50);
+  EXPECT_GE(whole.band_in, 0.88 * whole.band_n);
+  EXPECT_GT(whole.rms_band(), 0.7);
+  EXPECT_LT(whole.rms_band(), 1.3);
+  EXPECT_GE(whole.mean_in, 44);
+  EXPECT_LT(whole.rms_mean(), 1.3);
+  EXPECT_EQ(whole.ordered, 50);
 }
 
 }  // namespace
