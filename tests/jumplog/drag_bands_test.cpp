@@ -162,16 +162,23 @@ Coverage run(double correlation_s, bool steady_phase_only = true) {
 // within 2 u in at least 44 of 50 (the binomial 1 % bound at p = 0.954) and z RMS within
 // [0.7, 1.3]; the change with altitude seen in every seed. Measured: knots 209/222 within
 // 2 u, z RMS 0.960; mean 46/50, z RMS 1.218; 50/50 ordered.
-TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) {
-  const Coverage c = run(0.0);
+/// The bounds above: every seed fitted and ordered, the knots at least 88 % within 2 u,
+/// the mean at least 44 of 50, each z RMS within [0.7, 1.3] (`bands`: the knots' too).
+void expect_covered(const Coverage& c, bool bands) {
   EXPECT_EQ(c.seeds, 50);
-  EXPECT_GE(c.band_in, 0.88 * c.band_n);
-  EXPECT_GT(c.rms_band(), 0.7);
-  EXPECT_LT(c.rms_band(), 1.3);
+  EXPECT_EQ(c.ordered, 50);
+  if (bands) {
+    EXPECT_GE(c.band_in, 0.88 * c.band_n);
+    EXPECT_GT(c.rms_band(), 0.7);
+    EXPECT_LT(c.rms_band(), 1.3);
+  }
   EXPECT_GE(c.mean_in, 44);
   EXPECT_GT(c.rms_mean(), 0.7);
   EXPECT_LT(c.rms_mean(), 1.3);
-  EXPECT_EQ(c.ordered, 50);
+}
+
+TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) {
+  expect_covered(run(0.0), true);
 }
 
 // The receiver's colored errors (AR(1), 1 s: a FlySight's, round_trip.hpp). The model is
@@ -188,21 +195,10 @@ TEST(JumpDragBands, TheDefaultPerBandDragAreaHoldsADragThatChangesWithAltitude) 
 // the white-noise test's bounds, with the change seen in every seed.
 TEST(JumpDragBands, WithTheReceiversColoredErrorsTheMeanIsCoveredAndTheBandsUIsAThirdShort) {
   const Coverage c = run(1.0);
-  EXPECT_EQ(c.seeds, 50);
+  expect_covered(c, false);
   EXPECT_GT(c.rms_band(), 1.15);
   EXPECT_LT(c.rms_band(), 1.5);
-  EXPECT_GE(c.mean_in, 44);
-  EXPECT_GT(c.rms_mean(), 0.7);
-  EXPECT_LT(c.rms_mean(), 1.3);
-  EXPECT_EQ(c.ordered, 50);
-  const Coverage whole = run(1.0, false);
-  EXPECT_EQ(whole.seeds, 50);
-  EXPECT_GE(whole.band_in, 0.88 * whole.band_n);
-  EXPECT_GT(whole.rms_band(), 0.7);
-  EXPECT_LT(whole.rms_band(), 1.3);
-  EXPECT_GE(whole.mean_in, 44);
-  EXPECT_LT(whole.rms_mean(), 1.3);
-  EXPECT_EQ(whole.ordered, 50);
+  expect_covered(run(1.0, false), true);
 }
 
 }  // namespace

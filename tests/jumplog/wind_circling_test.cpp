@@ -49,6 +49,20 @@ std::vector<TrackPoint> freefall() {
   return out;
 }
 
+/// `track` with the GNSS noise of `seed`, read as a FlySight 2 log, its densities and
+/// events.
+struct NoisyLog {
+  NoisyLog(const std::vector<TrackPoint>& track, const NoiseModel& noise, int seed)
+      : track(parse_track(
+            flysight2_track_csv(add_gnss_noise(track, noise, static_cast<std::uint64_t>(seed))),
+            "TRACK.CSV", {}, "", "SENSOR.CSV")),
+        rho(densities(this->track, DensitySource::kUs1976)),
+        events(find_events(this->track, rho)) {}
+  Track track;
+  std::vector<double> rho;
+  Events events;
+};
+
 /// The climb's bands over 50 seeds, with the given options.
 std::vector<CirclingBand> climb_bands(const CirclingOptions& options) {
   ClimbAndCanopy o;
@@ -58,12 +72,9 @@ std::vector<CirclingBand> climb_bands(const CirclingOptions& options) {
   noise.velocity_correlation_s = 1.0;
   std::vector<CirclingBand> out;
   for (int seed = 1; seed <= 50; ++seed) {
-    const Track t = parse_track(
-        flysight2_track_csv(add_gnss_noise(track, noise, static_cast<std::uint64_t>(seed))),
-        "TRACK.CSV", {}, "", "SENSOR.CSV");
-    const auto rho = densities(t, DensitySource::kUs1976);
-    const Events e = find_events(t, rho);
-    const CirclingProfile p = circling_wind(t, rho, e, CirclingFlight::kClimb, options);
+    const NoisyLog log(track, noise, seed);
+    const CirclingProfile p =
+        circling_wind(log.track, log.rho, log.events, CirclingFlight::kClimb, options);
     out.insert(out.end(), p.bands.begin(), p.bands.end());
   }
   return out;
@@ -138,14 +149,11 @@ std::pair<BandCoverage, BandCoverage> climb_and_canopy_coverage(double correlati
   noise.velocity_correlation_s = correlation_s;
   std::pair<BandCoverage, BandCoverage> out;
   for (int seed = 1; seed <= 50; ++seed) {
-    const Track t = parse_track(
-        flysight2_track_csv(add_gnss_noise(track, noise, static_cast<std::uint64_t>(seed))),
-        "TRACK.CSV", {}, "", "SENSOR.CSV");
-    const auto rho = densities(t, DensitySource::kUs1976);
-    const Events e = find_events(t, rho);
+    const NoisyLog log(track, noise, seed);
     for (const CirclingFlight f : {CirclingFlight::kClimb, CirclingFlight::kCanopy}) {
       BandCoverage& c = f == CirclingFlight::kClimb ? out.first : out.second;
-      for (const CirclingBand& b : circling_wind(t, rho, e, f, options).bands) {
+      for (const CirclingBand& b :
+           circling_wind(log.track, log.rho, log.events, f, options).bands) {
         if (!b.determined) {
           continue;
         }
