@@ -14,8 +14,8 @@
 //
 // Residual check: GNSS velocity errors are correlated in time and a real jumper is not
 // a constant point mass, so the covariance is the sandwich estimator (Morelli & Klein
-// 1997) with the residuals' autocorrelation modelled as AR(1) of their lag-1 coefficient
-// at every lag (colored_residuals.hpp); Geyer's integrated autocorrelation time of the
+// 1997) with the noise modelled as AR(1), found from the residuals by the method of
+// moments (colored_residuals.hpp); Geyer's integrated autocorrelation time of the
 // weighted residuals is reported beside it.
 #include <algorithm>
 #include <cmath>
@@ -585,8 +585,8 @@ std::string residual_statement(const FitResult& r, double ar1, std::size_t held_
                                std::size_t knots) {
   return fmt::format(
       "chi2/dof = {}, lag-1 autocorrelation of the residuals {}, integrated autocorrelation "
-      "time {} samples: sandwich covariance (Morelli & Klein 1997) with an AR(1) "
-      "autocorrelation of lag-1 coefficient {} at every lag, the drag area's "
+      "time {} samples: sandwich covariance (Morelli & Klein 1997) with the noise an AR(1) "
+      "of lag-1 coefficient {} at every lag (by the method of moments), the drag area's "
       "variance {} times the white-residual value{}{}{}",
       format_double(r.chi2_per_dof, 4), format_double(r.lag1_autocorrelation, 3),
       format_double(r.autocorrelation_time, 3), format_double(ar1, 3),
