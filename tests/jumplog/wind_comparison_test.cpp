@@ -78,6 +78,33 @@ TEST(WindComparison, AFreefallWindBetweenKnotsIsInterpolatedLinearly) {
   }
 }
 
+// Where the climb or the canopy determines the wind, that is the jump's wind (it holds
+// the freefall's knots there); elsewhere the freefall's own.
+TEST(WindComparison, TheClimbsOrTheCanopysWindIsTheJumpsWhereItIsDetermined) {
+  Analysis a = jump("2024-09-17T11:00:00Z", {3.0, -2.0}, {1.0, 1.0}, nullptr);
+  CirclingProfile canopy;
+  canopy.flight = CirclingFlight::kCanopy;
+  canopy.available = true;
+  CirclingBand b;
+  b.altitude_lo_m = 1500.0;
+  b.altitude_hi_m = 2000.0;
+  b.altitude_m = 1750.0;
+  b.determined = true;
+  b.wind_NE_mps = Eigen::Vector2d(7.0, 6.0);
+  b.cov_wind_NE_mps2 = 0.25 * Eigen::Matrix2d::Identity();
+  canopy.bands.push_back(b);
+  a.circling.push_back(canopy);
+  const auto held = jump_wind_at(a, 1750.0);
+  ASSERT_TRUE(held);
+  EXPECT_EQ(held->source, "climb_canopy");
+  EXPECT_EQ(held->wind.wind_NE_mps, Eigen::Vector2d(7.0, 6.0));
+  EXPECT_EQ(held->wind.cov_NE_mps2, b.cov_wind_NE_mps2);
+  const auto fitted = jump_wind_at(a, 2500.0);
+  ASSERT_TRUE(fitted);
+  EXPECT_NE(fitted->source, "climb_canopy");
+  EXPECT_EQ(fitted->wind.wind_NE_mps, Eigen::Vector2d(3.0, -2.0));
+}
+
 // Two jumps through the same wind, each knot's error drawn with its stated u: the
 // difference's z (Mahalanobis length over its u_d, chi with 2 dof, per component) has an
 // rms of 1. Over 400 seeds of 5 rows (4000 components) the rms z lies within 1 +- 0.05
