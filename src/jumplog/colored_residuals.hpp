@@ -102,21 +102,43 @@ struct ResidualMoments {
   double lag0 = 0.0;  ///< E[sum_i r_i^T r_i]
   double lag1 = 0.0;  ///< E[sum_i r_i^T r_(i-1)]
 };
+/// The terms of ar1_residual_moments that do not depend on the noise, made once for a
+/// root search over a.
+class Ar1ResidualMoments {
+ public:
+  Ar1ResidualMoments(const Eigen::MatrixXd& J, Eigen::Index components,
+                     const Eigen::MatrixXd& information_inverse)
+      : J_(J),
+        components_(components),
+        Minv(information_inverse),
+        LJ(one_sample_later(J, components)),
+        earlier(Eigen::MatrixXd::Zero(J.rows(), J.cols())) {
+    earlier.topRows(J.rows() - components) = J.bottomRows(J.rows() - components);  // J_(i+1)
+    JtLJ = J.transpose() * LJ;
+  }
+
+  ResidualMoments operator()(double a, const Eigen::MatrixXd& R0) const {
+    const Eigen::Index n = J_.rows() / components_;
+    const Eigen::MatrixXd Y = ar1_times(J_, components_, a, R0);
+    const Eigen::MatrixXd MO = Minv * (J_.transpose() * Y);
+    ResidualMoments m;
+    m.lag0 = static_cast<double>(n) * R0.trace() - MO.trace();
+    m.lag1 = static_cast<double>(n - 1) * a * R0.trace() - (Minv * (Y.transpose() * LJ)).trace() -
+             (Minv * (earlier.transpose() * Y)).trace() + (MO * Minv * JtLJ).trace();
+    return m;
+  }
+
+ private:
+  const Eigen::MatrixXd& J_;
+  Eigen::Index components_;
+  const Eigen::MatrixXd& Minv;
+  Eigen::MatrixXd LJ, earlier, JtLJ;  // L J, L^T J, J^T L J
+};
+
 inline ResidualMoments ar1_residual_moments(const Eigen::MatrixXd& J, Eigen::Index components,
                                             double a, const Eigen::MatrixXd& R0,
                                             const Eigen::MatrixXd& information_inverse) {
-  const Eigen::Index n = J.rows() / components;
-  const Eigen::MatrixXd& Minv = information_inverse;
-  const Eigen::MatrixXd LJ = one_sample_later(J, components);
-  Eigen::MatrixXd earlier = Eigen::MatrixXd::Zero(J.rows(), J.cols());  // (L^T J)_i = J_(i+1)
-  earlier.topRows(J.rows() - components) = J.bottomRows(J.rows() - components);
-  const Eigen::MatrixXd Y = ar1_times(J, components, a, R0);
-  const Eigen::MatrixXd MO = Minv * (J.transpose() * Y);
-  ResidualMoments m;
-  m.lag0 = static_cast<double>(n) * R0.trace() - MO.trace();
-  m.lag1 = static_cast<double>(n - 1) * a * R0.trace() - (Minv * (Y.transpose() * LJ)).trace() -
-           (Minv * (earlier.transpose() * Y)).trace() + (MO * Minv * (J.transpose() * LJ)).trace();
-  return m;
+  return Ar1ResidualMoments(J, components, information_inverse)(a, R0);
 }
 
 /// The AR(1) noise behind the residuals r of a least-squares fit (J, M^-1 as in
@@ -144,8 +166,9 @@ inline Ar1Noise ar1_noise_of_residuals(const Eigen::MatrixXd& J, const Eigen::Ve
   if (!(out.R0.trace() > 0.0)) {
     return out;
   }
+  const Ar1ResidualMoments moments(J, components, information_inverse);
   const auto ratio = [&](double a) {
-    const ResidualMoments m = ar1_residual_moments(J, components, a, out.R0, information_inverse);
+    const ResidualMoments m = moments(a, out.R0);
     return m.lag1 / m.lag0;
   };
   const double observed = pooled_autocorrelation(r, components, 1);
@@ -180,8 +203,7 @@ inline Ar1Noise ar1_noise_of_residuals(const Eigen::MatrixXd& J, const Eigen::Ve
     }
     out.a = 0.5 * (lo + hi);
   }
-  out.R0 *= r.squaredNorm() /
-            ar1_residual_moments(J, components, out.a, out.R0, information_inverse).lag0;
+  out.R0 *= r.squaredNorm() / moments(out.a, out.R0).lag0;
   return out;
 }
 
